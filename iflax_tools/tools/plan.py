@@ -1,0 +1,54 @@
+"""`plan`: the full-problem Fast Downward baseline, validated on the problem it solved."""
+
+import json
+
+import click
+
+from .. import exitcodes
+from ..cli import domain_option, emit, output_option, tool, write_json
+from ..pddl_task import load_task
+from ..planner import format_plan, plan
+from ..validator import validate
+
+STATUS_EXIT = {
+    "solved": exitcodes.OK,
+    "unsolvable": exitcodes.UNSOLVABLE,
+    "timeout": exitcodes.TIMEOUT,
+    "memout": exitcodes.OUT_OF_MEMORY,
+    "error": exitcodes.PLANNER_ERROR,
+}
+
+
+@click.command(name="plan")
+@domain_option
+@click.argument("problem", type=click.Path(allow_dash=True))
+@click.option("--time-limit", type=float, default=60.0, show_default=True, help="Wall-clock seconds.")
+@click.option("--report", type=click.Path(dir_okay=False), default=None, help="JSON report file (default: stderr).")
+@output_option
+@tool
+def main(problem, domain, time_limit, report, output):
+    """Plan PROBLEM ('-' for stdin) with lama-first on the full problem; plan on stdout."""
+    if time_limit <= 0:
+        raise exitcodes.ToolError("--time-limit must be > 0", exitcodes.BAD_INPUT)
+    task = load_task(problem, domain)
+    source = task.path if task.path != "-" else task.to_pddl()
+    result = plan(task.domain.path, source, time_limit)
+    info = {"format": "iflax-plan-report", "version": 1, "method": "lama", "stage": "full",
+            "problem": task.path, "domain": task.domain.path, **result.to_json()}
+    info["plan_length"] = len(result.plan)
+    code = STATUS_EXIT[result.status]
+    if result.solved:
+        verdict = validate(task.domain.path, source, result.plan)
+        info["valid"] = verdict.valid
+        if not verdict.valid:
+            info["status"], info["message"] = "invalid", verdict.reason
+            code = exitcodes.INVALID_PLAN
+        else:
+            emit(format_plan(result.plan), output)
+    write_json(info, report)
+    if code != exitcodes.OK:
+        raise exitcodes.ToolError(f"{info['status']}: {info.get('message') or problem}", code)
+
+
+if __name__ == "__main__":
+    main()

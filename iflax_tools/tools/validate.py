@@ -1,0 +1,31 @@
+"""`validate`: VAL's verdict on a plan for the full problem."""
+
+import click
+
+from .. import exitcodes
+from ..cli import domain_option, read_input, tool
+from ..pddl_task import load_task
+from ..planner import parse_plan
+from ..validator import validate
+
+
+@click.command(name="validate")
+@domain_option
+@click.argument("problem", type=click.Path(allow_dash=True))
+@click.argument("plan_file", metavar="PLAN", type=click.Path(allow_dash=True))
+@tool
+def main(problem, plan_file, domain):
+    """Exit 0 when PLAN solves PROBLEM; else exit 43 with VAL's reason on stderr."""
+    if problem == "-" and plan_file == "-":
+        raise exitcodes.ToolError("PROBLEM and PLAN cannot both be stdin")
+    task = load_task(problem, domain)
+    steps = parse_plan(read_input(plan_file))
+    source = task.path if task.path != "-" else task.to_pddl()
+    verdict = validate(task.domain.path, source, steps)
+    if not verdict.valid:
+        raise exitcodes.ToolError(f"invalid plan: {verdict.reason}", exitcodes.INVALID_PLAN)
+    click.echo(f"valid plan: {len(steps)} steps", err=True)
+
+
+if __name__ == "__main__":
+    main()
