@@ -138,8 +138,7 @@ def plan(domain_path, problem, time_limit: float, memory_limit_mb: int | None = 
             evaluated=_number(r"Evaluated (\d+) state", out),
             expanded=_number(r"Expanded (\d+) state", out),
             wall_time=elapsed,
-            translate_time=_number(r"translator wall-clock time: ([\d.]+)s", out, float)
-            or _number(r"Done! \[[\d.]+s CPU, ([\d.]+)s wall-clock\]", out, float),
+            translate_time=_number(r"Done! \[[\d.]+s CPU, ([\d.]+)s wall-clock\]", out, float),
             search_time=_number(r"Search time: ([\d.]+)s", out, float),
             fd_exit_code=code,
             message=message,

@@ -1,0 +1,5 @@
+(define (problem pigeons-unsolvable)
+  (:domain pigeons)
+  (:objects b0 b1 b2 - pigeon h0 h1 - hole)
+  (:init (unplaced b0) (unplaced b1) (unplaced b2) (free h0) (free h1))
+  (:goal (and (placed b0) (placed b1) (placed b2))))

@@ -1,0 +1,89 @@
+"""`plan`: full-problem baseline through click's runner and as a real subprocess."""
+
+import json
+import time
+
+import pytest
+from click.testing import CliRunner
+
+from conftest import TEST_DATA, fd_processes_of, published_domain, published_problems, requires_shared, run_tool
+from iflax_tools import exitcodes
+from iflax_tools.tools.plan import main as plan_cmd
+
+PIGEONS = str(TEST_DATA / "pigeons-domain.pddl")
+
+
+def invoke(*args, input=None):
+    return CliRunner().invoke(plan_cmd, [str(a) for a in args], input=input)
+
+
+def test_plan_writes_sas_plan_and_report(tmp_path):
+    report = tmp_path / "r.json"
+    res = invoke("--domain", PIGEONS, TEST_DATA / "pigeons-3.pddl", "--report", report)
+    assert res.exit_code == 0, res.output
+    lines = res.stdout.splitlines()
+    assert len(lines) == 4 and lines[-1] == "; cost = 3 (unit cost)"
+    info = json.loads(report.read_text())
+    assert info["status"] == "solved" and info["valid"] and info["plan_length"] == 3
+    assert info["format"] == "iflax-plan-report" and info["evaluated"] >= 1
+
+
+def test_plan_from_stdin():
+    res = invoke("--domain", PIGEONS, "-", input=(TEST_DATA / "pigeons-3.pddl").read_text())
+    assert res.exit_code == 0 and "; cost = 3" in res.stdout
+
+
+def test_unsolvable_exit_code(tmp_path):
+    out = tmp_path / "plan.txt"
+    res = invoke("--domain", PIGEONS, TEST_DATA / "pigeons-unsolvable.pddl", "-o", out, "--report", tmp_path / "r.json")
+    assert res.exit_code == exitcodes.UNSOLVABLE
+    assert not out.exists() and res.stdout == ""
+    assert json.loads((tmp_path / "r.json").read_text())["status"] == "unsolvable"
+
+
+def test_timeout_returns_on_time_and_cleans_up(tmp_path):
+    start = time.monotonic()
+    res = run_tool("plan", "--domain", PIGEONS, TEST_DATA / "pigeons-hard.pddl", "--time-limit", "1",
+                   "--report", tmp_path / "r.json")
+    elapsed = time.monotonic() - start
+    assert res.returncode == exitcodes.TIMEOUT
+    assert json.loads((tmp_path / "r.json").read_text())["status"] == "timeout"
+    assert elapsed < 4.0  # 1 s budget + interpreter start-up of the tool itself
+    assert json.loads((tmp_path / "r.json").read_text())["wall_time"] < 1.5
+    assert fd_processes_of("pigeons-hard.pddl") == []
+
+
+@pytest.mark.parametrize(
+    "problem,extra,code",
+    [
+        ("(define (problem x) (:domain pigeons) (:objects", ["--domain", PIGEONS], exitcodes.BAD_INPUT),
+        ("(define (problem x) (:domain pigeons) (:objects) (:init) (:goal (and)))", ["--domain", "/no/such.pddl"],
+         exitcodes.DOMAIN_NOT_FOUND),
+        ("(define (problem x) (:domain nosuchdomain) (:objects) (:init) (:goal (and)))", [], exitcodes.DOMAIN_NOT_FOUND),
+        ("", ["--domain", PIGEONS], exitcodes.BAD_INPUT),
+    ],
+    ids=["malformed", "missing-domain", "unknown-domain", "empty-stdin"],
+)
+def test_bad_input_one_line_code_no_output(tmp_path, problem, extra, code):
+    out = tmp_path / "plan.txt"
+    res = run_tool("plan", *extra, "-", "-o", out, input=problem)
+    assert res.returncode == code
+    assert res.stdout == ""
+    assert len(res.stderr.strip().splitlines()) == 1 and res.stderr.startswith("plan: ")
+    assert not out.exists() and list(tmp_path.iterdir()) == []
+
+
+def test_bad_budget():
+    res = invoke("--domain", PIGEONS, TEST_DATA / "pigeons-3.pddl", "--time-limit", "0")
+    assert res.exit_code == exitcodes.BAD_INPUT
+
+
+@requires_shared
+def test_published_8x8_plan_validates(tmp_path):
+    dom = published_domain("mazenamo")
+    prob = published_problems("mazenamo/8x8_train")[0]
+    out = tmp_path / "plan.txt"
+    res = run_tool("plan", "--domain", dom, prob, "-o", out, "--time-limit", "30")
+    assert res.returncode == 0, res.stderr
+    check = run_tool("validate", "--domain", dom, prob, out)
+    assert check.returncode == 0, check.stderr

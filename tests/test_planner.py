@@ -1,0 +1,69 @@
+"""The Fast Downward wrapper: statuses, statistics, wall-clock budgets, clean kills, parallel calls."""
+
+import glob
+import tempfile
+import time
+from concurrent.futures import ThreadPoolExecutor
+
+from conftest import TEST_DATA, fd_processes_of, published_domain, published_problems, requires_shared
+from iflax_tools.planner import FD_STATUS, SOLVED, TIMEOUT, UNSOLVABLE, format_plan, parse_plan, plan
+
+PIGEONS = TEST_DATA / "pigeons-domain.pddl"
+
+
+def _fd_temp_dirs():
+    return set(glob.glob(f"{tempfile.gettempdir()}/iflax-fd-*"))
+
+
+def test_solves_tiny_problem_with_statistics():
+    result = plan(PIGEONS, TEST_DATA / "pigeons-3.pddl", 10)
+    assert result.status == SOLVED and result.fd_exit_code == 0
+    assert len(result.plan) == 3 and all(s.startswith("(place ") for s in result.plan)
+    assert result.evaluated >= 1 and result.expanded >= 1 and result.wall_time > 0
+
+
+def test_unsolvable_problem():
+    result = plan(PIGEONS, TEST_DATA / "pigeons-unsolvable.pddl", 10)
+    assert result.status == UNSOLVABLE and result.fd_exit_code in (10, 11, 12) and result.plan == []
+
+
+def test_wall_clock_timeout_kills_everything():
+    before = _fd_temp_dirs()
+    start = time.monotonic()
+    result = plan(PIGEONS, TEST_DATA / "pigeons-hard.pddl", 1.0)
+    elapsed = time.monotonic() - start
+    assert result.status == TIMEOUT
+    assert elapsed < 1.5, elapsed
+    assert fd_processes_of("pigeons-hard.pddl") == []
+    assert _fd_temp_dirs() - before == set()
+
+
+def test_problem_text_is_accepted():
+    result = plan(PIGEONS, (TEST_DATA / "pigeons-3.pddl").read_text(), 10)
+    assert result.solved
+
+
+def test_parallel_calls_do_not_interfere():
+    with ThreadPoolExecutor(4) as pool:
+        results = list(pool.map(lambda _: plan(PIGEONS, TEST_DATA / "pigeons-3.pddl", 20), range(4)))
+    assert all(r.solved and len(r.plan) == 3 for r in results)
+
+
+def test_status_table_follows_fast_downward():
+    assert all(FD_STATUS[c] == SOLVED for c in range(4))
+    assert FD_STATUS[11] == FD_STATUS[12] == UNSOLVABLE
+    assert FD_STATUS[23] == TIMEOUT and 30 not in FD_STATUS
+
+
+def test_plan_format_round_trip():
+    steps = ["(place b0 h0)", "(place b1 h1)"]
+    text = format_plan(steps)
+    assert text.endswith("; cost = 2 (unit cost)\n")
+    assert parse_plan(text) == steps
+    assert parse_plan("(PLACE  b0 h0)\n\n; comment\n") == ["(place b0 h0)"]
+
+
+@requires_shared
+def test_published_8x8_maze_solves():
+    result = plan(published_domain("mazenamo"), published_problems("mazenamo/8x8_train")[0], 30)
+    assert result.solved and result.evaluated > 0
