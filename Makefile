@@ -1,11 +1,14 @@
 # iflax-tools: install, test, and the experiments as recipes over tool calls.
+# Every step writes a file, so every intermediate artifact can be opened; see README "The training loop".
 SHELL := /bin/bash
+.SHELLFLAGS := -eo pipefail -c
 PYTHON ?= python3
 VENV := .venv
 PY := $(VENV)/bin/python
 export PATH := $(CURDIR)/bin:$(PATH)
 
-.PHONY: install test test-all bench clean
+.PHONY: install test test-all bench clean data epoch one-epoch train offline ship eval eval-scores eval-reports \
+        eval-rules results curves val-curves demo
 
 install: $(VENV)/.installed
 
@@ -18,10 +21,211 @@ $(VENV)/.installed: pyproject.toml constraints.txt
 	touch $@
 
 test: install
-	$(PY) -m pytest -q -x --durations=10
+	$(PY) -m pytest -q --durations=15
 
 test-all: install
 	$(PY) -m pytest -q -m ''
 
+bench: install
+	mkdir -p bench/results
+	$(PY) bench/bench_upper.py | tee bench/results/upper.md
+	$(PY) bench/bench_plan3r.py $(BENCH_ARGS) | tee bench/results/plan3r.md
+
 clean:
 	rm -rf $(VENV) build *.egg-info .pytest_cache
+
+# ---------------------------------------------------------------- experiments
+DOMAIN ?= mazenamo
+include domains/$(DOMAIN)/experiment.mk
+JOBS ?= 2
+SEED ?= 0
+EPOCHS ?= 20
+STEP_EPOCHS ?= 15# gradient epochs per bilevel epoch: 20 x 15 = the offline baseline's 300
+OFFLINE_EPOCHS ?= 300
+OFFLINE_LIMIT ?= 60
+TEST_COUNT ?= 20
+TIME_SCALE ?= 1
+BUDGET_SCALE ?= 1
+DATA ?= data/$(DOMAIN)
+RUNS ?= runs
+RUN ?= $(RUNS)/$(DOMAIN)-bilevel
+OFFLINE ?= $(RUNS)/$(DOMAIN)-offline
+EVAL ?= $(RUNS)/$(DOMAIN)-eval
+RESULTS ?= results
+SHIPPED := data/models/$(DOMAIN).pt
+
+field = $(word $(1),$(subst :, ,$(2)))
+SET_NAMES := $(foreach s,$(TEST_SETS),$(call field,1,$(s)))
+set_spec = $(filter $(1):%,$(TEST_SETS))
+scaled = $$(awk 'BEGIN{print $(1) * $(BUDGET_SCALE)}')
+
+# --- data: training, validation and test sets with manifests
+data: $(DATA)/train/manifest.json $(DATA)/val/manifest.json $(SET_NAMES:%=$(DATA)/test/%/manifest.json)
+
+$(DATA)/train/manifest.json:
+	$(GEN) $(TRAIN_GEN) --jobs $(JOBS) --time-scale $(TIME_SCALE) -o $(@D)
+$(DATA)/val/manifest.json:
+	$(GEN) $(VAL_GEN) --jobs $(JOBS) --time-scale $(TIME_SCALE) -o $(@D)
+$(DATA)/test/%/manifest.json:
+	$(GEN) $(call test_gen,$(call set_spec,$*)) --count $(TEST_COUNT) --seed $(TEST_SEED) \
+	  --jobs $(JOBS) --time-scale $(TIME_SCALE) -o $(@D)
+
+# --- the bilevel loop
+$(RUN)/graphs.jsonl: $(DATA)/train/manifest.json
+	@mkdir -p $(@D)
+	pddl2graph $(sort $(wildcard $(DATA)/train/*.pddl)) -o $@
+$(RUN)/init.pt:
+	@mkdir -p $(@D)
+	score --init --domain $(DOMAIN) --seed $(SEED) -o $@
+
+next_epoch = n=1; while [ -f $(1)/epoch-$$(printf %02d $$n)/metrics.json ]; do n=$$((n+1)); done; printf %02d $$n
+
+epoch: $(RUN)/graphs.jsonl $(RUN)/init.pt
+	@$(MAKE) --no-print-directory one-epoch EPOCH=$$($(call next_epoch,$(RUN)))
+
+train: $(RUN)/graphs.jsonl $(RUN)/init.pt
+	@for i in $$(seq 1 $(EPOCHS)); do e=$$(printf %02d $$i); \
+	  [ -f $(RUN)/epoch-$$e/metrics.json ] || $(MAKE) --no-print-directory one-epoch EPOCH=$$e; done
+
+ifdef EPOCH
+E := $(RUN)/epoch-$(EPOCH)
+PREV_EPOCH := $(shell printf %02d $$(expr $(EPOCH) - 1))
+PREV_MODEL := $(if $(filter 00,$(PREV_EPOCH)),$(RUN)/init.pt,$(RUN)/epoch-$(PREV_EPOCH)/model.pt)
+TASKS := $(sort $(basename $(notdir $(wildcard $(DATA)/train/*.pddl))))
+
+one-epoch: $(E)/metrics.json
+
+$(E)/scores.jsonl: $(PREV_MODEL) $(RUN)/graphs.jsonl
+	@mkdir -p $(E) && touch $(E)/.started
+	score -m $(PREV_MODEL) $(RUN)/graphs.jsonl --each $(E)/scores -o $@
+
+# A task that no branch solves (exit 12) gives no label this epoch; any other failure stops the run.
+$(E)/reports/%.json: $(E)/scores.jsonl
+	@mkdir -p $(E)/reports $(E)/plans
+	@rc=0; plan3r --mode train --budget $(TRAIN_BUDGET) $(E)/scores/$*.json -o $(E)/plans/$*.plan \
+	  --report $@ 2> $(E)/reports/$*.log || rc=$$?; [ $$rc -eq 0 ] || [ $$rc -eq 12 ] || { cat $(E)/reports/$*.log >&2; exit $$rc; }
+
+$(E)/labels.jsonl: $(TASKS:%=$(E)/reports/%.json)
+	label --skip-unsolved $^ -o $@
+
+$(E)/model.pt: $(E)/labels.jsonl
+	train-step -m $(PREV_MODEL) -o $@ --epochs $(STEP_EPOCHS) --seed $(SEED) --metrics $(E)/train-metrics.json \
+	  $(RUN)/graphs.jsonl $(E)/labels.jsonl
+
+$(E)/metrics.json: $(E)/model.pt
+	epoch-metrics $(E) -o $@
+	cat $(RUN)/epoch-*/metrics.json > $(RUN)/metrics.jsonl
+endif
+
+ship: $(RUN)/epoch-$(shell printf %02d $(EPOCHS))/model.pt
+	@mkdir -p $(dir $(SHIPPED))
+	cp $< $(SHIPPED)
+
+# --- the offline baseline: fixed labels from full-problem plans, the same initial model
+OFFLINE_TASKS := $(sort $(basename $(notdir $(wildcard $(DATA)/train/*.pddl))))
+offline: $(OFFLINE)/model.pt
+
+$(OFFLINE)/reports/%.json: $(DATA)/train/%.pddl
+	@mkdir -p $(@D) $(OFFLINE)/plans
+	plan $< --time-limit $(OFFLINE_LIMIT) --report $@ -o $(OFFLINE)/plans/$*.plan || true
+
+$(OFFLINE)/labels.jsonl: $(OFFLINE_TASKS:%=$(OFFLINE)/reports/%.json)
+	label --skip-unsolved $^ -o $@
+
+# Trained in chunks of STEP_EPOCHS so that checkpoints line up with the bilevel epochs for the curves.
+$(OFFLINE)/model.pt: $(OFFLINE)/labels.jsonl $(RUN)/graphs.jsonl $(RUN)/init.pt
+	@prev=$(RUN)/init.pt; for i in $$(seq 1 $$(( $(OFFLINE_EPOCHS) / $(STEP_EPOCHS) ))); do e=$$(printf %02d $$i); \
+	  ck=$(OFFLINE)/ckpt-$$e.pt; [ -f $$ck ] || train-step -m $$prev -o $$ck --epochs $(STEP_EPOCHS) --seed $(SEED) \
+	    --metrics $(OFFLINE)/ckpt-$$e.metrics.json $(RUN)/graphs.jsonl $(OFFLINE)/labels.jsonl; prev=$$ck; done; cp $$prev $@
+
+# --- evaluation: every method on every test set, side by side in one run
+# Methods: LABEL:SCORER:PLAN3R-ARGS (scorer none = the full problem, no model).
+METHODS ?= lama:none:--method=lama ploi:offline:--method=ploi flax:offline:--method=flax \
+           flax3r:offline:--method=iflax iflax-no3r:bilevel:--method=ploi iflax:bilevel:--method=iflax
+RULE_METHODS := $(foreach r,$(RULES),iflax-$(r):bilevel:--method=iflax:--rule=$(r))
+EVAL_SETS ?= $(SET_NAMES)
+model_of = $(if $(filter offline,$(1)),$(OFFLINE)/model.pt,$(SHIPPED))
+method_spec = $(filter $(1):%,$(METHODS) $(RULE_METHODS))
+method_args = $(subst =, ,$(subst :, ,$(wordlist 3,9,$(subst :, ,$(call method_spec,$(1))))))
+method_scorer = $(call field,2,$(call method_spec,$(1)))
+set_budget = $(call field,$(words $(subst :, ,$(call set_spec,$(1)))),$(call set_spec,$(1)))
+eval_tasks = $(sort $(basename $(notdir $(wildcard $(DATA)/test/$(1)/*.pddl))))
+eval_targets = $(foreach s,$(EVAL_SETS),$(foreach m,$(1),$(foreach t,$(call eval_tasks,$(s)),$(EVAL)/reports/$(s)/$(call field,1,$(m))/$(t).json)))
+
+eval: eval-scores
+	@$(MAKE) --no-print-directory eval-reports
+	@$(MAKE) --no-print-directory results
+
+eval-scores: $(foreach s,$(EVAL_SETS),$(EVAL)/scores/$(s)/offline.jsonl $(EVAL)/scores/$(s)/bilevel.jsonl)
+
+$(EVAL)/graphs/%.jsonl: $(DATA)/test/%/manifest.json
+	@mkdir -p $(@D)
+	pddl2graph $(sort $(wildcard $(DATA)/test/$*/*.pddl)) -o $@
+$(EVAL)/scores/%/offline.jsonl: $(EVAL)/graphs/%.jsonl $(OFFLINE)/model.pt
+	score -m $(OFFLINE)/model.pt $< --each $(@D)/offline -o $@
+$(EVAL)/scores/%/bilevel.jsonl: $(EVAL)/graphs/%.jsonl $(SHIPPED)
+	score -m $(SHIPPED) $< --each $(@D)/bilevel -o $@
+
+eval-reports: $(call eval_targets,$(METHODS))
+
+eval-rules:
+	@$(MAKE) --no-print-directory eval-scores EVAL_SETS=$(RULES_SET)
+	@$(MAKE) --no-print-directory $(call eval_targets,$(filter ploi:%,$(METHODS)) $(RULE_METHODS)) EVAL_SETS=$(RULES_SET)
+	collect-results $(EVAL)/reports --sets $(RULES_SET) --methods "ploi $(foreach m,$(RULE_METHODS),$(call field,1,$(m)))" \
+	  -o $(RESULTS)/$(DOMAIN)-rules.jsonl
+	tables $(RESULTS)/$(DOMAIN)-rules.jsonl -o $(RESULTS)/$(DOMAIN)-rules.md
+
+# One report per (set, method, task); the path carries all three. Unsolved is an outcome, not an error.
+$(EVAL)/reports/%.json:
+	@mkdir -p $(@D)
+	@s=$(word 1,$(subst /, ,$*)); m=$(word 2,$(subst /, ,$*)); t=$(word 3,$(subst /, ,$*)); \
+	scorer=$(call method_scorer,$(word 2,$(subst /, ,$*))); \
+	if [ $$scorer = none ]; then in=$(DATA)/test/$$s/$$t.pddl; else in=$(EVAL)/scores/$$s/$$scorer/$$t.json; fi; \
+	rc=0; plan3r $(call method_args,$(word 2,$(subst /, ,$*))) --budget $(call scaled,$(call set_budget,$(word 1,$(subst /, ,$*)))) \
+	  --ssp $$in -o /dev/null --report $@ 2> $(@:.json=.log) || rc=$$?; \
+	[ $$rc -eq 0 ] || [ $$rc -eq 12 ] || { cat $(@:.json=.log) >&2; exit $$rc; }
+
+results:
+	@mkdir -p $(RESULTS)
+	collect-results $(EVAL)/reports --manifests $(DATA)/test -o $(RESULTS)/$(DOMAIN).jsonl
+	tables $(RESULTS)/$(DOMAIN).jsonl -o $(RESULTS)/$(DOMAIN).md
+
+# --- validation curves: Flax3R (offline checkpoints) vs iFlax (bilevel epochs) on the validation set
+VAL := $(RUNS)/$(DOMAIN)-val
+VAL_TASKS := $(sort $(basename $(notdir $(wildcard $(DATA)/val/*.pddl))))
+curves: $(VAL)/graphs.jsonl
+	@for i in $$(seq 1 $(EPOCHS)); do e=$$(printf %02d $$i); \
+	  for kind in bilevel offline; do \
+	    if [ $$kind = bilevel ]; then m=$(RUN)/epoch-$$e/model.pt; else m=$(OFFLINE)/ckpt-$$e.pt; fi; \
+	    [ -f $$m ] || continue; d=$(VAL)/$$kind/epoch-$$e; [ -f $$d/summary.json ] && continue; \
+	    $(MAKE) --no-print-directory val-epoch VAL_MODEL=$$m VAL_DIR=$$d; done; done
+	curves $(VAL)/bilevel/epoch-*/summary.json --vs $(VAL)/offline/epoch-*/summary.json -o $(RESULTS)/$(DOMAIN)-curves.svg
+
+$(VAL)/graphs.jsonl: $(DATA)/val/manifest.json
+	@mkdir -p $(@D)
+	pddl2graph $(sort $(wildcard $(DATA)/val/*.pddl)) -o $@
+
+ifdef VAL_DIR
+val-epoch: $(VAL_DIR)/summary.json
+$(VAL_DIR)/scores.jsonl: $(VAL)/graphs.jsonl
+	@mkdir -p $(@D)
+	score -m $(VAL_MODEL) $< --each $(VAL_DIR)/scores -o $@
+$(VAL_DIR)/reports/%.json: $(VAL_DIR)/scores.jsonl
+	@mkdir -p $(@D)
+	@rc=0; plan3r --budget $(call scaled,$(VAL_BUDGET)) --ssp $(VAL_DIR)/scores/$*.json -o /dev/null --report $@ \
+	  2> $(@:.json=.log) || rc=$$?; [ $$rc -eq 0 ] || [ $$rc -eq 12 ] || { cat $(@:.json=.log) >&2; exit $$rc; }
+$(VAL_DIR)/summary.json: $(VAL_TASKS:%=$(VAL_DIR)/reports/%.json)
+	epoch-metrics --reports $(VAL_DIR)/reports --budget $(call scaled,$(VAL_BUDGET)) -o $@
+endif
+
+# --- the main job on embedded defaults: one 10x10 maze, the shipped model, a validated plan, pictures
+DEMO ?= $(RUNS)/demo
+demo: install
+	@mkdir -p $(DEMO)
+	gen-maze --size 10 --level any --seed 7 -o $(DEMO)/maze
+	pddl2graph $(DEMO)/maze/*.pddl | score > $(DEMO)/scored.jsonl
+	plan3r $(DEMO)/scored.jsonl --fallback-full --report $(DEMO)/report.json > $(DEMO)/plan.txt
+	validate $(DEMO)/maze/*.pddl $(DEMO)/plan.txt
+	render $(DEMO)/maze/*.pddl --plan $(DEMO)/plan.txt --scores $(DEMO)/scored.jsonl -o $(DEMO)/maze.svg
+	render $(DEMO)/maze/*.pddl --plan $(DEMO)/plan.txt --ascii
+	@echo "demo: plan in $(DEMO)/plan.txt, report in $(DEMO)/report.json, picture in $(DEMO)/maze.svg" >&2

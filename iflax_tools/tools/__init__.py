@@ -15,4 +15,8 @@ TOOLS = {
     "comp": "comp",
     "expand": "expand",
     "plan3r": "plan3r",
+    "epoch-metrics": "epoch_metrics",
+    "collect-results": "collect_results",
+    "tables": "tables",
+    "curves": "curves",
 }

@@ -1,0 +1,16 @@
+# MazeNamo experiment settings, read by the top-level Makefile (DOMAIN=mazenamo).
+# Generator commands print nothing on stdout; each writes DIR and DIR/manifest.json.
+GEN := gen-maze
+TRAIN_GEN := --size 8 --level easy --count 200 --seed 1
+VAL_GEN := --size 10 --level any --count 16 --seed 2
+VAL_BUDGET := 5
+TRAIN_BUDGET := 10
+# Test sets: NAME:SIZE:LEVEL:BUDGET_SECONDS (the paper's budgets: 5 s 10x10, 20 s 12x12, 40 s 15x15).
+TEST_SETS := 10x10-easy:10:easy:5 10x10-medium:10:medium:5 10x10-hard:10:hard:5 10x10-expert:10:expert:5 \
+             12x12-easy:12:easy:20 12x12-medium:12:medium:20 12x12-hard:12:hard:20 12x12-expert:12:expert:20
+TEST_SEED := 100
+# The relaxation-rule ablation runs on this test set with these rules.
+RULES_SET := 12x12-expert
+RULES := RR1 RR2 RR3 RR4 RR5
+# How to generate one test set from its TEST_SETS entry (NAME:SIZE:LEVEL:BUDGET).
+test_gen = --size $(call field,2,$(1)) --level $(call field,3,$(1))

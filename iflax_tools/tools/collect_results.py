@@ -1,0 +1,57 @@
+"""`collect-results`: flatten evaluation reports ROOT/<set>/<method>/<task>.json into result rows (JSON lines)."""
+
+import json
+from pathlib import Path
+
+import click
+
+from ..cli import emit, tool
+from ..exitcodes import BAD_INPUT, ToolError
+
+ROW_FIELDS = ("status", "stage", "total_time", "wall_time", "budget", "object_selection_ratio", "evaluated",
+              "ssp_evaluated_necessary", "plan_length")
+
+
+def _manifest_rows(manifests: Path, set_name: str) -> dict:
+    path = manifests / set_name / "manifest.json"
+    if not path.exists():
+        return {}
+    data = json.loads(path.read_text())
+    return {Path(i["file"]).stem: i for i in data.get("instances", [])}
+
+
+@click.command(name="collect-results")
+@click.argument("root", type=click.Path(file_okay=False, exists=True))
+@click.option("--manifests", type=click.Path(file_okay=False), default=None,
+              help="Folder with <set>/manifest.json, to add each task's full-problem time and level.")
+@click.option("--sets", default=None, help="Space-separated set names to keep (default: all).")
+@click.option("--methods", default=None, help="Space-separated method labels to keep, in table order.")
+@click.option("-o", "--output", type=click.Path(dir_okay=False), default=None)
+@tool
+def main(root, manifests, sets, methods, output):
+    """Write one JSON line per (set, method, task) found under ROOT."""
+    keep_sets = set(sets.split()) if sets else None
+    keep_methods = methods.split() if methods else None
+    rows = []
+    for path in sorted(Path(root).glob("*/*/*.json")):
+        set_name, method, task = path.parent.parent.name, path.parent.name, path.stem
+        if (keep_sets and set_name not in keep_sets) or (keep_methods and method not in keep_methods):
+            continue
+        try:
+            report = json.loads(path.read_text())
+        except json.JSONDecodeError:
+            raise ToolError(f"malformed report {path}", BAD_INPUT) from None
+        row = {"set": set_name, "method": method, "task": task, **{k: report.get(k) for k in ROW_FIELDS}}
+        if manifests:
+            info = _manifest_rows(Path(manifests), set_name).get(task, {})
+            row["full_time"] = info.get("time", info.get("full_time"))
+        rows.append(row)
+    if not rows:
+        raise ToolError(f"no reports under {root}", BAD_INPUT)
+    order = {m: i for i, m in enumerate(keep_methods or [])}
+    rows.sort(key=lambda r: (r["set"], order.get(r["method"], len(order)), r["method"], r["task"]))
+    emit("".join(json.dumps(r, sort_keys=True) + "\n" for r in rows), output)
+
+
+if __name__ == "__main__":
+    main()
