@@ -21,7 +21,7 @@ def planning_time(report: dict, budget: float) -> float:
     """Return the task's weighted planning time: its wall time (with scoring) if solved, else the budget."""
     if not solved(report):
         return budget
-    return min(float(report.get("total_time", report.get("wall_time", budget))), budget)
+    return min(float(report.get("wall_time", budget)), budget)
 
 
 def ssp_term(report: dict) -> float:
@@ -40,7 +40,7 @@ def summarize(reports: list, budget: float | None = None) -> dict:
     budgets = [float(budget if budget is not None else r.get("budget", math.nan)) for r in reports]
     times = [planning_time(r, b) for r, b in zip(reports, budgets)]
     ok = [r for r in reports if solved(r)]
-    osr = [r["object_selection_ratio"] for r in ok if r.get("object_selection_ratio") is not None]
+    osr = [r["selection_ratio"] for r in ok if r.get("selection_ratio") is not None]
     stages = {s: 0 for s in STAGES}
     for r in reports:
         stage = r.get("stage") if solved(r) else "none"

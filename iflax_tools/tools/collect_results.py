@@ -8,7 +8,7 @@ import click
 from ..cli import emit, tool
 from ..exitcodes import BAD_INPUT, ToolError
 
-ROW_FIELDS = ("status", "stage", "total_time", "wall_time", "budget", "object_selection_ratio", "evaluated",
+ROW_FIELDS = ("status", "stage", "wall_time", "planning_time", "scoring_time", "budget", "selection_ratio", "evaluated",
               "ssp_evaluated_necessary", "plan_length")
 
 

@@ -1,0 +1,200 @@
+"""Score-guided iterative expansion and its one-by-one variant (Rollback), over sub-tasks of a full task.
+
+Every plan found on a sub-task is validated on the full problem before it counts. This module takes scores,
+not models (no torch), and starts no process itself: planner and validator calls go through `Context.attempt`.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import asdict, dataclass, field
+
+from . import planner
+from .pddl_task import Task, natural_key
+from .validator import validate
+
+Q_MAX = 0.81  # first threshold (the reference implementation's)
+GAMMA = 0.9  # threshold decay per expansion step
+
+# What an attempt's outcome means for the expansion loop.
+EXPAND = ("unsolvable", "invalid", "error")  # go on with a larger set
+STUCK = ("timeout", "memout")  # the budget is spent: recovery's turn
+
+
+@dataclass
+class Attempt:
+    """One planner call on a sub-task, its verdict on the full problem, and what it cost."""
+
+    branch: str
+    n_objects: int
+    status: str  # solved (and valid on the full problem) / invalid / unsolvable / timeout / memout / error
+    time: float
+    evaluated: int | None = None
+    q: float | None = None
+    plan: list = field(default_factory=list)
+    objects: list = field(default_factory=list)
+    message: str = ""
+
+    @property
+    def solved(self) -> bool:
+        """Return True when the call found a plan that is valid on the full problem."""
+        return self.status == "solved"
+
+    def record(self) -> dict:
+        """Return the call as the report lists it (no plan, no object list)."""
+        d = asdict(self)
+        d.pop("plan")
+        d.pop("objects")
+        return d
+
+
+@dataclass
+class Context:
+    """The full task, its scores and rules, and a callback that sees every planner call as it ends."""
+
+    task: Task
+    scores: dict  # object name -> score in [0, 1]; a missing object counts as 0
+    rules: object = None  # rules.Rules or None
+    on_call: object = None  # callable(Attempt) or None
+    source: str = ""  # the full problem for VAL: its path, or its PDDL text
+
+    def __post_init__(self):
+        if not self.source:
+            self.source = self.task.path if self.task.path and self.task.path != "-" else self.task.to_pddl()
+
+    def score(self, obj: str) -> float:
+        """Return an object's score (0 when the record gave none)."""
+        return float(self.scores.get(obj, 0.0))
+
+    def attempt(self, objects, deadline: float, branch: str, q: float | None = None) -> Attempt:
+        """Return the outcome of planning the sub-task on ``objects`` until ``deadline`` (time.monotonic)."""
+        sub = self.task.restrict(objects)
+        names = sorted(sub.objects, key=natural_key)
+        start = time.monotonic()
+        result = planner.plan(self.task.domain.path, sub.to_pddl(), deadline - start)
+        status, message = result.status, result.message
+        if result.solved:
+            verdict = validate(self.task.domain.path, self.source, result.plan)
+            if not verdict.valid:
+                status, message = "invalid", verdict.reason
+        out = Attempt(branch, len(names), status, round(time.monotonic() - start, 3), result.evaluated, q,
+                      result.plan if status == "solved" else [], names, message)
+        if self.on_call:
+            self.on_call(out)
+        return out
+
+
+@dataclass
+class Outcome:
+    """How an expansion run ended: solved (plan, objects), stuck (current/previous sets, q), or exhausted."""
+
+    status: str  # solved / stuck / unsolvable (even the full set has no plan) / exhausted
+    branch: str
+    plan: list = field(default_factory=list)
+    objects: list = field(default_factory=list)  # the set that was solved
+    evaluated: int | None = None  # of the winning call
+    current: list = field(default_factory=list)  # O_n when stuck
+    previous: list = field(default_factory=list)  # O_{n-1} when stuck (the base set when n = 0)
+    q: float | None = None
+    n: int = 0
+    previous_planned: bool = False  # whether O_{n-1} was already planned (so Rollback need not retry it)
+    trace: list = field(default_factory=list)  # one dict per step: n, q, n_objects, status, time
+
+    @property
+    def solved(self) -> bool:
+        """Return True when a valid plan was found."""
+        return self.status == "solved"
+
+    def to_json(self) -> dict:
+        """Return the outcome as plain JSON types."""
+        return asdict(self)
+
+
+def threshold_schedule(scores: dict, base, objects, q_max: float = Q_MAX, gamma: float = GAMMA) -> list:
+    """Return the expansion steps [(q, frozenset O_n)]: q_max first, then γ-decayed thresholds that admit
+    at least one new object, and last the full object set (q = 0) when the thresholds never reach it."""
+    objects = set(objects)
+    base = frozenset(base) & objects if objects else frozenset(base)
+    current = base | {o for o in objects if scores.get(o, 0.0) >= q_max}
+    steps = [(q_max, frozenset(current))]
+    positive = [scores.get(o, 0.0) for o in objects - current if scores.get(o, 0.0) > 0]
+    if positive:
+        lowest = min(positive)
+        k = 1
+        while len(current) < len(objects):
+            q = q_max * gamma**k
+            new = {o for o in objects - current if scores.get(o, 0.0) >= q}
+            if new:
+                current = current | new
+                steps.append((q, frozenset(current)))
+            if q < lowest:
+                break
+            k += 1
+    if len(current) < len(objects):
+        steps.append((0.0, frozenset(objects)))
+    return steps
+
+
+def rollback_order(scores: dict, start, objects) -> list:
+    """Return the objects outside ``start`` in the order Rollback adds them: score descending, then name."""
+    rest = set(objects) - set(start)
+    return sorted(rest, key=lambda o: (-scores.get(o, 0.0), natural_key(o)))
+
+
+def iterative_expansion(ctx: Context, base, deadline: float, q_max: float = Q_MAX, gamma: float = GAMMA,
+                        branch: str = "expansion") -> Outcome:
+    """Return the outcome of score-guided expansion from ``base``: each step planned with the time left."""
+    steps = threshold_schedule(ctx.scores, base, ctx.task.objects, q_max, gamma)
+    trace = []
+    previous, previous_planned = frozenset(base), False
+    for n, (q, objs) in enumerate(steps):
+        if time.monotonic() >= deadline:
+            return Outcome("stuck", branch, current=_names(objs), previous=_names(previous), q=q, n=n,
+                           previous_planned=previous_planned, trace=trace)
+        a = ctx.attempt(objs, deadline, branch, q)
+        trace.append({"n": n, "q": round(q, 6), "n_objects": a.n_objects, "status": a.status, "time": a.time})
+        if a.solved:
+            return Outcome("solved", branch, a.plan, a.objects, a.evaluated, q=q, n=n, trace=trace)
+        if a.status in STUCK:
+            return Outcome("stuck", branch, current=_names(objs), previous=_names(previous), q=q, n=n,
+                           previous_planned=previous_planned, trace=trace)
+        previous, previous_planned = objs, True
+    return Outcome("unsolvable" if trace and trace[-1]["status"] == "unsolvable" else "exhausted", branch,
+                   q=steps[-1][0], n=len(steps) - 1, trace=trace)
+
+
+def incremental_expansion(ctx: Context, start, deadline: float, try_start: bool = True,
+                          branch: str = "rollback") -> Outcome:
+    """Return the outcome of adding the objects outside ``start`` one at a time in descending score order."""
+    current = set(start)
+    order = rollback_order(ctx.scores, current, ctx.task.objects)
+    queue = ([None] if try_start else []) + order
+    trace = []
+    for n, obj in enumerate(queue):
+        if obj is not None:
+            current.add(obj)
+        if time.monotonic() >= deadline:
+            return Outcome("stuck", branch, current=_names(current), n=n, trace=trace)
+        a = ctx.attempt(current, deadline, branch, ctx.score(obj) if obj else None)
+        trace.append({"n": n, "added": obj, "n_objects": a.n_objects, "status": a.status, "time": a.time})
+        if a.solved:
+            return Outcome("solved", branch, a.plan, a.objects, a.evaluated, n=n, trace=trace)
+        if a.status in STUCK:
+            return Outcome("stuck", branch, current=_names(current), n=n, trace=trace)
+    return Outcome("unsolvable" if trace and trace[-1]["status"] == "unsolvable" else "exhausted", branch,
+                   n=len(queue), trace=trace)
+
+
+def plan_objects(task: Task, steps: list) -> set:
+    """Return the task's objects that a plan's actions name (constants excluded)."""
+    out = set()
+    for step in steps:
+        for arg in step.strip("()").split()[1:]:
+            name = task.canonical(arg)
+            if name in task.objects:
+                out.add(name)
+    return out
+
+
+def _names(objs) -> list:
+    return sorted(objs, key=natural_key)

@@ -1,0 +1,357 @@
+"""The planning pipeline: methods as data (lama, ploi, flax, iflax) and iFlax's parallel 3R recovery.
+
+iFlax (Algorithm 1): score-guided expansion for T1; when stuck, Repair, Restart and Rollback run in parallel
+*processes* for T2. The relaxed plan that Repair and Restart share is computed once, in its own process
+started together with Rollback; its time is charged to Repair's and Restart's T2 (they start when it ends, with
+the same deadline). Each branch process turns SIGTERM into SystemExit, so `planner.run_killable` takes its
+Fast Downward process group down with it. Deploy mode: the first valid plan wins and the other processes are
+terminated at once and joined. Train mode: every branch runs to its end (within T2) and the valid plan with
+the fewest evaluated states wins (ties: the branch order below).
+"""
+
+from __future__ import annotations
+
+import multiprocessing
+import signal
+import sys
+import time
+from dataclasses import dataclass
+from multiprocessing.connection import wait
+
+from . import planner, rules as rules_mod
+from .expansion import GAMMA, Q_MAX, Attempt, Context, Outcome, incremental_expansion, iterative_expansion, plan_objects
+from .pddl_task import Task, natural_key
+
+
+@dataclass(frozen=True)
+class Method:
+    """A planner of the paper's comparison, as settings of the one pipeline."""
+
+    name: str
+    description: str
+    uses_scores: bool
+    recovery: str  # none / flax (one sequential repair) / 3r (parallel Repair, Restart, Rollback)
+    t1_share: float  # T1 = t1_share * budget unless --t1 is given
+
+
+METHODS = {
+    "lama": Method("lama", "lama-first on the full problem", False, "none", 0.0),
+    "ploi": Method("ploi", "score-guided expansion until the budget runs out, no recovery", True, "none", 1.0),
+    "flax": Method("flax", "expansion for B/6, then one relaxation repair (+ complementary rules), "
+                           "then expansion from the repaired set for the rest of the budget", True, "flax", 1 / 6),
+    "iflax": Method("iflax", "expansion for T1, then parallel Repair/Restart/Rollback for T2", True, "3r", 0.5),
+}
+MODES = ("deploy", "train")
+BRANCHES = ("repair", "restart", "rollback")  # also the tie-break order in train mode
+STAGES = ("expansion", "repair", "restart", "rollback", "fallback", "full", "none")
+JOIN_TIMEOUT_S = 5.0
+
+
+@dataclass
+class Settings:
+    """How to run: method, budgets (seconds), schedule, relaxation rule, mode and extras."""
+
+    method: str = "iflax"
+    budget: float = 60.0
+    t1: float | None = None
+    t2: float | None = None
+    q_max: float = Q_MAX
+    gamma: float = GAMMA
+    rule: str | None = None  # relaxation rule name; None: the domain's default
+    mode: str = "deploy"
+    fallback_full: bool = False
+    ssp: bool = False
+
+    def budgets(self) -> tuple:
+        """Return (T1, T2): T1 = share·B for the method unless given, T2 = B - T1 unless given."""
+        share = METHODS[self.method].t1_share
+        t1 = self.t1 if self.t1 is not None else share * self.budget
+        t2 = self.t2 if self.t2 is not None else max(self.budget - t1, 0.0)
+        return t1, t2
+
+
+def run(task: Task, scores: dict | None, settings: Settings, log=None) -> dict:
+    """Return the plan report (a dict; see `report_skeleton`) of planning ``task`` under ``settings``."""
+    log = log or (lambda msg: None)
+    method = settings.method if scores is not None else "lama"
+    if scores is None and settings.method != "lama":
+        log("no scores in the input: planning the full problem with lama")
+    rules = rules_mod.find_rules(task)
+    start = time.monotonic()
+    end = start + settings.budget
+    calls = []
+    ctx = Context(task, scores or {}, rules, on_call=calls.append)
+    notes = []
+    if METHODS[method].recovery != "none" and rules is None:
+        notes.append(f"domain '{task.domain.name}' has no rules: recovery is Rollback only")
+        log(notes[-1])
+    if method == "lama":
+        a = ctx.attempt(task.objects, end, "full")
+        result = _finish(a, "full", a.solved)
+    else:
+        result = _run_scored(ctx, method, settings, start, end, log, notes)
+    if not result["solved"] and settings.fallback_full and time.monotonic() < end:
+        log("every stage failed: planning the full problem with the time left (fallback)")
+        a = ctx.attempt(task.objects, end, "fallback")
+        if a.solved:
+            result = _finish(a, "fallback", True, result.get("branches"), result.get("stuck"))
+    wall = time.monotonic() - start
+    report = _report(task, ctx, method, settings, result, calls, wall, notes)
+    if report["status"] == "solved" and settings.ssp:
+        ssp_start = time.monotonic()
+        necessary = plan_objects(task, report["plan"])
+        a = ctx.attempt(necessary, time.monotonic() + settings.budget, "ssp")
+        report["ssp_evaluated_necessary"] = a.evaluated if a.solved else None
+        report["ssp_time"] = round(time.monotonic() - ssp_start, 3)  # measured, never charged to the run
+        report["calls"].append(a.record())
+    return report
+
+
+def _finish(a, stage: str, solved: bool, branches=None, stuck=None) -> dict:
+    return {"solved": solved, "stage": stage if solved else "none", "plan": a.plan if solved else [],
+            "objects": a.objects if solved else [], "evaluated": a.evaluated if solved else None,
+            "unsolvable": a.status == "unsolvable", "branches": branches or {}, "stuck": stuck}
+
+
+def _outcome_result(o: Outcome, stage: str, branches=None, stuck=None) -> dict:
+    return {"solved": o.solved, "stage": stage if o.solved else "none", "plan": o.plan, "objects": o.objects,
+            "evaluated": o.evaluated, "unsolvable": o.status == "unsolvable", "branches": branches or {},
+            "stuck": stuck}
+
+
+def _run_scored(ctx: Context, method: str, settings: Settings, start: float, end: float, log, notes) -> dict:
+    t1, t2 = settings.budgets()
+    base = ctx.task.goal_objects()
+    recovery = METHODS[method].recovery
+    exp_deadline = start + t1
+    outcome = iterative_expansion(ctx, base, exp_deadline, settings.q_max, settings.gamma)
+    if outcome.solved or outcome.status != "stuck" or recovery == "none":
+        return _outcome_result(outcome, "expansion", stuck=None)
+    stuck = {k: getattr(outcome, k) for k in ("current", "previous", "q", "n", "trace")}
+    log(f"expansion stuck at step {outcome.n} (q={outcome.q:.4g}, {len(outcome.current)} objects): recovering")
+    if recovery == "flax":
+        return _flax_repair(ctx, outcome, settings, end, stuck)
+    deadline = time.monotonic() + t2
+    winner, branches = recover_3r(ctx, outcome, settings, deadline, log)
+    if winner is None:
+        return {"solved": False, "stage": "none", "plan": [], "objects": [], "evaluated": None,
+                "unsolvable": False, "branches": branches, "stuck": stuck}
+    return {"solved": True, "stage": winner["branch"], "plan": winner["plan"], "objects": winner["objects"],
+            "evaluated": winner["evaluated"], "unsolvable": False, "branches": branches, "stuck": stuck}
+
+
+def relaxed_plan_objects(ctx: Context, rule: str | None, deadline: float, branch: str = "relax") -> list | None:
+    """Return the objects of a plan for the relaxed full problem (sorted), or None when none was found."""
+    relaxed = rules_mod.relax(ctx.task, ctx.rules, rule)
+    t0 = time.monotonic()
+    result = planner.plan(ctx.task.domain.path, relaxed.to_pddl(), deadline - t0)
+    if ctx.on_call:
+        ctx.on_call(Attempt(branch, len(relaxed.objects), result.status, round(time.monotonic() - t0, 3),
+                            result.evaluated, message=result.message))
+    if not result.solved:
+        return None
+    return sorted(plan_objects(ctx.task, result.plan), key=natural_key)
+
+
+def _flax_repair(ctx: Context, stuck: Outcome, settings: Settings, end: float, stuck_info: dict) -> dict:
+    """Flax's recovery, in this process: one relaxed plan, Comp(O_n ∪ Õ), then expansion from that set."""
+    if ctx.rules is None:
+        return {"solved": False, "stage": "none", "plan": [], "objects": [], "evaluated": None,
+                "unsolvable": False, "branches": {}, "stuck": stuck_info}
+    sketch = relaxed_plan_objects(ctx, settings.rule, end)
+    if sketch is None:
+        return {"solved": False, "stage": "none", "plan": [], "objects": [], "evaluated": None,
+                "unsolvable": False, "branches": {"repair": {"status": "no relaxed plan"}}, "stuck": stuck_info}
+    base = rules_mod.comp(ctx.task, set(stuck.current) | set(sketch), ctx.rules)
+    o = iterative_expansion(ctx, base, end, settings.q_max, settings.gamma, branch="repair")
+    return _outcome_result(o, "repair", {"repair": _summary(o.to_json())}, stuck_info)
+
+
+# ---------------------------------------------------------------- the 3R branches, each in its own process
+
+
+def _repair(ctx: Context, stuck: Outcome, sketch: list, settings: Settings, deadline: float) -> Outcome:
+    objs = rules_mod.comp(ctx.task, set(stuck.current) | set(sketch), ctx.rules)
+    a = ctx.attempt(objs, deadline, "repair")
+    status = "solved" if a.solved else ("stuck" if a.status in ("timeout", "memout") else a.status)
+    return Outcome(status, "repair", a.plan, a.objects, a.evaluated)
+
+
+def _restart(ctx: Context, stuck: Outcome, sketch: list, settings: Settings, deadline: float) -> Outcome:
+    base = rules_mod.comp(ctx.task, ctx.task.goal_objects() | set(sketch), ctx.rules)
+    return iterative_expansion(ctx, base, deadline, settings.q_max, settings.gamma, branch="restart")
+
+
+def _rollback(ctx: Context, stuck: Outcome, sketch, settings: Settings, deadline: float) -> Outcome:
+    return incremental_expansion(ctx, stuck.previous, deadline, try_start=not stuck.previous_planned)
+
+
+def _relax_step(ctx: Context, stuck: Outcome, sketch, settings: Settings, deadline: float) -> dict:
+    return {"sketch": relaxed_plan_objects(ctx, settings.rule, deadline)}
+
+
+BRANCH_FUNCTIONS = {"repair": _repair, "restart": _restart, "rollback": _rollback, "relax": _relax_step}
+
+
+def _raise_on_sigterm(signum, frame):
+    raise SystemExit(128 + signum)
+
+
+def _branch_main(name: str, ctx: Context, stuck: Outcome, sketch, settings: Settings, deadline: float, conn):
+    """Run one branch in a child process; send each planner call, then the result, over ``conn``."""
+    signal.signal(signal.SIGTERM, _raise_on_sigterm)
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # the parent decides; Ctrl-C reaches it and it terminates us
+    ctx.on_call = lambda a: conn.send(("call", a.record()))
+    try:
+        out = BRANCH_FUNCTIONS[name](ctx, stuck, sketch, settings, deadline)
+        conn.send(("done", out if isinstance(out, dict) else out.to_json()))
+    except SystemExit:
+        pass
+    except Exception as err:  # report, do not crash the parent
+        conn.send(("done", {"status": "error", "branch": name, "message": f"{type(err).__name__}: {err}"}))
+    finally:
+        conn.close()
+
+
+class _Branches:
+    """The live branch processes, each with the read end of its pipe."""
+
+    def __init__(self, ctx, stuck, settings, deadline):
+        self.mp = multiprocessing.get_context("fork")
+        self.ctx, self.stuck, self.settings, self.deadline = ctx, stuck, settings, deadline
+        self.live = {}  # name -> (process, connection)
+
+    def start(self, name: str, sketch=None) -> None:
+        reader, writer = self.mp.Pipe(duplex=False)
+        sys.stdout.flush()
+        sys.stderr.flush()
+        p = self.mp.Process(target=_branch_main, name=f"iflax-{name}", daemon=True,
+                            args=(name, self.ctx, self.stuck, sketch, self.settings, self.deadline, writer))
+        p.start()
+        writer.close()
+        self.live[name] = (p, reader)
+
+    def finish(self, name: str) -> None:
+        p, conn = self.live.pop(name)
+        conn.close()
+        p.join(JOIN_TIMEOUT_S)
+
+    def terminate_all(self) -> None:
+        """Send SIGTERM to every live branch, then join each (SIGKILL only if one does not exit in time)."""
+        for p, _ in self.live.values():
+            if p.is_alive():
+                p.terminate()
+        for name in list(self.live):
+            p, conn = self.live.pop(name)
+            p.join(JOIN_TIMEOUT_S)
+            if p.is_alive():
+                p.kill()
+                p.join()
+            conn.close()
+
+
+def recover_3r(ctx: Context, stuck: Outcome, settings: Settings, deadline: float, log) -> tuple:
+    """Return (winning branch result or None, per-branch summaries) of parallel Repair/Restart/Rollback."""
+    branches = _Branches(ctx, stuck, settings, deadline)
+    results, summaries = {}, {}
+    winner = None
+    try:
+        branches.start("rollback")
+        if ctx.rules is not None:
+            branches.start("relax")
+        grace = deadline + JOIN_TIMEOUT_S  # the planner's own deadline ends each branch; this only guards hangs
+        while branches.live and time.monotonic() < grace:
+            conns = {conn: name for name, (_, conn) in branches.live.items()}
+            for conn in wait(list(conns), timeout=max(grace - time.monotonic(), 0.01)):
+                name = conns[conn]
+                try:
+                    kind, payload = conn.recv()
+                except (EOFError, OSError):
+                    branches.finish(name)
+                    summaries.setdefault(name, {"status": "ended without a result"})
+                    continue
+                if kind == "call":
+                    ctx.on_call and ctx.on_call(_AttemptRecord(payload))
+                    continue
+                branches.finish(name)
+                if name == "relax":
+                    sketch = payload["sketch"]
+                    summaries["relax"] = {"status": "solved" if sketch is not None else "no relaxed plan",
+                                          "objects": sketch}
+                    if sketch is None:
+                        summaries["repair"] = summaries["restart"] = {"status": "no relaxed plan"}
+                        log("no relaxed plan: Repair and Restart give up")
+                    elif time.monotonic() < deadline:
+                        branches.start("repair", sketch)
+                        branches.start("restart", sketch)
+                    continue
+                results[name] = payload
+                summaries[name] = _summary(payload)
+                if payload.get("status") == "solved" and settings.mode == "deploy":
+                    winner = payload
+                    break
+            if winner is not None:
+                break
+        for name in branches.live:
+            summaries.setdefault(name, {"status": "terminated"})
+    finally:
+        branches.terminate_all()
+    if winner is None:
+        solved = [results[b] for b in BRANCHES if results.get(b, {}).get("status") == "solved"]
+        if solved:
+            winner = min(solved, key=lambda r: (r.get("evaluated") is None, r.get("evaluated") or 0))
+    if winner is not None:
+        summaries[winner["branch"]]["winner"] = True
+    return winner, summaries
+
+
+class _AttemptRecord:
+    """A planner call that a branch process reported, shaped for `Context.on_call` consumers."""
+
+    def __init__(self, record: dict):
+        self._record = record
+
+    def record(self) -> dict:
+        return dict(self._record)
+
+
+def _summary(payload: dict) -> dict:
+    keys = ("status", "evaluated", "n", "q", "message")
+    out = {k: payload[k] for k in keys if payload.get(k) is not None}
+    if payload.get("objects"):
+        out["n_objects"] = len(payload["objects"])
+    return out
+
+
+# ---------------------------------------------------------------- the report
+
+
+def _report(task: Task, ctx: Context, method: str, settings: Settings, result: dict, calls: list, wall: float,
+            notes: list) -> dict:
+    t1, t2 = settings.budgets() if method != "lama" else (0.0, settings.budget)
+    n_all = len(task.objects)
+    solved = result["solved"]
+    status = "solved" if solved else ("unsolvable" if result.get("unsolvable") else "unsolved")
+    objects = result["objects"] if solved else []
+    report = {
+        "format": "iflax-plan-report", "version": 1,
+        "status": status, "stage": result["stage"], "method": method,
+        "plan": result["plan"] if solved else [], "plan_length": len(result["plan"]) if solved else 0,
+        "valid": True if solved else None,
+        "problem": task.path, "domain": task.domain.path,
+        "objects": objects, "n_objects": len(objects), "n_all_objects": n_all,
+        "selection_ratio": round(len(objects) / n_all, 6) if solved and n_all else None,
+        "evaluated": result["evaluated"] if solved else None,
+        "ssp_evaluated_original": result["evaluated"] if solved else None,
+        "calls": [c.record() for c in calls],
+        "branches": result.get("branches") or {},
+        "stuck": result.get("stuck"),
+        "planning_time": round(wall, 3),
+        "mode": settings.mode, "budget": settings.budget, "t1": round(t1, 3), "t2": round(t2, 3),
+        "q_max": settings.q_max, "gamma": settings.gamma,
+        "rule": (ctx.rules.relaxation(settings.rule)[0] if ctx.rules and ctx.rules.relaxations else None),
+        "rules": ctx.rules.path if ctx.rules else None,
+        "fallback_full": settings.fallback_full,
+        "notes": notes,
+    }
+    return report

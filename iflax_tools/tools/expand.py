@@ -1,0 +1,51 @@
+"""`expand`: score-guided iterative expansion alone, on a scored graph record."""
+
+import json
+import time
+
+import click
+
+from .. import exitcodes
+from ..cli import domain_option, emit, output_option, read_input, tool
+from ..exitcodes import ToolError
+from ..expansion import GAMMA, Q_MAX, Context, iterative_expansion
+from ..planner import format_plan
+from ..scored import from_text
+from .plan3r import check_schedule
+
+OUTCOME_EXIT = {"solved": exitcodes.OK, "stuck": exitcodes.UNSOLVED, "exhausted": exitcodes.UNSOLVED,
+                "unsolvable": exitcodes.UNSOLVABLE}
+
+
+@click.command(name="expand")
+@domain_option
+@click.argument("record", type=click.Path(allow_dash=True), default="-")
+@click.option("--budget", type=float, default=30.0, show_default=True, help="Wall-clock seconds for the whole expansion.")
+@click.option("--q-max", type=float, default=Q_MAX, show_default=True, help="First score threshold.")
+@click.option("--gamma", type=float, default=GAMMA, show_default=True, help="Threshold decay per step.")
+@output_option
+@tool
+def main(record, domain, budget, q_max, gamma, output):
+    """Expand from the goal objects of a scored RECORD ('-': stdin) until a sub-task has a valid plan.
+
+    Writes the plan (sas_plan format; exit 0), or the stuck state as JSON (current set O_n, previous set
+    O_n-1, threshold q, trace; exit 12); exit 11 when even the full problem is proved unsolvable.
+    """
+    check_schedule(budget, q_max, gamma)
+    scored = from_text(read_input(record), record, domain, require_scores=True)
+    ctx = Context(scored.task, scored.scores)
+    start = time.monotonic()
+    outcome = iterative_expansion(ctx, scored.task.goal_objects(), start + budget, q_max, gamma)
+    if outcome.solved:
+        emit(format_plan(outcome.plan), output)
+        return
+    state = {"format": "iflax-expansion-state", "version": 1, "problem": scored.task.path,
+             "domain": scored.task.domain.path, **outcome.to_json(),
+             "wall_time": round(time.monotonic() - start, 3)}
+    emit(json.dumps(state, sort_keys=True) + "\n", output)
+    raise ToolError(f"{outcome.status} after {len(outcome.trace)} sub-tasks (q={outcome.q:.4g})",
+                    OUTCOME_EXIT[outcome.status])
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,67 @@
+"""A miniature end-to-end run of the Makefile loop: 8 tiny mazes, 2 bilevel epochs, the offline
+baseline, and `make eval` on 4 tiny test mazes with every method. Real planner, real model."""
+
+import json
+import subprocess
+
+import pytest
+
+from conftest import ROOT
+
+METHODS = ("lama", "ploi", "flax", "flax3r", "iflax-no3r", "iflax")
+
+
+def make(*args, timeout=600):
+    res = subprocess.run(["make", "--no-print-directory", "-j2", *args], cwd=ROOT, capture_output=True, text=True,
+                         timeout=timeout)
+    assert res.returncode == 0, res.stdout[-3000:] + res.stderr[-3000:]
+    return res
+
+
+@pytest.fixture(scope="module")
+def loop(tmp_path_factory):
+    tmp = tmp_path_factory.mktemp("loop")
+    data, runs, results = tmp / "data", tmp / "runs", tmp / "results"
+    common = [f"DATA={data}", f"RUNS={runs}", f"RESULTS={results}", "TRAIN_BUDGET=4", "STEP_EPOCHS=3",
+              "OFFLINE_EPOCHS=6", "TEST_SETS=tiny:6:any:3", "TEST_COUNT=4", "EVAL_SETS=tiny",
+              f"SHIPPED={runs}/mazenamo-bilevel/epoch-02/model.pt"]
+    for split, seed, count in (("train", 11, 8), ("test/tiny", 12, 4)):
+        subprocess.run([str(ROOT / "bin" / "gen-maze"), "--size", "6", "--level", "any", "--count", str(count),
+                        "--seed", str(seed), "-o", str(data / split)], check=True, capture_output=True, timeout=300)
+    make("epoch", *common)
+    first_model = (runs / "mazenamo-bilevel" / "epoch-01" / "model.pt").read_bytes()
+    make("epoch", *common)
+    make("offline", *common)
+    make("eval", *common)
+    return tmp, runs, results, first_model
+
+
+def test_two_epochs_write_every_artifact(loop):
+    tmp, runs, _, first_model = loop
+    run = runs / "mazenamo-bilevel"
+    for e in ("01", "02"):
+        ep = run / f"epoch-{e}"
+        scores = [json.loads(x) for x in (ep / "scores.jsonl").read_text().splitlines()]
+        assert len(scores) == 8 and all(len(r["scores"]) == len(r["objects"]) for r in scores)
+        reports = sorted((ep / "reports").glob("*.json"))
+        assert len(reports) == 8
+        labels = [json.loads(x) for x in (ep / "labels.jsonl").read_text().splitlines()]
+        assert labels and all(lab["source"].startswith("plan3r:") for lab in labels)
+        solved = [json.loads(p.read_text()) for p in reports]
+        assert len(labels) == sum(r["status"] == "solved" for r in solved)
+        assert (ep / "model.pt").stat().st_size > 0
+        metrics = json.loads((ep / "metrics.json").read_text())
+        assert metrics["tasks"] == 8 and "time_planning" in metrics
+    assert (run / "epoch-02" / "model.pt").read_bytes() != first_model
+    assert len((run / "metrics.jsonl").read_text().splitlines()) == 2
+
+
+def test_eval_table_has_every_method(loop):
+    _, _, results, _ = loop
+    rows = [json.loads(x) for x in (results / "mazenamo.jsonl").read_text().splitlines()]
+    assert {r["method"] for r in rows} == set(METHODS)
+    assert all(sum(1 for r in rows if r["method"] == m) == 4 for m in METHODS)
+    table = (results / "mazenamo.md").read_text()
+    for name in ("LAMA", "PLOI", "Flax", "Flax3R", "iFlax w/o 3R", "iFlax"):
+        assert f"{name} FR" in table
+    assert "| tiny |" in table

@@ -1,0 +1,50 @@
+"""expand: the plan on success, the stuck state as JSON otherwise, and a record without scores."""
+
+import json
+
+from click.testing import CliRunner
+
+from iflax_tools import exitcodes
+from iflax_tools.planner import parse_plan
+from iflax_tools.tools.expand import main
+from iflax_tools.validator import validate
+
+from conftest import TEST_DATA, run_tool
+from lower_records import plan_based_record, uniform_record
+
+MAZE = TEST_DATA / "lower" / "maze3x3.pddl"
+
+
+def test_perfect_scores_give_a_valid_plan(tmp_path):
+    rec, _ = plan_based_record(MAZE)
+    proc = run_tool("expand", "-", input=json.dumps(rec) + "\n")
+    assert proc.returncode == 0, proc.stderr
+    assert validate(rec["domain"], rec["problem"], parse_plan(proc.stdout)).valid
+
+
+def test_stuck_state_is_json_with_both_sets_and_exit_12(tmp_path):
+    rec = tmp_path / "rec.json"
+    uniform_record(MAZE, 0.5, rec)
+    result = CliRunner().invoke(main, [str(rec), "--budget", "0.05"])
+    assert result.exit_code == exitcodes.UNSOLVED
+    state = json.loads(result.stdout.splitlines()[0])
+    assert state["format"] == "iflax-expansion-state" and state["status"] == "stuck"
+    assert state["current"] and state["previous"] == ["p2", "r"] and state["q"] == 0.81
+    assert state["trace"][0]["status"] == "timeout"
+
+
+def test_record_without_scores_is_bad_input(tmp_path):
+    rec = tmp_path / "rec.json"
+    rec.write_text(json.dumps({"problem": str(MAZE), "objects": ["r"]}) + "\n")
+    out = tmp_path / "plan"
+    result = CliRunner().invoke(main, [str(rec), "-o", str(out)])
+    assert result.exit_code == exitcodes.BAD_INPUT and "no scores" in result.output and not out.exists()
+    result = CliRunner().invoke(main, ["-"], input=MAZE.read_text())
+    assert result.exit_code == exitcodes.BAD_INPUT and "not a scored graph record" in result.output
+
+
+def test_non_positive_budget_is_bad_input(tmp_path):
+    rec = tmp_path / "rec.json"
+    uniform_record(MAZE, 0.5, rec)
+    result = CliRunner().invoke(main, [str(rec), "--budget", "0"])
+    assert result.exit_code == exitcodes.BAD_INPUT and "--budget must be > 0" in result.output

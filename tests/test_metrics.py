@@ -1,0 +1,85 @@
+"""The paper's metrics on hand-made reports, and the result tools that aggregate them."""
+
+import json
+
+import pytest
+from click.testing import CliRunner
+
+from iflax_tools.metrics import planning_time, ssp_term, summarize
+from iflax_tools.tools.collect_results import main as collect_cmd
+from iflax_tools.tools.curves import main as curves_cmd
+from iflax_tools.tools.epoch_metrics import main as epoch_cmd
+from iflax_tools.tools.tables import main as tables_cmd, render_tables
+
+
+def report(status="solved", stage="expansion", t=1.0, budget=5.0, osr=0.1, ev=100, nec=50):
+    return {"status": status, "stage": stage, "wall_time": t, "budget": budget,
+            "selection_ratio": osr, "evaluated": ev, "ssp_evaluated_necessary": nec}
+
+
+def test_unsolved_counts_full_budget_and_zero_ssp():
+    r = report(status="unsolved", stage="none")
+    assert planning_time(r, 5.0) == 5.0 and ssp_term(r) == 0.0
+
+
+def test_ssp_is_capped_at_one():
+    assert ssp_term(report(ev=10, nec=50)) == 1.0
+    assert ssp_term(report(ev=100, nec=25)) == pytest.approx(0.25)
+
+
+def test_summarize():
+    s = summarize([report(t=1.0), report(status="unsolved", stage="none"), report(stage="restart", t=2.0, osr=0.3)])
+    assert s["tasks"] == 3 and s["solved"] == 2
+    assert s["failure_rate"] == pytest.approx(1 / 3)
+    assert s["wpt"] == pytest.approx((1 + 5 + 2) / 3)
+    assert s["wpt_pct"] == pytest.approx(100 * (0.2 + 1 + 0.4) / 3)
+    assert s["osr"] == pytest.approx(0.2)
+    assert s["stages"]["expansion"] == 1 and s["stages"]["restart"] == 1 and s["stages"]["none"] == 1
+
+
+def _write_tree(root):
+    for method, status in (("lama", "unsolved"), ("iflax", "solved")):
+        for task in ("t0", "t1"):
+            d = root / "10x10-easy" / method
+            d.mkdir(parents=True, exist_ok=True)
+            (d / f"{task}.json").write_text(json.dumps(report(status=status, stage="none" if status != "solved" else "repair")))
+
+
+def test_collect_and_tables(tmp_path):
+    _write_tree(tmp_path / "reports")
+    rows = tmp_path / "rows.jsonl"
+    res = CliRunner().invoke(collect_cmd, [str(tmp_path / "reports"), "-o", str(rows)])
+    assert res.exit_code == 0, res.output
+    lines = [json.loads(x) for x in rows.read_text().splitlines()]
+    assert len(lines) == 4 and {r["method"] for r in lines} == {"lama", "iflax"}
+    res = CliRunner().invoke(tables_cmd, [str(rows)])
+    assert res.exit_code == 0, res.output
+    text = res.stdout
+    assert "| 10x10-easy | 5 | 2 | 1.000 | 5.00 | 0.000 | 1.00 |" in text  # LAMA before iFlax
+    assert "| Repair | 0 | 2 |" in text and "| Unsolved | 2 | 0 |" in text
+
+
+def test_epoch_metrics_and_curves(tmp_path):
+    for kind in ("bilevel", "offline"):
+        for e in (1, 2):
+            d = tmp_path / kind / f"epoch-0{e}" / "reports"
+            d.mkdir(parents=True)
+            (d / "t0.json").write_text(json.dumps(report(osr=0.5 / e)))
+            out = tmp_path / kind / f"epoch-0{e}" / "summary.json"
+            res = CliRunner().invoke(epoch_cmd, ["--reports", str(d), "-o", str(out)])
+            assert res.exit_code == 0, res.output
+            assert json.loads(out.read_text())["epoch"] == f"epoch-0{e}"
+    svg = tmp_path / "c.svg"
+    args = [str(p) for p in sorted((tmp_path / "bilevel").glob("*/summary.json"))]
+    for p in sorted((tmp_path / "offline").glob("*/summary.json")):
+        args += ["--vs", str(p)]
+    res = CliRunner().invoke(curves_cmd, args + ["-o", str(svg)])
+    assert res.exit_code == 0, res.output
+    text = svg.read_text()
+    assert text.startswith("<svg") and text.count("<polyline") == 6
+
+
+def test_empty_inputs_are_errors(tmp_path):
+    res = CliRunner().invoke(collect_cmd, [str(tmp_path)])
+    assert res.exit_code == 40 and "no reports" in res.stderr
+    assert CliRunner().invoke(epoch_cmd, []).exit_code == 40

@@ -1,0 +1,167 @@
+"""plan3r on real mazes with the real planner: expansion, each 3R outcome, deploy clean-up, train choice, inputs."""
+
+import json
+
+import pytest
+from click.testing import CliRunner
+
+from iflax_tools import exitcodes
+from iflax_tools.pipeline import METHODS
+from iflax_tools.planner import parse_plan
+from iflax_tools.tools.plan3r import main
+from iflax_tools.validator import validate
+
+from conftest import TEST_DATA, fd_processes_of, published_problems, requires_shared, run_tool
+from lower_records import plan_based_record, uniform_record
+
+MAZE = TEST_DATA / "lower" / "maze3x3.pddl"
+TINY = TEST_DATA / "tiny" / "problem.pddl"
+
+
+def maze(i):
+    return published_problems("mazenamo/8x8_train")[i]
+
+
+def plan3r(*args, tmp_path):
+    report = tmp_path / "report.json"
+    proc = run_tool("plan3r", *args, "--report", report, timeout=180)
+    info = json.loads(report.read_text()) if report.exists() else None
+    return proc, info
+
+
+def assert_valid(info, proc):
+    assert proc.returncode == 0, proc.stderr
+    assert info["status"] == "solved" and info["valid"] is True
+    steps = parse_plan(proc.stdout)
+    assert steps == info["plan"] and proc.stdout.endswith("(unit cost)\n")
+    assert validate(info["domain"], info["problem"], steps).valid
+
+
+def test_perfect_scores_solve_in_the_expansion_stage(tmp_path):
+    rec = tmp_path / "rec.json"
+    _, used = plan_based_record(MAZE, path=rec)
+    proc, info = plan3r(rec, "--budget", "60", tmp_path=tmp_path)
+    assert_valid(info, proc)
+    assert info["stage"] == "expansion" and info["method"] == "iflax"
+    assert set(info["objects"]) == used and info["n_all_objects"] == 15
+    assert info["selection_ratio"] == pytest.approx(len(used) / 15, abs=1e-6)
+    assert [c["branch"] for c in info["calls"]] == ["expansion"] and info["evaluated"] == info["calls"][0]["evaluated"]
+    assert info["ssp_evaluated_original"] == info["evaluated"]
+
+
+@requires_shared
+def test_scores_omitting_a_critical_obstacle_are_recovered_by_a_named_branch(tmp_path):
+    rec = tmp_path / "rec.json"
+    _, used = plan_based_record(maze(0), hit=1.0, miss=0.0, path=rec, omit=("o42",))
+    assert "o42" in used  # the lama plan pushes and lifts o42
+    proc, info = plan3r(rec, "--budget", "40", "--t1", "0.05", tmp_path=tmp_path)
+    assert_valid(info, proc)
+    assert info["stage"] in ("repair", "restart", "rollback")
+    assert info["branches"][info["stage"]]["winner"] is True
+    assert info["stuck"]["n"] == 0 and "o42" not in info["stuck"]["current"]
+    assert "o42" in info["objects"]  # Comp brought it back through its cell
+    assert {c["branch"] for c in info["calls"]} >= {"expansion", "relax", info["stage"]}
+
+
+@requires_shared
+def test_adversarial_scores_still_give_a_valid_plan_through_recovery(tmp_path):
+    rec = tmp_path / "rec.json"
+    uniform_record(maze(0), 0.99, rec)
+    proc, info = plan3r(rec, "--budget", "40", "--t1", "0.05", tmp_path=tmp_path)
+    assert_valid(info, proc)
+    # Every set above 0.81 is the full one, so Repair and Restart both re-plan it with the fresh T2.
+    assert info["stage"] in ("restart", "rollback", "repair") and info["stuck"]["current"] and info["calls"][0]["status"] == "timeout"
+
+
+@requires_shared
+def test_deploy_mode_leaves_no_planner_process_alive(tmp_path, monkeypatch):
+    marker = tmp_path / "fdtmp"
+    marker.mkdir()
+    monkeypatch.setenv("TMPDIR", str(marker))
+    rec = tmp_path / "rec.json"
+    plan_based_record(maze(4), hit=1.0, miss=0.9, path=rec)
+    proc, info = plan3r(rec, "--budget", "60", "--t1", "0.05", tmp_path=tmp_path)
+    assert_valid(info, proc)
+    terminated = [b for b, s in info["branches"].items() if s.get("status") == "terminated"]
+    assert terminated, info["branches"]  # someone was still planning when the winner returned
+    assert fd_processes_of(str(marker)) == []
+    assert list(marker.iterdir()) == []  # and their temporary directories are gone
+
+
+@requires_shared
+def test_train_mode_keeps_the_plan_with_fewest_evaluated_states(tmp_path):
+    rec = tmp_path / "rec.json"
+    plan_based_record(maze(4), hit=1.0, miss=0.9, path=rec)
+    proc, info = plan3r(rec, "--budget", "60", "--t1", "0.05", "--mode", "train", tmp_path=tmp_path)
+    assert_valid(info, proc)
+    solved = {b: s["evaluated"] for b, s in info["branches"].items() if b != "relax" and s["status"] == "solved"}
+    assert len(solved) >= 2 and len(set(solved.values())) >= 2, info["branches"]
+    assert info["evaluated"] == min(solved.values()) and solved[info["stage"]] == info["evaluated"]
+    assert info["mode"] == "train"
+
+
+def test_plain_pddl_input_says_so_and_plans_with_lama(tmp_path):
+    proc, info = plan3r(MAZE, "--method", "iflax", tmp_path=tmp_path)
+    assert_valid(info, proc)
+    assert "no scores" in proc.stderr and info["method"] == "lama" and info["stage"] == "full"
+    assert info["selection_ratio"] == 1.0
+
+
+@pytest.mark.parametrize("method", ["lama", "ploi", "flax", "iflax"])
+def test_every_method_solves_the_hand_made_maze(tmp_path, method):
+    rec = tmp_path / "rec.json"
+    plan_based_record(MAZE, hit=1.0, miss=0.3, path=rec)
+    proc, info = plan3r(rec, "--method", method, "--budget", "30", "--ssp", tmp_path=tmp_path)
+    assert_valid(info, proc)
+    assert info["method"] == method
+    assert info["stage"] == ("full" if method == "lama" else "expansion")
+    assert info["ssp_evaluated_necessary"] is not None and info["calls"][-1]["branch"] == "ssp"
+    assert info["t1"] == pytest.approx(METHODS[method].t1_share * 30, abs=1e-3)
+
+
+def test_a_domain_without_rules_recovers_by_rollback_only(tmp_path):
+    from iflax_tools.pddl_task import load_task
+
+    task = load_task(TINY)
+    rec = tmp_path / "rec.json"
+    objs = sorted(task.objects)
+    rec.write_text(json.dumps({"problem": task.path, "domain": task.domain.path, "objects": objs,
+                               "scores": [0.5] * len(objs), "goal_objects": []}) + "\n")
+    proc, info = plan3r(rec, "--budget", "30", "--t1", "0.01", tmp_path=tmp_path)
+    assert "has no rules" in proc.stderr and info["rules"] is None
+    assert_valid(info, proc)
+    assert info["stage"] == "rollback" and set(info["branches"]) == {"rollback"}
+
+
+def test_unsolved_within_budget_exits_12_with_a_report(tmp_path):
+    rec = tmp_path / "rec.json"
+    uniform_record(MAZE, 0.99, rec)
+    proc, info = plan3r(rec, "--method", "ploi", "--budget", "0.05", tmp_path=tmp_path)
+    assert proc.returncode == exitcodes.UNSOLVED and proc.stdout == ""
+    assert info["status"] == "unsolved" and info["stage"] == "none" and info["plan"] == []
+
+
+@pytest.mark.parametrize("args, message", [
+    (["--budget", "0"], "--budget must be > 0"),
+    (["--budget", "-3"], "--budget must be > 0"),
+    (["--t2", "0"], "--t2 must be > 0"),
+    (["--gamma", "1"], "--gamma must be in (0, 1)"),
+    (["--rule", "RR9"], "unknown relaxation rule 'RR9'"),
+])
+def test_bad_options_are_one_line_errors(tmp_path, args, message):
+    rec = tmp_path / "rec.json"
+    uniform_record(MAZE, 0.5, rec)
+    out = tmp_path / "plan.txt"
+    result = CliRunner().invoke(main, [str(rec), *args, "-o", str(out)])
+    assert result.exit_code == exitcodes.BAD_INPUT
+    assert result.output.strip().count("\n") == 0 and message in result.output
+    assert not out.exists()
+
+
+def test_malformed_records_are_bad_input(tmp_path):
+    rec = tmp_path / "rec.json"
+    rec.write_text(json.dumps({"problem": str(MAZE), "objects": ["r"], "scores": [0.1, 0.2]}) + "\n")
+    result = CliRunner().invoke(main, [str(rec)])
+    assert result.exit_code == exitcodes.BAD_INPUT and "same length" in result.output
+    result = CliRunner().invoke(main, ["-"], input="{not json\n")
+    assert result.exit_code == exitcodes.BAD_INPUT and "not JSON" in result.output
