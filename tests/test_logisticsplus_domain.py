@@ -1,0 +1,113 @@
+"""Two-way VAL compatibility of domains/logisticsplus/domain.pddl with the published difficultlogistics."""
+
+import re
+
+import pytest
+
+from conftest import published_domain, published_problems, requires_shared
+from iflax_tools.pddl_task import DOMAINS_DIR, load_domain, load_task
+from iflax_tools.planner import plan
+from iflax_tools.validator import validate
+
+OURS = DOMAINS_DIR / "logisticsplus" / "domain.pddl"
+SAMPLE = (0, 10, 107, 199)  # 10 and 107 have a locked hub
+
+
+def test_vocabulary_and_requirements():
+    dom = load_domain(OURS)
+    assert dom.name == "difficultlogistics"  # the published problems' (:domain) name
+    assert not dom.typed
+    assert set(dom.predicates) == {
+        "OBJ", "TRUCK", "AIRPLANE", "LOCATION", "CITY", "AIRPORT", "at", "in", "in-city", "road",
+        "air-link", "on-ground", "on", "clear", "ground-free", "slot-free", "locked", "switch-for",
+        "key-package"}
+    text = OURS.read_text()
+    assert re.search(r"\(:requirements :strips :negative-preconditions\)", text)
+
+
+@requires_shared
+def test_vocabulary_matches_the_published_domain():
+    ours, theirs = load_domain(OURS), load_domain(published_domain("difficultlogistics"))
+    assert (ours.name, ours.types, ours.predicates) == (theirs.name, theirs.types, theirs.predicates)
+
+
+@requires_shared
+@pytest.mark.parametrize("index", SAMPLE)
+def test_plans_are_interchangeable(index):
+    problem = published_problems("difficultlogistics/train")[index]
+    theirs = published_domain("difficultlogistics")
+    assert load_task(problem).domain.path == str(OURS)  # the alias maps the published name to ours
+    for found_with, checked_with in ((OURS, theirs), (theirs, OURS)):
+        res = plan(found_with, problem, 60)
+        assert res.solved, res.message
+        verdict = validate(checked_with, problem, res.plan)
+        assert verdict.valid, verdict.reason
+
+
+LOCKED = """(define (problem locked) (:domain difficultlogistics)
+  (:objects p k t l1 l2 l3 c)
+  (:init (OBJ p) (OBJ k) (TRUCK t) (LOCATION l1) (LOCATION l2) (LOCATION l3) (CITY c)
+         (in-city l1 c) (in-city l2 c) (in-city l3 c) (road l1 l2) (road l2 l1) (road l1 l3) (road l3 l1)
+         (at t l1) (slot-free t) (at p l2) (on-ground p) (clear p) (ground-free l3)
+         (locked l2) (switch-for l3 l2) %s)
+  (:goal (and (at p l1))))"""
+
+
+def test_driving_into_a_locked_hub_needs_a_key_at_its_panel():
+    assert not validate(OURS, LOCKED % "(key-package k) (at k l1) (on-ground k) (clear k)",
+                        ["(drive-truck t l1 l2 c)"]).valid
+    with_key = plan(OURS, LOCKED % "(key-package k) (at k l1) (on-ground k) (clear k)", 30)
+    assert with_key.solved and any(s.startswith("(activate-switch k t l3 l2") for s in with_key.plan)
+    assert plan(OURS, LOCKED % "(at k l1) (on-ground k) (clear k)", 30).status == "unsolvable"
+
+
+# ---------------------------------------------------------------- rules.json
+
+
+def _rules():
+    from iflax_tools.rules import load_rules
+
+    return load_rules(DOMAINS_DIR / "logisticsplus" / "rules.json")
+
+
+@requires_shared
+def test_default_relaxation_unlocks_every_hub():
+    from iflax_tools.rules import relax
+
+    task = load_task(published_problems("difficultlogistics/train")[10])
+    assert any(a[0] == "locked" for a in task.init)
+    relaxed = relax(task, _rules())
+    assert relaxed.init == frozenset(a for a in task.init if a[0] != "locked")
+    text = relaxed.to_pddl()
+    res = plan(OURS, text, 30)
+    assert res.solved and validate(published_domain("difficultlogistics"), text, res.plan).valid
+
+
+@requires_shared
+def test_second_relaxation_keeps_goal_packages_on_the_ground():
+    from iflax_tools.rules import relax
+
+    task = load_task(published_problems("difficultlogistics/train")[0])
+    relaxed = relax(task, _rules(), "RR2")
+    goal_pkgs = {a[1] for a in task.goal}
+    assert {a[1] for a in relaxed.init if a[0] == "OBJ"} == goal_pkgs
+    assert not any(a[0] in ("on", "locked") for a in relaxed.init)
+    assert {a[1] for a in relaxed.init if a[0] == "on-ground"} == goal_pkgs
+    assert {a[1] for a in relaxed.init if a[0] == "clear"} == goal_pkgs
+    at = {a[1]: a[2] for a in relaxed.init if a[0] == "at"}
+    locations = {a[1] for a in relaxed.init if a[0] == "LOCATION"}
+    assert {a[1] for a in relaxed.init if a[0] == "ground-free"} == locations - {at[p] for p in goal_pkgs}
+    text = relaxed.to_pddl()
+    res = plan(OURS, text, 30)
+    assert res.solved and validate(OURS, text, res.plan).valid
+
+
+def test_comp_pairs_arguments_and_keeps_hubs_and_keys():
+    from iflax_tools.pddl_task import parse_task
+    from iflax_tools.rules import comp
+
+    task = parse_task(LOCKED % "(key-package k) (at k l1) (on-ground k) (clear k)", load_domain(OURS))
+    # l2 is locked and k a key: always kept; p at l2 pulls nothing new; l3 is l2's panel
+    assert comp(task, [], _rules()) == {"k", "l2", "l1", "l3", "p", "t"}
+    nokey = parse_task(LOCKED.replace("(locked l2) (switch-for l3 l2) ", "") % "", load_domain(OURS))
+    assert comp(nokey, ["t"], _rules()) == {"t", "l1"}
