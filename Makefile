@@ -43,6 +43,8 @@ EPOCHS ?= 20
 STEP_EPOCHS ?= 15# gradient epochs per bilevel epoch: 20 x 15 = the offline baseline's 300
 OFFLINE_EPOCHS ?= 300
 OFFLINE_LIMIT ?= 60
+# BCE with the reference code's positive weight: with plain BCE (weight 1) ~9 % positives collapse recall to 0.
+TRAIN_ARGS ?= --pos-weight 10 --lr 1e-3 --batch 16
 TEST_COUNT ?= 20
 TIME_SCALE ?= 1
 BUDGET_SCALE ?= 1
@@ -108,9 +110,11 @@ $(E)/reports/%.json: $(E)/scores.jsonl
 $(E)/labels.jsonl: $(TASKS:%=$(E)/reports/%.json)
 	label --skip-unsolved $^ -o $@
 
+# An epoch in which no task was solved has nothing to learn from: the model carries over unchanged.
 $(E)/model.pt: $(E)/labels.jsonl
-	train-step -m $(PREV_MODEL) -o $@ --epochs $(STEP_EPOCHS) --seed $(SEED) --metrics $(E)/train-metrics.json \
-	  $(RUN)/graphs.jsonl $(E)/labels.jsonl
+	if [ -s $< ]; then train-step -m $(PREV_MODEL) -o $@ $(TRAIN_ARGS) --epochs $(STEP_EPOCHS) --seed $(SEED) \
+	  --metrics $(E)/train-metrics.json $(RUN)/graphs.jsonl $<; \
+	else cp $(PREV_MODEL) $@; echo '{"examples": 0}' > $(E)/train-metrics.json; fi
 
 $(E)/metrics.json: $(E)/model.pt
 	epoch-metrics $(E) -o $@
@@ -135,7 +139,7 @@ $(OFFLINE)/labels.jsonl: $(OFFLINE_TASKS:%=$(OFFLINE)/reports/%.json)
 # Trained in chunks of STEP_EPOCHS so that checkpoints line up with the bilevel epochs for the curves.
 $(OFFLINE)/model.pt: $(OFFLINE)/labels.jsonl $(RUN)/graphs.jsonl $(RUN)/init.pt
 	@prev=$(RUN)/init.pt; for i in $$(seq 1 $$(( $(OFFLINE_EPOCHS) / $(STEP_EPOCHS) ))); do e=$$(printf %02d $$i); \
-	  ck=$(OFFLINE)/ckpt-$$e.pt; [ -f $$ck ] || train-step -m $$prev -o $$ck --epochs $(STEP_EPOCHS) --seed $(SEED) \
+	  ck=$(OFFLINE)/ckpt-$$e.pt; [ -f $$ck ] || train-step -m $$prev -o $$ck $(TRAIN_ARGS) --epochs $(STEP_EPOCHS) --seed $(SEED) \
 	    --metrics $(OFFLINE)/ckpt-$$e.metrics.json $(RUN)/graphs.jsonl $(OFFLINE)/labels.jsonl; prev=$$ck; done; cp $$prev $@
 
 # --- evaluation: every method on every test set, side by side in one run

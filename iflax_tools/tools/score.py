@@ -1,0 +1,82 @@
+"""`score`: add object scores to graph records with a model file, or create an untrained model (--init)."""
+
+import os
+import time
+from pathlib import Path
+
+import click
+
+from ..cli import atomic_write, emit, output_option, read_records, tool
+from ..exitcodes import BAD_INPUT, MODEL_ERROR, ToolError
+from ..graph import check_graph, dumps, vocabulary
+from ..pddl_task import PACKAGE_ROOT, domains_dir_for, load_domain
+
+MODELS_DIR = PACKAGE_ROOT / "data" / "models"
+
+
+def default_model(domain_name: str):
+    """Return data/models/<domain folder name>.pt, where a model of this domain is looked for by default."""
+    return MODELS_DIR / f"{domains_dir_for(domain_name).name}.pt"
+
+
+def resolve_domain(name: str) -> str:
+    """Return the domain file a --domain NAME means: a file path, or domains/<name>/domain.pddl."""
+    if os.path.isfile(name):
+        return name
+    return str(domains_dir_for(name) / "domain.pddl")
+
+
+@click.command(name="score")
+@click.argument("graphs", required=False, default="-", type=click.Path(allow_dash=True))
+@click.option("-m", "--model", "model_path", type=click.Path(dir_okay=False), default=None,
+              help="Model file; default: data/models/<domain>.pt by the records' domain.")
+@click.option("--init", "init", is_flag=True, help="Create an untrained model (-o) for --domain instead.")
+@click.option("--domain", "domain", default=None, help="With --init: a domain name (domains/<name>/) or file.")
+@click.option("--hidden", type=int, default=16, show_default=True, help="With --init: latent size.")
+@click.option("--steps", type=int, default=3, show_default=True, help="With --init: message-passing rounds K.")
+@click.option("--seed", type=int, default=0, show_default=True, help="With --init: weight-initialisation seed.")
+@click.option("--device", type=click.Choice(["cpu", "cuda"]), default="cpu", show_default=True,
+              help="Where to run the network (cuda falls back to cpu when unavailable).")
+@click.option("--each", "each_dir", type=click.Path(file_okay=False), default=None,
+              help="Also write each scored record to DIR/<problem stem>.json (for per-task make rules).")
+@output_option
+@tool
+def main(graphs, model_path, init, domain, hidden, steps, seed, device, each_dir, output):
+    """Write GRAPHS (JSON lines, '-' for stdin) back with "scores" (one per object) and "model" added.
+
+    Each record also gets "scoring_time": this call's wall time (torch import and model load included)
+    divided by the number of records, i.e. its share of one batched forward pass.
+    """
+    started = time.monotonic()
+    if init:
+        if not domain or not output:
+            raise ToolError("--init needs --domain NAME and -o MODEL", BAD_INPUT)
+        dom = load_domain(resolve_domain(domain))
+        from ..model import init_model
+
+        init_model(dom.name, vocabulary(dom), hidden, steps, seed).save(output)
+        return
+    records = read_records(graphs)
+    for n, rec in enumerate(records, 1):
+        check_graph(rec, f"{graphs} record {n}")
+    if model_path is None:
+        path = default_model(records[0]["domain_name"])
+        if not path.is_file():
+            raise ToolError(f"no -m given and no default model {path}", MODEL_ERROR)
+        model_path = str(path)
+    from ..model import check_graphs, load_model, pick_device  # torch: only once inputs are known good
+
+    model = load_model(model_path)
+    check_graphs(records, model, str(graphs))
+    scores = model.score(records, pick_device(device))
+    absolute = os.path.abspath(model_path)
+    share = round((time.monotonic() - started) / len(records), 4)
+    scored = [dumps({**rec, "scores": s, "model": absolute, "scoring_time": share}) for rec, s in zip(records, scores)]
+    if each_dir:
+        for rec, line in zip(records, scored):
+            atomic_write(Path(each_dir) / f"{Path(rec['problem']).stem}.json", line)
+    emit("".join(scored), output)
+
+
+if __name__ == "__main__":
+    main()
