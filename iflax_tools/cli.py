@@ -57,6 +57,9 @@ def atomic_write(path, text: str) -> None:
     try:
         with os.fdopen(fd, "w") as f:
             f.write(text)
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(tmp, 0o666 & ~umask)  # mkstemp makes 0600; an artifact is as readable as any new file
         os.replace(tmp, path)
     except BaseException:
         if os.path.exists(tmp):

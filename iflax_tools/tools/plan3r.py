@@ -52,8 +52,9 @@ Budgets: T1 = share x B (iflax 0.5, flax 1/6, ploi 1), T2 = B - T1.""")
 @tool
 def main(record, domain, method, budget, t1, t2, q_max, gamma, rule, mode, fallback_full, ssp, report, output):
     check_schedule(budget, q_max, gamma, t1, t2)
-    started = time.monotonic()
-    scored = from_text(read_input(record), record, domain)
+    text = read_input(record)
+    started = time.monotonic()  # after the input arrived: in a pipe, waiting for `score` is scoring time
+    scored = from_text(text, record, domain)
     if rule is not None:
         from ..rules import require_rules
 

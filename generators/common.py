@@ -1,0 +1,340 @@
+"""Generic instance-set generation: seeds, parallel planner checks, levels by full-problem time, manifests.
+
+A domain generator supplies ``make_instance(seed) -> problem PDDL text`` (deterministic in ``seed``) and
+calls `generate`, then `write_set`::
+
+    from generators import common
+    found = common.generate(make_instance, domain_path, count=5, level="easy",
+                            bands=(0.1, 1, 2, 5, 10), min_plan_length=7, base_seed=1, jobs=2)
+    common.write_set(found, out_dir, "mazenamo", options={"size": 8})
+
+How it works:
+- Attempt ``i`` builds its problem from ``attempt_seed(base_seed, i)``; attempts are judged in index
+  order and the first ``count`` accepted ones are kept, so the files do not depend on ``jobs``.
+- ``bands`` are the level edges in seconds, ``(e0, e1, e2, e3, e4)``: level ``LEVELS[k]`` is
+  ``[e_k, e_{k+1}) * time_scale`` of lama-first's wall time on the full problem. An instance is
+  rejected when unsolved, outside every band, off the requested level, or its plan is shorter than
+  ``min_plan_length`` (an int, or a function of the problem text returning one). Times near an edge are measured three times and the median is used.
+- ``level="any"`` does not classify (one planner call with ``any_time_limit``); ``check=False``
+  does not call the planner at all (every instance is kept, times are None).
+- Times depend on the machine (and wall times on its load): a set is byte-identical across runs when
+  every instance's time falls in the same band, which CPU time and the median near edges make likely
+  but not certain.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import multiprocessing
+import os
+import resource
+import signal
+import statistics
+import sys
+import tempfile
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+
+from iflax_tools.exitcodes import BAD_INPUT, PLANNER_ERROR, UNSOLVED, ToolError
+from iflax_tools.planner import plan
+
+LEVELS = ("easy", "medium", "hard", "expert")
+ANY = "any"
+# "cpu": user+sys seconds of Fast Downward and its children, which other load on the machine barely
+# changes (the benchmark's wall times were taken on an otherwise idle machine, where the two agree);
+# "wall": elapsed seconds, as the benchmark measured them.
+CLOCKS = ("cpu", "wall")
+EDGE_MARGIN = 0.1  # a time within 10% of a band edge is measured again (median of 3)
+MANIFEST = "manifest.json"
+
+
+@dataclass
+class Instance:
+    """One generated problem and what the planner measured on it (None fields: not checked)."""
+
+    attempt: int
+    seed: int
+    text: str = field(repr=False)
+    status: str | None = None  # planner status; None when not checked
+    level: str | None = None
+    time: float | None = None  # the clock's seconds that classify it (see CLOCKS)
+    wall_time: float | None = None
+    cpu_time: float | None = None
+    evaluated: int | None = None
+    plan_length: int | None = None
+    reason: str = ""  # why it was rejected; "" when accepted
+
+
+@dataclass
+class GeneratedSet:
+    """The accepted instances (in attempt order) and the generation's parameters and statistics."""
+
+    instances: list
+    attempts: int
+    rejected: dict  # reason -> count
+    params: dict
+
+
+def attempt_seed(base_seed: int, attempt: int) -> int:
+    """Return the seed of attempt ``attempt`` of a set with ``base_seed`` (a stable 63-bit hash)."""
+    digest = hashlib.sha256(f"{base_seed}:{attempt}".encode()).digest()
+    return int.from_bytes(digest[:8], "big") >> 1
+
+
+def classify(seconds: float, bands, time_scale: float = 1.0):
+    """Return the level whose band holds ``seconds`` (edges scaled by ``time_scale``), or None."""
+    edges = [e * time_scale for e in bands]
+    for k, level in enumerate(LEVELS):
+        if edges[k] <= seconds < edges[k + 1]:
+            return level
+    return None
+
+
+def check_bands(bands) -> tuple:
+    """Return ``bands`` as a tuple of floats; a ToolError unless it is 5 increasing positive edges."""
+    edges = tuple(float(e) for e in bands)
+    if len(edges) != len(LEVELS) + 1 or any(b <= a for a, b in zip(edges, edges[1:])) or edges[0] < 0:
+        raise ToolError(f"bands must be {len(LEVELS) + 1} increasing edges, got {bands}", BAD_INPUT)
+    return edges
+
+
+def _near_edge(seconds: float, edges) -> bool:
+    return any(abs(seconds - e) <= EDGE_MARGIN * e for e in edges)
+
+
+# Worker state, set once per process (fork inherits it, so make_instance need not be picklable).
+_JOB: dict = {}
+
+
+def _init_worker(job: dict) -> None:
+    _JOB.clear()
+    _JOB.update(job)
+    # Pool.terminate sends SIGTERM: raise, so planner.run_killable takes Fast Downward down with us.
+    signal.signal(signal.SIGTERM, lambda *_: sys.exit(1))
+
+
+def _run_attempt(attempt: int) -> Instance:
+    job = _JOB
+    seed = attempt_seed(job["base_seed"], attempt)
+    text = job["make_instance"](seed)
+    inst = Instance(attempt, seed, text)
+    if not job["check"]:
+        return inst
+    res, cpu = _timed_plan(job["domain_path"], text, job["time_limit"])
+    inst.status, inst.evaluated = res.status, res.evaluated
+    inst.wall_time, inst.cpu_time = round(res.wall_time, 3), round(cpu, 3)
+    if res.status == "error":
+        inst.reason = res.message
+    if not res.solved:
+        return inst
+    inst.plan_length = len(res.plan)
+    times = [(res.wall_time, cpu)]
+    pick = 1 if job["clock"] == "cpu" else 0
+    if job["level"] != ANY and _near_edge(times[0][pick], job["edges"]):
+        for _ in range(2):
+            again, cpu = _timed_plan(job["domain_path"], text, job["time_limit"])
+            times.append((again.wall_time, cpu) if again.solved else (job["time_limit"],) * 2)
+        inst.wall_time = round(statistics.median(t[0] for t in times), 3)
+        inst.cpu_time = round(statistics.median(t[1] for t in times), 3)
+    inst.time = inst.cpu_time if job["clock"] == "cpu" else inst.wall_time
+    return inst
+
+
+def _timed_plan(domain_path, text, time_limit):
+    """Return (PlanResult, CPU seconds of the planner's processes); one planner at a time per process."""
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    res = plan(domain_path, text, time_limit)
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return res, (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+
+
+def _judge(inst: Instance, job: dict) -> Instance:
+    """Set ``inst.level`` and ``inst.reason`` ('' when accepted) from its measurements."""
+    if not job["check"]:
+        return inst
+    if inst.status == "error":  # a broken domain or planner: every further attempt would fail too
+        raise ToolError(f"planner failed on attempt {inst.attempt}: {inst.reason}", PLANNER_ERROR)
+    if inst.status != "solved":
+        inst.reason = f"not solved ({inst.status})"
+    elif inst.plan_length < _min_length(job["min_plan_length"], inst.text):
+        inst.reason = "plan too short"
+    elif job["level"] != ANY:
+        inst.level = classify(inst.time, job["bands"], job["time_scale"])
+        if inst.level is None:
+            inst.reason = "outside the bands"
+        elif inst.level != job["level"]:
+            inst.reason = f"level {inst.level}"
+    return inst
+
+
+def _min_length(need, text: str) -> int:
+    """Return the minimum plan length: ``need`` itself, or ``need(text)`` when it is a function."""
+    return need(text) if callable(need) else need
+
+
+def generate(make_instance, domain_path, *, count: int, level: str = ANY, bands=None,
+             min_plan_length: int = 0, time_scale: float = 1.0, base_seed: int = 0, jobs: int = 1,
+             check: bool = True, max_attempts: int | None = None, any_time_limit: float = 60.0,
+             clock: str = "cpu", progress: bool = True) -> GeneratedSet:
+    """Return the first ``count`` accepted instances in attempt order; a ToolError (UNSOLVED) after
+    ``max_attempts`` (default ``max(200, 100 * count)``) attempts without enough of them."""
+    if count < 1:
+        raise ToolError("--count must be >= 1", BAD_INPUT)
+    if jobs < 1:
+        raise ToolError("--jobs must be >= 1", BAD_INPUT)
+    if time_scale <= 0:
+        raise ToolError("--time-scale must be > 0", BAD_INPUT)
+    if level != ANY and level not in LEVELS:
+        raise ToolError(f"unknown level '{level}' (choose from {', '.join(LEVELS + (ANY,))})", BAD_INPUT)
+    if level != ANY and bands is None:
+        raise ToolError(f"no level bands for this size: only --level {ANY}", BAD_INPUT)
+    if level != ANY and not check:
+        raise ToolError(f"--no-check needs --level {ANY}: levels come from the planner's time", BAD_INPUT)
+    if clock not in CLOCKS:
+        raise ToolError(f"unknown clock '{clock}' (choose from {', '.join(CLOCKS)})", BAD_INPUT)
+    edges = check_bands(bands) if bands is not None else None
+    if level == ANY:
+        time_limit = any_time_limit
+    else:
+        hi = edges[LEVELS.index(level) + 1] * time_scale
+        # past this it is certainly harder than the level asked for (cpu: leave room for a busy machine)
+        time_limit = hi * (3.0 if clock == "cpu" else 1.2) + 2.0
+    max_attempts = max_attempts or max(200, 100 * count)
+    job = {
+        "make_instance": make_instance, "domain_path": str(domain_path), "base_seed": int(base_seed),
+        "check": check, "level": level, "bands": edges, "time_scale": time_scale,
+        "edges": [e * time_scale for e in edges] if edges else [], "time_limit": time_limit,
+        "min_plan_length": min_plan_length, "clock": clock,
+    }
+    params = {
+        "base_seed": int(base_seed), "count": count, "level": level, "bands": list(edges) if edges else None,
+        "time_scale": time_scale, "check": check,
+        "min_plan_length": "per instance" if callable(min_plan_length) else min_plan_length,
+        "time_limit": time_limit, "jobs": jobs, "max_attempts": max_attempts, "clock": clock,
+    }
+    accepted, rejected = [], {}
+    bar = _progress_bar(count, level, progress)
+    attempts = 0
+    try:
+        for inst in _attempts(job, jobs, max_attempts):
+            attempts += 1
+            _judge(inst, job)
+            if inst.reason:
+                rejected[inst.reason] = rejected.get(inst.reason, 0) + 1
+            else:
+                accepted.append(inst)
+                bar.update(1)
+            bar.set_postfix(attempts=attempts, refresh=False)
+            if len(accepted) == count:
+                break
+    finally:
+        bar.close()
+    if len(accepted) < count:
+        why = ", ".join(f"{k}: {v}" for k, v in sorted(rejected.items()))
+        raise ToolError(
+            f"only {len(accepted)} of {count} '{level}' instances after {attempts} attempts ({why}); "
+            f"try another --time-scale or level", UNSOLVED)
+    return GeneratedSet(accepted, attempts, rejected, params)
+
+
+def _attempts(job: dict, jobs: int, max_attempts: int):
+    """Yield the attempts' instances in index order, running up to ``jobs`` of them at once."""
+    if jobs == 1:
+        _init_worker_inline(job)
+        for i in range(max_attempts):
+            yield _run_attempt(i)
+        return
+    ctx = multiprocessing.get_context("fork")
+    pool = ctx.Pool(jobs, initializer=_init_worker, initargs=(job,))
+    try:
+        window, nxt = {}, 0
+        while nxt < min(jobs * 2, max_attempts):
+            window[nxt] = pool.apply_async(_run_attempt, (nxt,))
+            nxt += 1
+        for i in range(max_attempts):
+            inst = window.pop(i).get()
+            if nxt < max_attempts:
+                window[nxt] = pool.apply_async(_run_attempt, (nxt,))
+                nxt += 1
+            yield inst
+    finally:
+        pool.terminate()  # the consumer may stop early: attempts still running are not needed
+        pool.join()
+
+
+def _init_worker_inline(job: dict) -> None:
+    _JOB.clear()
+    _JOB.update(job)
+
+
+class _NoBar:
+    def update(self, *_):
+        pass
+
+    def set_postfix(self, **_):
+        pass
+
+    def close(self):
+        pass
+
+
+def _progress_bar(count: int, level: str, progress: bool):
+    if not progress:
+        return _NoBar()
+    from tqdm import tqdm
+
+    # disable=None: tqdm switches itself off when stderr is not a terminal
+    return tqdm(total=count, desc=f"generating {level}", unit="inst", file=sys.stderr, disable=None)
+
+
+def atomic_write(path, text: str) -> None:
+    """Write ``text`` to ``path`` through a temporary file beside it (no partial file; no click import)."""
+    path = Path(path)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", dir=str(path.parent))
+    try:
+        with os.fdopen(fd, "w") as f:
+            f.write(text)
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(tmp, 0o666 & ~umask)  # mkstemp makes files 0600; a problem set is for everyone to read
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
+
+
+def problem_file(domain_name: str, index: int) -> str:
+    """Return the file name of instance ``index`` of a set, as the published benchmark names them."""
+    return f"{domain_name}_problem_{index}.pddl"
+
+
+def write_set(found: GeneratedSet, out_dir, domain_name: str, options: dict | None = None) -> list:
+    """Write the problems atomically into ``out_dir`` and ``manifest.json`` beside them; return the paths."""
+    out = Path(out_dir)
+    if out.exists() and not out.is_dir():
+        raise ToolError(f"not a directory: {out}", BAD_INPUT)
+    out.mkdir(parents=True, exist_ok=True)
+    paths, entries = [], []
+    for i, inst in enumerate(found.instances):
+        name = problem_file(domain_name, i)
+        atomic_write(out / name, inst.text)
+        paths.append(str(out / name))
+        entry = {k: v for k, v in asdict(inst).items() if k not in ("text", "reason")}
+        entries.append({"file": name, **entry})
+    manifest = {
+        "format": "iflax-instance-set", "version": 1, "domain": domain_name,
+        "seed": found.params["base_seed"], "options": dict(options or {}), "generation": found.params,
+        "attempts": found.attempts, "rejected": found.rejected, "instances": entries,
+    }
+    atomic_write(out / MANIFEST, json.dumps(manifest, indent=2, sort_keys=True) + "\n")
+    return paths
+
+
+def cpu_jobs() -> int:
+    """Return a sensible default for --jobs: the CPUs this process may use."""
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except AttributeError:
+        return max(1, os.cpu_count() or 1)
