@@ -32,15 +32,16 @@ import resource
 import signal
 import statistics
 import sys
-import tempfile
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
 from iflax_tools.exitcodes import BAD_INPUT, PLANNER_ERROR, UNSOLVED, ToolError
+from iflax_tools.files import atomic_write
 from iflax_tools.planner import plan
 
 LEVELS = ("easy", "medium", "hard", "expert")
 ANY = "any"
+ALL = "all"  # every level in one pass: each draw is classified once and fills its level's quota
 # "cpu": user+sys seconds of Fast Downward and its children, which other load on the machine barely
 # changes (the benchmark's wall times were taken on an otherwise idle machine, where the two agree);
 # "wall": elapsed seconds, as the benchmark measured them.
@@ -163,7 +164,7 @@ def _judge(inst: Instance, job: dict) -> Instance:
         inst.level = classify(inst.time, job["bands"], job["time_scale"])
         if inst.level is None:
             inst.reason = "outside the bands"
-        elif inst.level != job["level"]:
+        elif job["level"] != ALL and inst.level != job["level"]:
             inst.reason = f"level {inst.level}"
     return inst
 
@@ -176,17 +177,21 @@ def _min_length(need, text: str) -> int:
 def generate(make_instance, domain_path, *, count: int, level: str = ANY, bands=None,
              min_plan_length: int = 0, time_scale: float = 1.0, base_seed: int = 0, jobs: int = 1,
              check: bool = True, max_attempts: int | None = None, any_time_limit: float = 60.0,
-             clock: str = "cpu", progress: bool = True) -> GeneratedSet:
+             clock: str = "cpu", progress: bool = True):
     """Return the first ``count`` accepted instances in attempt order; a ToolError (UNSOLVED) after
-    ``max_attempts`` (default ``max(200, 100 * count)``) attempts without enough of them."""
+    ``max_attempts`` (default ``max(200, 100 * count)``) attempts without enough of them.
+
+    With ``level=ALL`` return ``{level: GeneratedSet}``, up to ``count`` instances of every level from
+    one sequence of draws (each draw is planned once), instead of one GeneratedSet; a level still short
+    after ``max_attempts`` keeps what was found (``params["short"]``) instead of failing."""
     if count < 1:
         raise ToolError("--count must be >= 1", BAD_INPUT)
     if jobs < 1:
         raise ToolError("--jobs must be >= 1", BAD_INPUT)
     if time_scale <= 0:
         raise ToolError("--time-scale must be > 0", BAD_INPUT)
-    if level != ANY and level not in LEVELS:
-        raise ToolError(f"unknown level '{level}' (choose from {', '.join(LEVELS + (ANY,))})", BAD_INPUT)
+    if level not in LEVELS + (ANY, ALL):
+        raise ToolError(f"unknown level '{level}' (choose from {', '.join(LEVELS + (ANY, ALL))})", BAD_INPUT)
     if level != ANY and bands is None:
         raise ToolError(f"no level bands for this size: only --level {ANY}", BAD_INPUT)
     if level != ANY and not check:
@@ -197,10 +202,12 @@ def generate(make_instance, domain_path, *, count: int, level: str = ANY, bands=
     if level == ANY:
         time_limit = any_time_limit
     else:
-        hi = edges[LEVELS.index(level) + 1] * time_scale
-        # past this it is certainly harder than the level asked for (cpu: leave room for a busy machine)
-        time_limit = hi * (3.0 if clock == "cpu" else 1.2) + 2.0
-    max_attempts = max_attempts or max(200, 100 * count)
+        hi = edges[LEVELS.index(level) + 1 if level != ALL else -1] * time_scale
+        # past this it is certainly harder than the level asked for (cpu: leave room for a busy machine;
+        # not for ALL, whose limit is the top edge of the hardest level and whose misses cost the most)
+        time_limit = hi * (3.0 if clock == "cpu" and level != ALL else 1.2) + 2.0
+    quota = {lv: count for lv in LEVELS} if level == ALL else {level: count}
+    max_attempts = max_attempts or max(200, 100 * count * len(quota))
     job = {
         "make_instance": make_instance, "domain_path": str(domain_path), "base_seed": int(base_seed),
         "check": check, "level": level, "bands": edges, "time_scale": time_scale,
@@ -213,29 +220,40 @@ def generate(make_instance, domain_path, *, count: int, level: str = ANY, bands=
         "min_plan_length": "per instance" if callable(min_plan_length) else min_plan_length,
         "time_limit": time_limit, "jobs": jobs, "max_attempts": max_attempts, "clock": clock,
     }
-    accepted, rejected = [], {}
-    bar = _progress_bar(count, level, progress)
+    accepted, rejected = {lv: [] for lv in quota}, {}
+    bar = _progress_bar(count * len(quota), level, progress)
     attempts = 0
     try:
         for inst in _attempts(job, jobs, max_attempts):
             attempts += 1
             _judge(inst, job)
+            key = inst.level if level == ALL else level
+            if not inst.reason and len(accepted[key]) == count:
+                inst.reason = f"level {key} full"
             if inst.reason:
                 rejected[inst.reason] = rejected.get(inst.reason, 0) + 1
             else:
-                accepted.append(inst)
+                accepted[key].append(inst)
                 bar.update(1)
             bar.set_postfix(attempts=attempts, refresh=False)
-            if len(accepted) == count:
+            if all(len(v) == count for v in accepted.values()):
                 break
     finally:
         bar.close()
-    if len(accepted) < count:
+    short = {lv: len(v) for lv, v in accepted.items() if len(v) < count}
+    if short and level == ALL:
+        # Rare levels may not fill within max_attempts: keep what was found and say so in each manifest.
+        sys.stderr.write("generate: after %d attempts only %s\n" % (
+            attempts, ", ".join(f"{n} of {count} '{lv}'" for lv, n in short.items())))
+        params = {**params, "short": short}
+    elif short:
         why = ", ".join(f"{k}: {v}" for k, v in sorted(rejected.items()))
-        raise ToolError(
-            f"only {len(accepted)} of {count} '{level}' instances after {attempts} attempts ({why}); "
-            f"try another --time-scale or level", UNSOLVED)
-    return GeneratedSet(accepted, attempts, rejected, params)
+        got = ", ".join(f"{len(accepted[lv])} of {count} '{lv}'" for lv in short)
+        raise ToolError(f"only {got} instances after {attempts} attempts ({why}); "
+                        f"try another --time-scale or level", UNSOLVED)
+    sets = {lv: GeneratedSet(v, attempts, rejected, {**params, "level": lv, "drawn_with": level})
+            for lv, v in accepted.items()}
+    return sets if level == ALL else sets[level]
 
 
 def _attempts(job: dict, jobs: int, max_attempts: int):
@@ -286,23 +304,6 @@ def _progress_bar(count: int, level: str, progress: bool):
 
     # disable=None: tqdm switches itself off when stderr is not a terminal
     return tqdm(total=count, desc=f"generating {level}", unit="inst", file=sys.stderr, disable=None)
-
-
-def atomic_write(path, text: str) -> None:
-    """Write ``text`` to ``path`` through a temporary file beside it (no partial file; no click import)."""
-    path = Path(path)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", dir=str(path.parent))
-    try:
-        with os.fdopen(fd, "w") as f:
-            f.write(text)
-        umask = os.umask(0)
-        os.umask(umask)
-        os.chmod(tmp, 0o666 & ~umask)  # mkstemp makes files 0600; a problem set is for everyone to read
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
 
 
 def problem_file(domain_name: str, index: int) -> str:

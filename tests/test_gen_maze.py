@@ -120,7 +120,7 @@ def test_different_seeds_differ():
     (("--size", 2), "--size must be between"),
     (("--size", 8, "--level", "trivial"), "unknown level 'trivial'"),
     (("--size", 9, "--level", "easy"), "no level bands for size 9"),
-    (("--size", 8, "--count", 3), "--count > 1 needs -o"),
+    (("--size", 8, "--count", 3), "need -o"),
     (("--size", 8, "--level", "easy", "--no-check"), "--no-check needs --level any"),
     (("--size", 8, "--count", 0, "-o", "x"), "--count must be >= 1"),
 ])

@@ -91,3 +91,15 @@ def test_a_planner_error_stops_at_once():
         common.generate(lambda seed: "(define (problem x) (:domain pigeons) (:objects) (:init (nosuch)) (:goal (and (nosuch))))",
                         PIGEONS, count=1, any_time_limit=20, progress=False)
     assert err.value.code == PLANNER_ERROR and "attempt 0" in str(err.value)
+
+
+def test_all_levels_fill_quotas_from_one_sequence_of_draws(capsys):
+    bands = (0.0, 100.0, 101.0, 102.0, 103.0)  # every solvable draw is 'easy'
+    sets = common.generate(by_parity, PIGEONS, count=1, level=common.ALL, bands=bands, base_seed=5,
+                           max_attempts=6, progress=False)
+    assert set(sets) == set(common.LEVELS)
+    assert len(sets["easy"].instances) == 1 and sets["easy"].instances[0].level == "easy"
+    assert all(sets[lv].instances == [] for lv in ("medium", "hard", "expert"))
+    assert sets["easy"].params["short"] == {"medium": 0, "hard": 0, "expert": 0}
+    assert sets["easy"].rejected.get("level easy full", 0) >= 1 and sets["easy"].attempts == 6
+    assert "only 0 of 1 'medium'" in capsys.readouterr().err

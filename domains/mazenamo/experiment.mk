@@ -9,6 +9,14 @@ TRAIN_BUDGET := 10
 TEST_SETS := 10x10-easy:10:easy:5 10x10-medium:10:medium:5 10x10-hard:10:hard:5 10x10-expert:10:expert:5 \
              12x12-easy:12:easy:20 12x12-medium:12:medium:20 12x12-hard:12:hard:20 12x12-expert:12:expert:20
 TEST_SEED := 100
+# Groups drawn with `--level all` (one pass fills every level); TEST_SETS entries NAME-LEVEL come from them.
+TEST_GROUPS := 10x10 12x12
+TEST_GROUP_ARGS_10x10 := --size 10
+TEST_GROUP_ARGS_12x12 := --size 12
+# Draws per group: hard and expert mazes are rare (on this machine ~1 in 50 10x10 draws is hard); a level still
+# short after these many draws keeps what was found (its manifest says so).
+TEST_GROUP_MAX_10x10 := 150
+TEST_GROUP_MAX_12x12 := 40
 # The relaxation-rule ablation runs on this test set with these rules.
 RULES_SET := 12x12-expert
 RULES := RR1 RR2 RR3 RR4 RR5

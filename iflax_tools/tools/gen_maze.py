@@ -7,13 +7,14 @@ import click
 from ..cli import emit, tool
 from ..exitcodes import BAD_INPUT, ToolError
 
-LEVEL_CHOICES = ("easy", "medium", "hard", "expert", "any")
+LEVEL_CHOICES = ("easy", "medium", "hard", "expert", "any", "all")
 
 
 @click.command(name="gen-maze")
 @click.option("--size", type=int, required=True, help="Grid side n (an n x n maze, border walls included).")
 @click.option("--level", default="any", show_default=True,
-              help="easy|medium|hard|expert (by full-problem lama-first time; sizes 8, 10, 12, 15) or any.")
+              help="easy|medium|hard|expert (by full-problem lama-first time; sizes 8, 10, 12, 15), any, or "
+                   "all (every level from one sequence of draws; -o must contain {level}).")
 @click.option("--count", type=int, default=1, show_default=True, help="How many problems.")
 @click.option("--seed", type=int, default=0, show_default=True, help="Base seed; same seed and options, same files.")
 @click.option("--jobs", type=int, default=1, show_default=True, help="Planner checks run in parallel.")
@@ -37,8 +38,10 @@ def main(size, level, count, seed, jobs, time_scale, clock, no_check, max_attemp
     if level != "any" and bands is None:
         sizes = ", ".join(map(str, sorted(mazenamo.LEVEL_BANDS)))
         raise ToolError(f"no level bands for size {size} (only {sizes}): use --level any", BAD_INPUT)
-    if out_dir is None and count != 1:
-        raise ToolError("--count > 1 needs -o DIR", BAD_INPUT)
+    if out_dir is None and (count != 1 or level == "all"):
+        raise ToolError("--count > 1 and --level all need -o DIR", BAD_INPUT)
+    if level == "all" and "{level}" not in out_dir:
+        raise ToolError("--level all needs an -o path with {level} in it, e.g. -o 'test/10x10-{level}'", BAD_INPUT)
     any_limit = (bands[-1] if bands else mazenamo.ANY_TIME_LIMIT) * time_scale
     found = common.generate(
         functools.partial(mazenamo.make_instance, size), mazenamo.DOMAIN_PATH,
@@ -49,7 +52,8 @@ def main(size, level, count, seed, jobs, time_scale, clock, no_check, max_attemp
     if out_dir is None:
         emit(found.instances[0].text)
         return
-    common.write_set(found, out_dir, mazenamo.DOMAIN_NAME, options={"size": size, "level": level})
+    for lv, one in (found.items() if level == "all" else [(level, found)]):
+        common.write_set(one, out_dir.replace("{level}", lv), mazenamo.DOMAIN_NAME, options={"size": size, "level": lv})
 
 
 if __name__ == "__main__":
