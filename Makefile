@@ -39,7 +39,7 @@ DOMAIN ?= mazenamo
 include domains/$(DOMAIN)/experiment.mk
 JOBS ?= 2
 SEED ?= 0
-EPOCHS ?= 20
+EPOCHS ?= 20# a domain's experiment.mk may set its own (the paper: 20 MazeNamo, 10 SokoMindPlus, 50 LogisticsPlus)
 STEP_EPOCHS ?= 15# gradient epochs per bilevel epoch: 20 x 15 = the offline baseline's 300
 OFFLINE_EPOCHS ?= 300
 OFFLINE_LIMIT ?= 60

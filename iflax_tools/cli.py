@@ -7,15 +7,14 @@ from __future__ import annotations
 
 import functools
 import json
-import os
 import signal
 import sys
-import tempfile
 from pathlib import Path
 
 import click
 
 from .exitcodes import BAD_INPUT, INTERNAL_ERROR, ToolError
+from .files import atomic_write  # also imported from here by the tools
 
 
 def tool(fn):
@@ -46,25 +45,6 @@ def _in_main_thread() -> bool:
     import threading
 
     return threading.current_thread() is threading.main_thread()
-
-
-def atomic_write(path, text: str) -> None:
-    """Write ``text`` to ``path`` through a temporary file in the same folder, so no partial file is left."""
-    path = Path(path)
-    if path.parent and not path.parent.exists():
-        path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", dir=str(path.parent))
-    try:
-        with os.fdopen(fd, "w") as f:
-            f.write(text)
-        umask = os.umask(0)
-        os.umask(umask)
-        os.chmod(tmp, 0o666 & ~umask)  # mkstemp makes 0600; an artifact is as readable as any new file
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
 
 
 def emit(text: str, output=None) -> None:

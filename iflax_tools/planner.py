@@ -16,10 +16,10 @@ import sys
 import tempfile
 import time
 from dataclasses import asdict, dataclass, field
-from importlib.util import find_spec
 from pathlib import Path
 
-from .exitcodes import PLANNER_ERROR, ToolError
+from .exitcodes import ToolError
+from .files import package_file
 
 SOLVED, UNSOLVABLE, TIMEOUT, MEMOUT, ERROR = "solved", "unsolvable", "timeout", "memout", "error"
 
@@ -60,13 +60,7 @@ class PlanResult:
 
 def fast_downward_driver() -> str:
     """Return the path of the bundled fast-downward.py, located without importing up_fast_downward."""
-    spec = find_spec("up_fast_downward")
-    if spec is None or not spec.submodule_search_locations:
-        raise ToolError("Fast Downward not installed: run 'make install'", PLANNER_ERROR)
-    driver = Path(list(spec.submodule_search_locations)[0]) / "downward" / "fast-downward.py"
-    if not driver.is_file():
-        raise ToolError(f"Fast Downward driver missing: {driver}", PLANNER_ERROR)
-    return str(driver)
+    return package_file("up_fast_downward", "downward/fast-downward.py", "Fast Downward", "driver")
 
 
 def _number(pattern: str, text: str, cast=int):

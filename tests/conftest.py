@@ -27,6 +27,15 @@ def published_problems(split: str) -> list:
     return sorted((BENCH / "train" / split).glob("*.pddl"), key=lambda p: int(p.stem.rsplit("_", 1)[-1]))
 
 
+def assert_refused(tool, result, code, text):
+    """Assert a CliRunner ``result`` is a clean refusal: exit ``code``, no stdout, and one stderr line
+    'tool: ...' that contains ``text``."""
+    assert result.exit_code == code, result.output
+    assert result.stdout == ""
+    lines = result.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith(f"{tool}: ") and text in lines[0], lines
+
+
 def run_tool(*args, input=None, cwd=None, timeout=120):
     """Run a bin/ tool as a real subprocess; return the CompletedProcess (text mode)."""
     env = dict(os.environ, PATH=f"{BIN}{os.pathsep}{os.environ.get('PATH', '')}")

@@ -6,7 +6,7 @@ import sys
 
 import pytest
 
-from conftest import BENCH, ROOT, TEST_DATA, published_domain, published_problems, requires_shared
+from conftest import ROOT, TEST_DATA, published_domain, published_problems, requires_shared
 from iflax_tools.exitcodes import BAD_INPUT, ToolError
 from iflax_tools.graph import check_graph, dumps, task_to_graph, vocabulary
 from iflax_tools.pddl_task import load_domain, load_task
@@ -59,25 +59,23 @@ def test_node_features_exactly(tiny):
     assert tiny["graph_features"] == [1, 0]  # (free) in init, not in the goal
 
 
+def both_ways(a, b, relation):
+    """Return the expected edge pair of one unmerged fact: a -> b 'forward' and b -> a 'reverse'."""
+    return {(a, b): {f"{relation}:forward"}, (b, a): {f"{relation}:reverse"}}
+
+
 def test_edges_exactly_with_merging_and_the_ternary_rule(tiny):
     assert named_edges(tiny) == {
-        ("Key", "r2"): {"in:init:forward"},
-        ("r2", "Key"): {"in:init:reverse"},
-        ("Key", "r3"): {"in:goal:forward"},
-        ("r3", "Key"): {"in:goal:reverse"},
-        ("bot", "r1"): {"at:init:forward"},
-        ("r1", "bot"): {"at:init:reverse"},
-        ("junk", "r4"): {"in:init:forward"},
-        ("r4", "junk"): {"in:init:reverse"},
+        **both_ways("Key", "r2", "in:init"),
+        **both_ways("Key", "r3", "in:goal"),
+        **both_ways("bot", "r1", "at:init"),
+        **both_ways("junk", "r4", "in:init"),
         # (door r1 r2), (door r2 r1) and (between r1 r2 r4) merge into one edge per ordered pair
         ("r1", "r2"): {"door:init:forward", "door:init:reverse", "between:init:forward"},
         ("r2", "r1"): {"door:init:forward", "door:init:reverse", "between:init:reverse"},
-        ("r2", "r3"): {"door:init:forward"},
-        ("r3", "r2"): {"door:init:reverse"},
-        ("r1", "r4"): {"between:init:forward"},
-        ("r4", "r1"): {"between:init:reverse"},
-        ("r2", "r4"): {"between:init:forward"},
-        ("r4", "r2"): {"between:init:reverse"},
+        **both_ways("r2", "r3", "door:init"),
+        **both_ways("r1", "r4", "between:init"),
+        **both_ways("r2", "r4", "between:init"),
     }
     pairs = list(zip(tiny["senders"], tiny["receivers"]))
     assert pairs == sorted(pairs) and len(set(pairs)) == len(pairs)

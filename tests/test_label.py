@@ -5,7 +5,7 @@ import json
 import pytest
 from click.testing import CliRunner
 
-from conftest import TEST_DATA, run_tool
+from conftest import TEST_DATA, assert_refused, run_tool
 from iflax_tools.exitcodes import BAD_INPUT, INVALID_PLAN, UNSOLVED
 from iflax_tools.graph import dumps, task_to_graph
 from iflax_tools.labels import label_record, plan_arguments, source_of
@@ -64,13 +64,6 @@ def test_plan_objects_are_matched_case_insensitively():
     assert source_of({"method": "iflax", "stage": "initial"}) == "plan3r:initial"
 
 
-def _refused(result, code, text):
-    assert result.exit_code == code, result.output
-    assert result.stdout == ""
-    lines = result.stderr.strip().splitlines()
-    assert len(lines) == 1 and lines[0].startswith("label: ") and text in lines[0], lines
-
-
 def test_refusals(planned, tmp_path):
     report = json.loads(planned[0].read_text())
     unsolved, invalid = tmp_path / "unsolved.json", tmp_path / "invalid.json"
@@ -80,13 +73,13 @@ def test_refusals(planned, tmp_path):
     foreign.write_text('{"format": "something-else"}')
     stranger = tmp_path / "stranger.txt"
     stranger.write_text("(move bot r1 r9)\n")
-    _refused(invoke(unsolved), UNSOLVED, "no plan")
-    _refused(invoke(invalid), INVALID_PLAN, "invalid")
-    _refused(invoke(foreign), BAD_INPUT, "not an iflax-plan-report")
-    _refused(invoke(planned[1]), BAD_INPUT, "--graph or --problem")
-    _refused(invoke("--problem", TINY, stranger), BAD_INPUT, "'r9'")
-    _refused(invoke("--problem", TINY, "-", input="move bot r1\n"), BAD_INPUT, "malformed plan line")
-    _refused(invoke("--problem", TINY, "-", input=""), BAD_INPUT, "empty")
+    assert_refused("label", invoke(unsolved), UNSOLVED, "no plan")
+    assert_refused("label", invoke(invalid), INVALID_PLAN, "invalid")
+    assert_refused("label", invoke(foreign), BAD_INPUT, "not an iflax-plan-report")
+    assert_refused("label", invoke(planned[1]), BAD_INPUT, "--graph or --problem")
+    assert_refused("label", invoke("--problem", TINY, stranger), BAD_INPUT, "'r9'")
+    assert_refused("label", invoke("--problem", TINY, "-", input="move bot r1\n"), BAD_INPUT, "malformed plan line")
+    assert_refused("label", invoke("--problem", TINY, "-", input=""), BAD_INPUT, "empty")
 
 
 def test_real_subprocess_to_file(planned, tmp_path):

@@ -1,8 +1,7 @@
-"""Two-way VAL compatibility of domains/logisticsplus/domain.pddl with the published difficultlogistics."""
+"""domains/logisticsplus/domain.pddl and its rules (two-way VAL compatibility with the published
+difficultlogistics: test_published_domains.py)."""
 
 import re
-
-import pytest
 
 from conftest import published_domain, published_problems, requires_shared
 from iflax_tools.pddl_task import DOMAINS_DIR, load_domain, load_task
@@ -10,7 +9,6 @@ from iflax_tools.planner import plan
 from iflax_tools.validator import validate
 
 OURS = DOMAINS_DIR / "logisticsplus" / "domain.pddl"
-SAMPLE = (0, 10, 107, 199)  # 10 and 107 have a locked hub
 
 
 def test_vocabulary_and_requirements():
@@ -23,25 +21,6 @@ def test_vocabulary_and_requirements():
         "key-package"}
     text = OURS.read_text()
     assert re.search(r"\(:requirements :strips :negative-preconditions\)", text)
-
-
-@requires_shared
-def test_vocabulary_matches_the_published_domain():
-    ours, theirs = load_domain(OURS), load_domain(published_domain("difficultlogistics"))
-    assert (ours.name, ours.types, ours.predicates) == (theirs.name, theirs.types, theirs.predicates)
-
-
-@requires_shared
-@pytest.mark.parametrize("index", SAMPLE)
-def test_plans_are_interchangeable(index):
-    problem = published_problems("difficultlogistics/train")[index]
-    theirs = published_domain("difficultlogistics")
-    assert load_task(problem).domain.path == str(OURS)  # the alias maps the published name to ours
-    for found_with, checked_with in ((OURS, theirs), (theirs, OURS)):
-        res = plan(found_with, problem, 60)
-        assert res.solved, res.message
-        verdict = validate(checked_with, problem, res.plan)
-        assert verdict.valid, verdict.reason
 
 
 LOCKED = """(define (problem locked) (:domain difficultlogistics)

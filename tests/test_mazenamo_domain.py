@@ -1,14 +1,12 @@
-"""domains/mazenamo/domain.pddl: the issue's vocabulary, its rules, and two-way VAL compatibility."""
+"""domains/mazenamo/domain.pddl: the issue's vocabulary and its rules (two-way VAL compatibility with the
+published domain: test_published_domains.py)."""
 
-import pytest
-
-from conftest import published_domain, published_problems, requires_shared
-from iflax_tools.pddl_task import DOMAINS_DIR, load_domain, load_task
+from conftest import published_domain, requires_shared
+from iflax_tools.pddl_task import DOMAINS_DIR, load_domain
 from iflax_tools.planner import plan
 from iflax_tools.validator import validate
 
 OURS = DOMAINS_DIR / "mazenamo" / "domain.pddl"
-SAMPLE = [("8x8_train", i) for i in (0, 61, 133, 199)] + [("10x10_train", 42)]
 FAMILIES = ("TurnLeft", "TurnRight", "MoveForward", "PushObstacle", "PickUpFromGround",
             "PickUpFromObstacle", "PlaceOnGround", "PlaceOnObstacle")
 HEADINGS = ("Up", "Down", "Left", "Right")
@@ -44,19 +42,6 @@ def test_signatures_match_the_published_domain():
 
     assert signatures(ours) == signatures(theirs)
     assert load_domain(OURS).predicates == load_domain(published_domain("mazenamo")).predicates
-
-
-@requires_shared
-@pytest.mark.parametrize("split,index", SAMPLE)
-def test_plans_are_interchangeable(split, index):
-    problem = published_problems(f"mazenamo/{split}")[index]
-    theirs = published_domain("mazenamo")
-    assert load_task(problem).domain.path == str(OURS)  # lookup by (:domain) finds ours
-    for found_with, checked_with in ((OURS, theirs), (theirs, OURS)):
-        res = plan(found_with, problem, 60)
-        assert res.solved, res.message
-        verdict = validate(checked_with, problem, res.plan)
-        assert verdict.valid, verdict.reason
 
 
 # A corridor p0..p4 left to right; robot r at p0 facing right.

@@ -9,7 +9,7 @@ from iflax_tools.metrics import planning_time, ssp_term, summarize
 from iflax_tools.tools.collect_results import main as collect_cmd
 from iflax_tools.tools.curves import main as curves_cmd
 from iflax_tools.tools.epoch_metrics import main as epoch_cmd
-from iflax_tools.tools.tables import main as tables_cmd, render_tables
+from iflax_tools.tools.tables import main as tables_cmd
 
 
 def report(status="solved", stage="expansion", t=1.0, budget=5.0, osr=0.1, ev=100, nec=50):

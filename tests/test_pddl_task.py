@@ -4,7 +4,7 @@ import random
 
 import pytest
 
-from conftest import BENCH, TEST_DATA, published_domain, published_problems, requires_shared
+from conftest import TEST_DATA, published_domain, published_problems, requires_shared
 from iflax_tools import exitcodes
 from iflax_tools.exitcodes import ToolError
 from iflax_tools.pddl_task import find_domain, load_domain, load_task, natural_key, parse_task

@@ -5,6 +5,8 @@ import tempfile
 import time
 from concurrent.futures import ThreadPoolExecutor
 
+import pytest
+
 from conftest import TEST_DATA, fd_processes_of, published_domain, published_problems, requires_shared
 from iflax_tools.planner import FD_STATUS, SOLVED, TIMEOUT, UNSOLVABLE, format_plan, parse_plan, plan
 
@@ -13,6 +15,13 @@ PIGEONS = TEST_DATA / "pigeons-domain.pddl"
 
 def _fd_temp_dirs():
     return set(glob.glob(f"{tempfile.gettempdir()}/iflax-fd-*"))
+
+
+@pytest.fixture
+def private_tmp(tmp_path, monkeypatch):
+    """Point tempfile at a private folder, so other planners running on the machine do not count."""
+    monkeypatch.setattr(tempfile, "tempdir", str(tmp_path))
+    return tmp_path
 
 
 def test_solves_tiny_problem_with_statistics():
@@ -27,7 +36,7 @@ def test_unsolvable_problem():
     assert result.status == UNSOLVABLE and result.fd_exit_code in (10, 11, 12) and result.plan == []
 
 
-def test_wall_clock_timeout_kills_everything():
+def test_wall_clock_timeout_kills_everything(private_tmp):
     before = _fd_temp_dirs()
     start = time.monotonic()
     result = plan(PIGEONS, TEST_DATA / "pigeons-hard.pddl", 1.0)

@@ -8,7 +8,7 @@ import pytest
 import torch
 from click.testing import CliRunner
 
-from conftest import TEST_DATA, published_domain, published_problems, requires_shared, run_tool
+from conftest import TEST_DATA, assert_refused, published_domain, published_problems, requires_shared, run_tool
 from iflax_tools.exitcodes import BAD_INPUT, MODEL_ERROR
 from iflax_tools.graph import dumps, task_to_graph
 from iflax_tools.pddl_task import load_task
@@ -88,25 +88,18 @@ def test_cuda_request_falls_back_or_runs(model, graph_line):
     assert len(json.loads(result.stdout)["scores"]) == 7
 
 
-def _assert_refused(result, code, text):
-    assert result.exit_code == code, result.output
-    assert result.stdout == ""
-    lines = result.stderr.strip().splitlines()
-    assert len(lines) == 1 and lines[0].startswith("score: ") and text in lines[0], lines
-
-
 def test_model_of_another_domain(tmp_path, graph_line):
     other = tmp_path / "other.pddl"
     other.write_text(TINY_DOMAIN.read_text().replace("(domain tiny)", "(domain other)"))
     assert invoke("--init", "--domain", other, "-o", tmp_path / "other.pt").exit_code == 0
-    _assert_refused(invoke("-m", tmp_path / "other.pt", input=graph_line), MODEL_ERROR, "domain 'other'")
+    assert_refused("score", invoke("-m", tmp_path / "other.pt", input=graph_line), MODEL_ERROR, "domain 'other'")
 
 
 def test_model_of_another_vocabulary(tmp_path, graph_line):
     grown = tmp_path / "grown.pddl"
     grown.write_text(TINY_DOMAIN.read_text().replace("    (free))\n", "    (free) (dark ?r - room))\n"))
     assert invoke("--init", "--domain", grown, "-o", tmp_path / "grown.pt").exit_code == 0
-    _assert_refused(invoke("-m", tmp_path / "grown.pt", input=graph_line), MODEL_ERROR, "vocabulary")
+    assert_refused("score", invoke("-m", tmp_path / "grown.pt", input=graph_line), MODEL_ERROR, "vocabulary")
 
 
 class NotPlain:
@@ -120,22 +113,23 @@ def test_corrupt_missing_and_unsafe_model_files(tmp_path, graph_line):
     torch.save({"format": "iflax-model", "version": 1, "domain_name": "tiny"}, tmp_path / "partial.pt")
     for name, text in [("garbage.pt", "corrupt"), ("foreign.pt", "not an iflax model"),
                        ("unsafe.pt", "corrupt"), ("partial.pt", "corrupt"), ("missing.pt", "not found")]:
-        _assert_refused(invoke("-m", tmp_path / name, input=graph_line), MODEL_ERROR, text)
+        assert_refused("score", invoke("-m", tmp_path / name, input=graph_line), MODEL_ERROR, text)
 
 
 def test_default_model_missing(graph_line):
-    _assert_refused(invoke(input=graph_line), MODEL_ERROR, "default model")
+    assert_refused("score", invoke(input=graph_line), MODEL_ERROR, "default model")
 
 
 def test_unknown_or_malformed_records(model, graph_line):
-    _assert_refused(invoke("-m", model, input='{"format": "iflax-label", "version": 1}\n'), BAD_INPUT, "not a graph record")
-    _assert_refused(invoke("-m", model, input="not json\n"), BAD_INPUT, "not JSON")
-    _assert_refused(invoke("-m", model, input=""), BAD_INPUT, "empty")
-    _assert_refused(invoke("-m", model, input=graph_line + '{"format": "x"}\n'), BAD_INPUT, "record 2")
+    label_line = '{"format": "iflax-label", "version": 1}\n'
+    assert_refused("score", invoke("-m", model, input=label_line), BAD_INPUT, "not a graph record")
+    assert_refused("score", invoke("-m", model, input="not json\n"), BAD_INPUT, "not JSON")
+    assert_refused("score", invoke("-m", model, input=""), BAD_INPUT, "empty")
+    assert_refused("score", invoke("-m", model, input=graph_line + '{"format": "x"}\n'), BAD_INPUT, "record 2")
 
 
 def test_init_needs_domain_and_output(tmp_path):
-    _assert_refused(invoke("--init", "-o", tmp_path / "m.pt"), BAD_INPUT, "--init needs")
+    assert_refused("score", invoke("--init", "-o", tmp_path / "m.pt"), BAD_INPUT, "--init needs")
     assert not (tmp_path / "m.pt").exists()
 
 

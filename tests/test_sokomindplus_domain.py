@@ -1,6 +1,4 @@
-"""Two-way VAL compatibility of domains/sokomindplus/domain.pddl with the published domain."""
-
-import pytest
+"""domains/sokomindplus/domain.pddl and its rules (two-way VAL compatibility: test_published_domains.py)."""
 
 from conftest import published_domain, published_problems, requires_shared
 from iflax_tools.pddl_task import DOMAINS_DIR, load_domain, load_task
@@ -8,7 +6,6 @@ from iflax_tools.planner import plan
 from iflax_tools.validator import validate
 
 OURS = DOMAINS_DIR / "sokomindplus" / "domain.pddl"
-SAMPLE = (0, 57, 123, 199)  # indices into the 200 published training problems
 
 
 def test_vocabulary_matches_the_issue():
@@ -17,25 +14,6 @@ def test_vocabulary_matches_the_issue():
     assert dom.types == ("obj", "pos", "robot")
     assert dom.predicates == {"rAt": 2, "oAt": 2, "upTo": 2, "downTo": 2, "leftTo": 2, "rightTo": 2,
                               "isBox": 1, "posEmpty": 1}
-
-
-@requires_shared
-def test_vocabulary_matches_the_published_domain():
-    ours, theirs = load_domain(OURS), load_domain(published_domain("sokomindplus"))
-    assert (ours.name, ours.types, ours.predicates) == (theirs.name, theirs.types, theirs.predicates)
-
-
-@requires_shared
-@pytest.mark.parametrize("index", SAMPLE)
-def test_plans_are_interchangeable(index):
-    problem = published_problems("sokomindplus/train")[index]
-    theirs = published_domain("sokomindplus")
-    assert load_task(problem).domain.path == str(OURS)  # lookup by (:domain) finds ours
-    for found_with, checked_with in ((OURS, theirs), (theirs, OURS)):
-        res = plan(found_with, problem, 60)
-        assert res.solved, res.message
-        verdict = validate(checked_with, problem, res.plan)
-        assert verdict.valid, verdict.reason
 
 
 def test_a_push_into_a_box_is_invalid():

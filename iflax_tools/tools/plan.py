@@ -1,7 +1,5 @@
 """`plan`: the full-problem Fast Downward baseline, validated on the problem it solved."""
 
-import json
-
 import click
 
 from .. import exitcodes

@@ -1,7 +1,5 @@
 """`tables`: render result rows (from collect-results) as the paper's Markdown tables."""
 
-import json
-
 import click
 
 from ..cli import emit, read_records, tool

@@ -1,0 +1,20 @@
+# SokoMindPlus experiment settings, read by the top-level Makefile (DOMAIN=sokomindplus).
+# The paper: train on 200 easy 10x10; test 15x15 (10 s budget), 18x18 (40 s), 20x20 (60 s); 10 bilevel epochs.
+GEN := gen-soko
+TRAIN_GEN := --size 10 --level easy --count 200 --seed 1
+VAL_GEN := --size 10 --level any --count 16 --seed 2
+VAL_BUDGET := 10
+TRAIN_BUDGET := 10
+EPOCHS := 10
+TEST_SETS := $(foreach lv,easy medium hard expert,15x15-$(lv):15:$(lv):10 18x18-$(lv):18:$(lv):40 20x20-$(lv):20:$(lv):60)
+TEST_SEED := 100
+TEST_GROUPS := 15x15 18x18 20x20
+TEST_GROUP_ARGS_15x15 := --size 15
+TEST_GROUP_ARGS_18x18 := --size 18
+TEST_GROUP_ARGS_20x20 := --size 20
+TEST_GROUP_MAX_15x15 := 200
+TEST_GROUP_MAX_18x18 := 100
+TEST_GROUP_MAX_20x20 := 60
+RULES_SET := 20x20-expert
+RULES := RR1
+test_gen = --size $(call field,2,$(1)) --level $(call field,3,$(1))

@@ -1,0 +1,42 @@
+"""Small file helpers shared by the tools and the library; no click here (the generators use it too)."""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from importlib.util import find_spec
+from pathlib import Path
+
+from .exitcodes import PLANNER_ERROR, ToolError
+
+
+def atomic_write(path, text: str) -> None:
+    """Write ``text`` to ``path`` through a temporary file in the same folder, so no partial file is left."""
+    path = Path(path)
+    if path.parent and not path.parent.exists():
+        path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", dir=str(path.parent))
+    try:
+        with os.fdopen(fd, "w") as f:
+            f.write(text)
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(tmp, 0o666 & ~umask)  # mkstemp makes 0600; an artifact is as readable as any new file
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
+
+
+def package_file(package: str, relative: str, what: str, role: str) -> str:
+    """Return the path of ``relative`` inside the installed ``package``, found without importing it.
+
+    A ToolError (PLANNER_ERROR) says '<what> not installed' or '<what> <role> missing: <path>'."""
+    spec = find_spec(package)
+    if spec is None or not spec.submodule_search_locations:
+        raise ToolError(f"{what} not installed: run 'make install'", PLANNER_ERROR)
+    path = Path(list(spec.submodule_search_locations)[0]) / relative
+    if not path.is_file():
+        raise ToolError(f"{what} {role} missing: {path}", PLANNER_ERROR)
+    return str(path)
