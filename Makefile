@@ -26,6 +26,8 @@ test: install
 test-all: install
 	$(PY) -m pytest -q -m ''
 
+# The plan3r table: 20 published 10x10 and 10 generated 12x12, lama vs iflax untrained vs trained on full plans.
+BENCH_ARGS ?= --n10 20 --n12 10 --trained $(or $(wildcard runs/mazenamo-offline/model.pt),data/models/mazenamo.pt)
 bench: install
 	mkdir -p bench/results
 	$(PY) bench/bench_upper.py | tee bench/results/upper.md

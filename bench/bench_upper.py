@@ -1,9 +1,8 @@
 """Speed of the upper level: `pddl2graph` and `score` on a large MazeNamo problem, and torch's share of `score`.
 
 A script, not a test: `python bench/bench_upper.py [--size 15] [--repeat 3]` prints a Markdown table.
-It generates an n x n maze with a small in-script generator (its shape follows the published release:
-positions p{row*n+col}, obstacles named after the cell they start on, walls as immovable obstacles)
-and also times the largest published 10x10 problem when ../shared is present.
+It draws an n x n maze with `gen-maze --no-check` and also times the largest published 10x10 problem
+when ../shared is present.
 """
 
 from __future__ import annotations
@@ -11,7 +10,6 @@ from __future__ import annotations
 import argparse
 import json
 import os
-import random
 import re
 import statistics
 import subprocess
@@ -26,42 +24,15 @@ SHARED = Path(os.environ.get("IFLAX_SHARED", ROOT.parent / "shared")) / "benchma
 
 
 def maze_domain() -> Path:
-    """Return our MazeNamo domain file, or the published one while ours does not exist yet."""
-    ours = ROOT / "domains" / "mazenamo" / "domain.pddl"
-    return ours if ours.is_file() else SHARED / "domains" / "mazenamo.pddl"
+    """Return our MazeNamo domain file."""
+    return ROOT / "domains" / "mazenamo" / "domain.pddl"
 
 
 def generate_maze(n: int, seed: int = 0) -> str:
-    """Return an n x n MazeNamo problem: border walls, random walls and movable obstacles, a robot and a goal."""
-    rng = random.Random(seed)
-    objects, init = ["r - robot"], ["(handempty)", "(dirIsUp r)"]
-    free = []
-    for row in range(n):
-        for col in range(n):
-            k = row * n + col
-            objects.append(f"p{k} - pos")
-            border = row in (0, n - 1) or col in (0, n - 1)
-            roll = rng.random()
-            if border or roll < 0.15:
-                objects.append(f"o{k + 1} - obstacle")
-                init.append(f"(oAt o{k + 1} p{k})")
-            elif roll < 0.35:
-                o = f"o{k + 1}"
-                objects.append(f"{o} - obstacle")
-                weight = "isHeavy" if rng.random() < 0.5 else "isLight"
-                init += [f"(oAt {o} p{k})", f"({weight} {o})", f"(isMoveable {o})", f"(onGround {o})", f"(clear {o})"]
-            else:
-                free.append(k)
-            if row > 0:
-                init += [f"(upTo p{k - n} p{k})", f"(downTo p{k} p{k - n})"]
-            if col > 0:
-                init += [f"(leftTo p{k - 1} p{k})", f"(rightTo p{k} p{k - 1})"]
-    start, goal = rng.sample(free, 2)
-    init += [f"(posEmpty p{k})" for k in free if k != start] + [f"(rAt r p{start})"]
-    body = "\n    ".join(init)
-    objs = "\n    ".join(objects)
-    return (f"(define (problem bench-maze-{n})\n  (:domain mazenamo)\n  (:objects\n    {objs}\n  )\n"
-            f"  (:init\n    {body}\n  )\n  (:goal (and (rAt r p{goal})))\n)\n")
+    """Return an n x n MazeNamo problem drawn by gen-maze (no planner check: only its size matters here)."""
+    proc = subprocess.run([BIN / "gen-maze", "--size", str(n), "--seed", str(seed), "--no-check"],
+                          capture_output=True, text=True, check=True)
+    return proc.stdout
 
 
 def timed(cmd, stdin=None) -> tuple:
