@@ -16,7 +16,8 @@ TEST_GROUP_ARGS_12x12 := --size 12
 # Draws per group: hard and expert mazes are rare (on this machine ~1 in 50 10x10 draws is hard); a level still
 # short after these many draws keeps what was found (its manifest says so).
 TEST_GROUP_MAX_10x10 := 150
-TEST_GROUP_MAX_12x12 := 40
+TEST_GROUP_MAX_12x12 := 30
+TEST_GROUP_COUNT_12x12 := 10
 # The relaxation-rule ablation runs on this test set with these rules.
 RULES_SET := 12x12-expert
 RULES := RR1 RR2 RR3 RR4 RR5
