@@ -7,6 +7,9 @@ VENV := .venv
 PY := $(VENV)/bin/python
 export PATH := $(CURDIR)/bin:$(PATH)
 
+# Keep every intermediate artifact (graphs, scores, reports): they are what a user opens to inspect a run.
+.SECONDARY:
+
 .PHONY: install test test-all bench clean data epoch one-epoch train offline ship eval eval-scores eval-reports \
         eval-rules results curves val-curves demo
 
@@ -159,7 +162,7 @@ $(OFFLINE)/model.pt: $(OFFLINE)/labels.jsonl $(RUN)/graphs.jsonl $(RUN)/init.pt
 METHODS ?= lama:none:--method=lama ploi:offline:--method=ploi flax:offline:--method=flax \
            flax3r:offline:--method=iflax iflax-no3r:bilevel:--method=ploi iflax:bilevel:--method=iflax
 RULE_METHODS := $(foreach r,$(RULES),iflax-$(r):bilevel:--method=iflax:--rule=$(r))
-EVAL_SETS ?= $(SET_NAMES)
+EVAL_SETS ?= $(foreach s,$(SET_NAMES),$(if $(wildcard $(DATA)/test/$(s)/*.pddl),$(s)))# sets with problems
 model_of = $(if $(filter offline,$(1)),$(OFFLINE)/model.pt,$(SHIPPED))
 method_spec = $(filter $(1):%,$(METHODS) $(RULE_METHODS))
 method_args = $(subst =, ,$(subst :, ,$(wordlist 3,9,$(subst :, ,$(call method_spec,$(1))))))
