@@ -218,7 +218,7 @@ curves: $(VAL)/graphs.jsonl
 	    if [ $$kind = bilevel ]; then m=$(RUN)/epoch-$$e/model.pt; else m=$(OFFLINE)/ckpt-$$e.pt; fi; \
 	    [ -f $$m ] || continue; d=$(VAL)/$$kind/epoch-$$e; [ -f $$d/summary.json ] && continue; \
 	    $(MAKE) --no-print-directory val-epoch VAL_MODEL=$$m VAL_DIR=$$d; done; done
-	curves $(VAL)/bilevel/epoch-*/summary.json --vs $(VAL)/offline/epoch-*/summary.json -o $(RESULTS)/$(DOMAIN)-curves.svg
+	curves "iFlax (bilevel)=$(VAL)/bilevel" "Flax3R (offline)=$(VAL)/offline" -o $(RESULTS)/$(DOMAIN)-curves.svg
 
 $(VAL)/graphs.jsonl: $(DATA)/val/manifest.json
 	@mkdir -p $(@D)

@@ -70,13 +70,13 @@ def test_epoch_metrics_and_curves(tmp_path):
             assert res.exit_code == 0, res.output
             assert json.loads(out.read_text())["epoch"] == f"epoch-0{e}"
     svg = tmp_path / "c.svg"
-    args = [str(p) for p in sorted((tmp_path / "bilevel").glob("*/summary.json"))]
-    for p in sorted((tmp_path / "offline").glob("*/summary.json")):
-        args += ["--vs", str(p)]
+    args = [f"iFlax (bilevel)={tmp_path / 'bilevel'}", f"Flax3R (offline)={tmp_path / 'offline'}"]
     res = CliRunner().invoke(curves_cmd, args + ["-o", str(svg)])
     assert res.exit_code == 0, res.output
     text = svg.read_text()
-    assert text.startswith("<svg") and text.count("<polyline") == 6
+    assert text.startswith("<svg") and text.count("<polyline") == 6  # 3 panels x 2 series
+    assert "iFlax (bilevel)" in text and "Flax3R (offline)" in text
+    assert CliRunner().invoke(curves_cmd, ["nolabel"]).exit_code == 40
 
 
 def test_empty_inputs_are_errors(tmp_path):

@@ -9,7 +9,7 @@ from ..cli import emit, tool
 from ..exitcodes import BAD_INPUT, ToolError
 
 PANELS = (("failure_rate", "Failure rate"), ("osr", "Object-selection ratio"), ("ssp", "SSP"))
-SERIES_STYLE = (("iFlax (bilevel)", "#c0392b"), ("Flax3R (offline)", "#2c3e50"))
+COLOURS = ("#c0392b", "#2c3e50", "#27ae60", "#8e44ad")
 
 
 def _series(paths) -> list:
@@ -49,19 +49,23 @@ def render_svg(series: list) -> str:
 
 
 @click.command(name="curves")
-@click.argument("bilevel", nargs=-1, type=click.Path(dir_okay=False, exists=True))
-@click.option("--vs", "offline", multiple=True, type=click.Path(dir_okay=False, exists=True),
-              help="Summary files of the offline-trained checkpoints (repeatable).")
+@click.argument("series", nargs=-1, metavar="LABEL=DIR...")
 @click.option("-o", "--output", type=click.Path(dir_okay=False), default=None)
 @tool
-def main(bilevel, offline, output):
-    """Plot validation summaries (epoch-metrics --reports lines) per epoch: BILEVEL... vs --vs OFFLINE..."""
-    if not bilevel:
-        raise ToolError("no summary files given", BAD_INPUT)
-    series = [(SERIES_STYLE[0][0], SERIES_STYLE[0][1], _series(bilevel))]
-    if offline:
-        series.append((SERIES_STYLE[1][0], SERIES_STYLE[1][1], _series(offline)))
-    emit(render_svg(series), output)
+def main(series, output):
+    """Plot validation summaries per epoch, one line per LABEL=DIR (DIR/epoch-NN/summary.json)."""
+    if not series:
+        raise ToolError("no series given (LABEL=DIR)", BAD_INPUT)
+    lines = []
+    for i, item in enumerate(series):
+        label, sep, folder = item.partition("=")
+        if not sep or not Path(folder).is_dir():
+            raise ToolError(f"not LABEL=DIR with an existing DIR: {item}", BAD_INPUT)
+        files = sorted(Path(folder).glob("epoch-*/summary.json"))
+        if not files:
+            raise ToolError(f"no epoch-*/summary.json under {folder}", BAD_INPUT)
+        lines.append((label, COLOURS[i % len(COLOURS)], _series(files)))
+    emit(render_svg(lines), output)
 
 
 if __name__ == "__main__":
