@@ -169,7 +169,7 @@ method_args = $(subst =, ,$(subst :, ,$(wordlist 3,9,$(subst :, ,$(call method_s
 method_scorer = $(call field,2,$(call method_spec,$(1)))
 set_budget = $(call field,$(words $(subst :, ,$(call set_spec,$(1)))),$(call set_spec,$(1)))
 eval_tasks = $(sort $(basename $(notdir $(wildcard $(DATA)/test/$(1)/*.pddl))))
-eval_targets = $(foreach s,$(EVAL_SETS),$(foreach m,$(1),$(foreach t,$(call eval_tasks,$(s)),$(EVAL)/reports/$(s)/$(call field,1,$(m))/$(t).json)))
+eval_targets = $(foreach s,$(or $(2),$(EVAL_SETS)),$(foreach m,$(1),$(foreach t,$(call eval_tasks,$(s)),$(EVAL)/reports/$(s)/$(call field,1,$(m))/$(t).json)))
 
 eval: eval-scores
 	@$(MAKE) --no-print-directory eval-reports
@@ -188,9 +188,9 @@ $(EVAL)/scores/%/bilevel.jsonl: $(EVAL)/graphs/%.jsonl $(SHIPPED)
 eval-reports: $(call eval_targets,$(METHODS))
 
 eval-rules:
-	@$(MAKE) --no-print-directory eval-scores EVAL_SETS=$(RULES_SET)
-	@$(MAKE) --no-print-directory $(call eval_targets,$(filter ploi:%,$(METHODS)) $(RULE_METHODS)) EVAL_SETS=$(RULES_SET)
-	collect-results $(EVAL)/reports --sets $(RULES_SET) --methods "ploi $(foreach m,$(RULE_METHODS),$(call field,1,$(m)))" \
+	@$(MAKE) --no-print-directory eval-scores EVAL_SETS="$(RULES_SET)"
+	@$(MAKE) --no-print-directory $(call eval_targets,$(filter ploi:%,$(METHODS)) $(RULE_METHODS),$(RULES_SET))
+	collect-results $(EVAL)/reports --sets "$(RULES_SET)" --methods "ploi $(foreach m,$(RULE_METHODS),$(call field,1,$(m)))" \
 	  -o $(RESULTS)/$(DOMAIN)-rules.jsonl
 	tables $(RESULTS)/$(DOMAIN)-rules.jsonl -o $(RESULTS)/$(DOMAIN)-rules.md
 

@@ -18,8 +18,8 @@ TEST_GROUP_ARGS_12x12 := --size 12
 TEST_GROUP_MAX_10x10 := 150
 TEST_GROUP_MAX_12x12 := 30
 TEST_GROUP_COUNT_12x12 := 10
-# The relaxation-rule ablation runs on this test set with these rules.
-RULES_SET := 12x12-expert
+# The relaxation-rule ablation runs on these test sets (the hardest we have; the paper uses 15x15 expert).
+RULES_SET := 10x10-hard 12x12-hard 12x12-expert 10x10-medium
 RULES := RR1 RR2 RR3 RR4 RR5
 # How to generate one test set from its TEST_SETS entry (NAME:SIZE:LEVEL:BUDGET).
 test_gen = --size $(call field,2,$(1)) --level $(call field,3,$(1))

@@ -49,7 +49,11 @@ def render_tables(rows: list) -> str:
         per = [stats[(s, m)] for s in sets if (s, m) in stats]
         avg += [_fmt(sum(p["failure_rate"] for p in per) / len(per)),
                 f"{sum(p['wpt_pct'] for p in per) / len(per):.2f} %"]
-    out.append("| *Average* | | | " + " | ".join(avg) + " |")
+    out.append("| *Average over sets* | | | " + " | ".join(avg) + " |")
+    pooled = {m: summarize([r for s in sets for r in groups.get((s, m), [])]) for m in methods}
+    n_all = max(p["tasks"] for p in pooled.values())
+    out.append(f"| *All tasks pooled* | | {n_all} | " + " | ".join(
+        f"{_fmt(pooled[m]['failure_rate'])} | {pooled[m]['wpt']:.2f} ({pooled[m]['wpt_pct']:.1f} %)" for m in methods) + " |")
     out += ["", "### Object-selection ratio (OSR, solved tasks) and SSP", "",
             "| Set | " + " | ".join(f"{n} OSR | {n} SSP" for n in names) + " |",
             "|---|" + "---|---|" * len(methods)]
