@@ -40,8 +40,12 @@ def published(n: int) -> list:
 
 
 def generated(n: int, work: Path, seed: int) -> list:
+    """Return n 12x12 problems: the project's test sets when generated (data/mazenamo/test/12x12-*), else new ones."""
     if n <= 0:
         return []
+    ours = sorted(ROOT.glob("data/mazenamo/test/12x12-*/*.pddl"))
+    if len(ours) >= n:
+        return ours[:n]
     out = work / "maze12"
     proc = tool("gen-maze", "--size", 12, "--level", "any", "--count", n, "--seed", seed, "-o", out, check=False)
     if proc.returncode != 0:
@@ -75,13 +79,15 @@ def table_rows(sets: dict, configs: list, work: Path) -> list:
     rows = []
     for label, (problems, budget) in sets.items():
         row = {"set": label, "n": len(problems), "budget": budget}
-        for name, method, model in configs:
-            results = []
-            for p in problems:
+        by_config = {name: [] for name, _, _ in configs}
+        for p in problems:  # configurations interleaved per problem, so load drift hits them alike
+            for name, method, model in configs:
                 r = run_one(p, method, model, budget, work)
-                results.append(r)
+                by_config[name].append(r)
                 print(f"bench: {label} {p.name} {name}: {'solved' if r['solved'] else 'FAILED'} "
                       f"{r['time']:.2f}s ({r['stage']})", file=sys.stderr)
+        for name, _, _ in configs:
+            results = by_config[name]
             n = max(len(results), 1)
             row[name] = {"FR": sum(not r["solved"] for r in results) / n,
                          "WPT": sum(r["time"] for r in results) / n,

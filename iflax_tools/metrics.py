@@ -12,16 +12,19 @@ import math
 STAGES = ("expansion", "repair", "restart", "rollback", "fallback", "full", "none")
 
 
-def solved(report: dict) -> bool:
-    """Return True when the report holds a validated plan."""
-    return report.get("status") == "solved"
+def solved(report: dict, budget: float | None = None) -> bool:
+    """Return True when the report holds a validated plan, found within ``budget`` wall seconds if given.
+
+    The wall time includes the task's share of scoring, so a plan the planner found in time can still
+    come too late: that counts as a failure."""
+    if report.get("status") != "solved":
+        return False
+    return budget is None or float(report.get("wall_time", 0.0)) <= budget
 
 
 def planning_time(report: dict, budget: float) -> float:
-    """Return the task's weighted planning time: its wall time (with scoring) if solved, else the budget."""
-    if not solved(report):
-        return budget
-    return min(float(report.get("wall_time", budget)), budget)
+    """Return the task's weighted planning time: its wall time (with scoring) if solved in time, else the budget."""
+    return float(report["wall_time"]) if solved(report, budget) else budget
 
 
 def ssp_term(report: dict) -> float:
@@ -39,11 +42,11 @@ def summarize(reports: list, budget: float | None = None) -> dict:
         return {"tasks": 0}
     budgets = [float(budget if budget is not None else r.get("budget", math.nan)) for r in reports]
     times = [planning_time(r, b) for r, b in zip(reports, budgets)]
-    ok = [r for r in reports if solved(r)]
+    ok = [r for r, b in zip(reports, budgets) if solved(r, b)]
     osr = [r["selection_ratio"] for r in ok if r.get("selection_ratio") is not None]
     stages = {s: 0 for s in STAGES}
-    for r in reports:
-        stage = r.get("stage") if solved(r) else "none"
+    for r, b in zip(reports, budgets):
+        stage = r.get("stage") if solved(r, b) else "none"
         stages[stage if stage in stages else "none"] += 1
     return {
         "tasks": n,
@@ -53,6 +56,6 @@ def summarize(reports: list, budget: float | None = None) -> dict:
         "wpt_pct": 100 * sum(t / b for t, b in zip(times, budgets)) / n,
         "budget": budgets[0] if len(set(budgets)) == 1 else None,
         "osr": sum(osr) / len(osr) if osr else None,
-        "ssp": sum(ssp_term(r) for r in reports) / n,
+        "ssp": sum(ssp_term(r) if solved(r, b) else 0.0 for r, b in zip(reports, budgets)) / n,
         "stages": stages,
     }

@@ -22,6 +22,12 @@ def test_unsolved_counts_full_budget_and_zero_ssp():
     assert planning_time(r, 5.0) == 5.0 and ssp_term(r) == 0.0
 
 
+def test_a_plan_found_after_the_budget_is_a_failure():
+    late = report(t=5.2, budget=5.0)
+    assert planning_time(late, 5.0) == 5.0
+    assert summarize([late])["failure_rate"] == 1.0 and summarize([late])["stages"]["none"] == 1
+
+
 def test_ssp_is_capped_at_one():
     assert ssp_term(report(ev=10, nec=50)) == 1.0
     assert ssp_term(report(ev=100, nec=25)) == pytest.approx(0.25)
