@@ -1,0 +1,620 @@
+(define (problem sokomindplus_problem)
+  (:domain sokomindplus)
+  (:objects
+        r - robot
+        b0 - obj
+        b1 - obj
+        b2 - obj
+        b3 - obj
+        b4 - obj
+        b5 - obj
+        b6 - obj
+        b7 - obj
+        b8 - obj
+        b9 - obj
+        b10 - obj
+        b11 - obj
+        b12 - obj
+        b13 - obj
+        b14 - obj
+        b15 - obj
+        b16 - obj
+        b17 - obj
+        p0 - pos
+        p1 - pos
+        p2 - pos
+        p3 - pos
+        p4 - pos
+        p5 - pos
+        p6 - pos
+        p7 - pos
+        p8 - pos
+        p9 - pos
+        p10 - pos
+        p11 - pos
+        p12 - pos
+        p13 - pos
+        p14 - pos
+        p15 - pos
+        p16 - pos
+        p17 - pos
+        p18 - pos
+        p19 - pos
+        p20 - pos
+        p21 - pos
+        p22 - pos
+        p23 - pos
+        p24 - pos
+        p25 - pos
+        p26 - pos
+        p27 - pos
+        p28 - pos
+        p29 - pos
+        p30 - pos
+        p31 - pos
+        p32 - pos
+        p33 - pos
+        p34 - pos
+        p35 - pos
+        p36 - pos
+        p37 - pos
+        p38 - pos
+        p39 - pos
+        p40 - pos
+        p41 - pos
+        p42 - pos
+        p43 - pos
+        p44 - pos
+        p45 - pos
+        p46 - pos
+        p47 - pos
+        p48 - pos
+        p49 - pos
+        p50 - pos
+        p51 - pos
+        p52 - pos
+        p53 - pos
+        p54 - pos
+        p55 - pos
+        p56 - pos
+        p57 - pos
+        p58 - pos
+        p59 - pos
+        p60 - pos
+        p61 - pos
+        p62 - pos
+        p63 - pos
+        p64 - pos
+        p65 - pos
+        p66 - pos
+        p67 - pos
+        p68 - pos
+        p69 - pos
+        p70 - pos
+        p71 - pos
+        p72 - pos
+        p73 - pos
+        p74 - pos
+        p75 - pos
+        p76 - pos
+        p77 - pos
+        p78 - pos
+        p79 - pos
+        p80 - pos
+        p81 - pos
+        p82 - pos
+        p83 - pos
+        p84 - pos
+        p85 - pos
+        p86 - pos
+        p87 - pos
+        p88 - pos
+        p89 - pos
+        p90 - pos
+        p91 - pos
+        p92 - pos
+        p93 - pos
+        p94 - pos
+        p95 - pos
+        p96 - pos
+        p97 - pos
+        p98 - pos
+        p99 - pos
+  )
+  (:init
+        (rAt r p86)
+        (oAt b0 p30)
+        (isBox b0)
+        (oAt b1 p10)
+        (isBox b1)
+        (oAt b2 p19)
+        (isBox b2)
+        (oAt b3 p90)
+        (isBox b3)
+        (oAt b4 p58)
+        (isBox b4)
+        (oAt b5 p92)
+        (isBox b5)
+        (oAt b6 p51)
+        (isBox b6)
+        (oAt b7 p37)
+        (isBox b7)
+        (oAt b8 p74)
+        (isBox b8)
+        (oAt b9 p99)
+        (isBox b9)
+        (oAt b10 p75)
+        (isBox b10)
+        (oAt b11 p11)
+        (isBox b11)
+        (oAt b12 p25)
+        (isBox b12)
+        (oAt b13 p22)
+        (isBox b13)
+        (oAt b14 p42)
+        (isBox b14)
+        (oAt b15 p53)
+        (isBox b15)
+        (oAt b16 p32)
+        (isBox b16)
+        (oAt b17 p84)
+        (isBox b17)
+        (posEmpty p0)
+        (posEmpty p1)
+        (posEmpty p2)
+        (posEmpty p4)
+        (posEmpty p7)
+        (posEmpty p8)
+        (posEmpty p9)
+        (posEmpty p12)
+        (posEmpty p13)
+        (posEmpty p14)
+        (posEmpty p15)
+        (posEmpty p17)
+        (posEmpty p18)
+        (posEmpty p23)
+        (posEmpty p24)
+        (posEmpty p26)
+        (posEmpty p27)
+        (posEmpty p28)
+        (posEmpty p31)
+        (posEmpty p34)
+        (posEmpty p38)
+        (posEmpty p39)
+        (posEmpty p40)
+        (posEmpty p43)
+        (posEmpty p44)
+        (posEmpty p45)
+        (posEmpty p49)
+        (posEmpty p52)
+        (posEmpty p55)
+        (posEmpty p56)
+        (posEmpty p57)
+        (posEmpty p59)
+        (posEmpty p60)
+        (posEmpty p61)
+        (posEmpty p64)
+        (posEmpty p65)
+        (posEmpty p66)
+        (posEmpty p69)
+        (posEmpty p71)
+        (posEmpty p72)
+        (posEmpty p73)
+        (posEmpty p76)
+        (posEmpty p77)
+        (posEmpty p78)
+        (posEmpty p79)
+        (posEmpty p82)
+        (posEmpty p83)
+        (posEmpty p85)
+        (posEmpty p86)
+        (posEmpty p87)
+        (posEmpty p89)
+        (posEmpty p91)
+        (posEmpty p93)
+        (posEmpty p94)
+        (posEmpty p95)
+        (posEmpty p96)
+        (downTo p10 p0)
+        (upTo p0 p10)
+        (rightTo p1 p0)
+        (leftTo p0 p1)
+        (downTo p11 p1)
+        (upTo p1 p11)
+        (leftTo p0 p1)
+        (rightTo p1 p0)
+        (rightTo p2 p1)
+        (leftTo p1 p2)
+        (downTo p12 p2)
+        (upTo p2 p12)
+        (leftTo p1 p2)
+        (rightTo p2 p1)
+        (downTo p14 p4)
+        (upTo p4 p14)
+        (downTo p17 p7)
+        (upTo p7 p17)
+        (rightTo p8 p7)
+        (leftTo p7 p8)
+        (downTo p18 p8)
+        (upTo p8 p18)
+        (leftTo p7 p8)
+        (rightTo p8 p7)
+        (rightTo p9 p8)
+        (leftTo p8 p9)
+        (downTo p19 p9)
+        (upTo p9 p19)
+        (leftTo p8 p9)
+        (rightTo p9 p8)
+        (upTo p0 p10)
+        (downTo p10 p0)
+        (rightTo p11 p10)
+        (leftTo p10 p11)
+        (upTo p1 p11)
+        (downTo p11 p1)
+        (leftTo p10 p11)
+        (rightTo p11 p10)
+        (rightTo p12 p11)
+        (leftTo p11 p12)
+        (upTo p2 p12)
+        (downTo p12 p2)
+        (downTo p22 p12)
+        (upTo p12 p22)
+        (leftTo p11 p12)
+        (rightTo p12 p11)
+        (rightTo p13 p12)
+        (leftTo p12 p13)
+        (downTo p23 p13)
+        (upTo p13 p23)
+        (leftTo p12 p13)
+        (rightTo p13 p12)
+        (rightTo p14 p13)
+        (leftTo p13 p14)
+        (upTo p4 p14)
+        (downTo p14 p4)
+        (downTo p24 p14)
+        (upTo p14 p24)
+        (leftTo p13 p14)
+        (rightTo p14 p13)
+        (rightTo p15 p14)
+        (leftTo p14 p15)
+        (downTo p25 p15)
+        (upTo p15 p25)
+        (leftTo p14 p15)
+        (rightTo p15 p14)
+        (upTo p7 p17)
+        (downTo p17 p7)
+        (downTo p27 p17)
+        (upTo p17 p27)
+        (rightTo p18 p17)
+        (leftTo p17 p18)
+        (upTo p8 p18)
+        (downTo p18 p8)
+        (downTo p28 p18)
+        (upTo p18 p28)
+        (leftTo p17 p18)
+        (rightTo p18 p17)
+        (rightTo p19 p18)
+        (leftTo p18 p19)
+        (upTo p9 p19)
+        (downTo p19 p9)
+        (leftTo p18 p19)
+        (rightTo p19 p18)
+        (upTo p12 p22)
+        (downTo p22 p12)
+        (downTo p32 p22)
+        (upTo p22 p32)
+        (rightTo p23 p22)
+        (leftTo p22 p23)
+        (upTo p13 p23)
+        (downTo p23 p13)
+        (leftTo p22 p23)
+        (rightTo p23 p22)
+        (rightTo p24 p23)
+        (leftTo p23 p24)
+        (upTo p14 p24)
+        (downTo p24 p14)
+        (downTo p34 p24)
+        (upTo p24 p34)
+        (leftTo p23 p24)
+        (rightTo p24 p23)
+        (rightTo p25 p24)
+        (leftTo p24 p25)
+        (upTo p15 p25)
+        (downTo p25 p15)
+        (leftTo p24 p25)
+        (rightTo p25 p24)
+        (rightTo p26 p25)
+        (leftTo p25 p26)
+        (leftTo p25 p26)
+        (rightTo p26 p25)
+        (rightTo p27 p26)
+        (leftTo p26 p27)
+        (upTo p17 p27)
+        (downTo p27 p17)
+        (downTo p37 p27)
+        (upTo p27 p37)
+        (leftTo p26 p27)
+        (rightTo p27 p26)
+        (rightTo p28 p27)
+        (leftTo p27 p28)
+        (upTo p18 p28)
+        (downTo p28 p18)
+        (downTo p38 p28)
+        (upTo p28 p38)
+        (leftTo p27 p28)
+        (rightTo p28 p27)
+        (downTo p40 p30)
+        (upTo p30 p40)
+        (rightTo p31 p30)
+        (leftTo p30 p31)
+        (leftTo p30 p31)
+        (rightTo p31 p30)
+        (rightTo p32 p31)
+        (leftTo p31 p32)
+        (upTo p22 p32)
+        (downTo p32 p22)
+        (downTo p42 p32)
+        (upTo p32 p42)
+        (leftTo p31 p32)
+        (rightTo p32 p31)
+        (upTo p24 p34)
+        (downTo p34 p24)
+        (downTo p44 p34)
+        (upTo p34 p44)
+        (upTo p27 p37)
+        (downTo p37 p27)
+        (rightTo p38 p37)
+        (leftTo p37 p38)
+        (upTo p28 p38)
+        (downTo p38 p28)
+        (leftTo p37 p38)
+        (rightTo p38 p37)
+        (rightTo p39 p38)
+        (leftTo p38 p39)
+        (downTo p49 p39)
+        (upTo p39 p49)
+        (leftTo p38 p39)
+        (rightTo p39 p38)
+        (upTo p30 p40)
+        (downTo p40 p30)
+        (upTo p32 p42)
+        (downTo p42 p32)
+        (downTo p52 p42)
+        (upTo p42 p52)
+        (rightTo p43 p42)
+        (leftTo p42 p43)
+        (downTo p53 p43)
+        (upTo p43 p53)
+        (leftTo p42 p43)
+        (rightTo p43 p42)
+        (rightTo p44 p43)
+        (leftTo p43 p44)
+        (upTo p34 p44)
+        (downTo p44 p34)
+        (leftTo p43 p44)
+        (rightTo p44 p43)
+        (rightTo p45 p44)
+        (leftTo p44 p45)
+        (downTo p55 p45)
+        (upTo p45 p55)
+        (leftTo p44 p45)
+        (rightTo p45 p44)
+        (upTo p39 p49)
+        (downTo p49 p39)
+        (downTo p59 p49)
+        (upTo p49 p59)
+        (downTo p61 p51)
+        (upTo p51 p61)
+        (rightTo p52 p51)
+        (leftTo p51 p52)
+        (upTo p42 p52)
+        (downTo p52 p42)
+        (leftTo p51 p52)
+        (rightTo p52 p51)
+        (rightTo p53 p52)
+        (leftTo p52 p53)
+        (upTo p43 p53)
+        (downTo p53 p43)
+        (leftTo p52 p53)
+        (rightTo p53 p52)
+        (upTo p45 p55)
+        (downTo p55 p45)
+        (downTo p65 p55)
+        (upTo p55 p65)
+        (rightTo p56 p55)
+        (leftTo p55 p56)
+        (downTo p66 p56)
+        (upTo p56 p66)
+        (leftTo p55 p56)
+        (rightTo p56 p55)
+        (rightTo p57 p56)
+        (leftTo p56 p57)
+        (leftTo p56 p57)
+        (rightTo p57 p56)
+        (rightTo p58 p57)
+        (leftTo p57 p58)
+        (leftTo p57 p58)
+        (rightTo p58 p57)
+        (rightTo p59 p58)
+        (leftTo p58 p59)
+        (upTo p49 p59)
+        (downTo p59 p49)
+        (downTo p69 p59)
+        (upTo p59 p69)
+        (leftTo p58 p59)
+        (rightTo p59 p58)
+        (rightTo p61 p60)
+        (leftTo p60 p61)
+        (upTo p51 p61)
+        (downTo p61 p51)
+        (downTo p71 p61)
+        (upTo p61 p71)
+        (leftTo p60 p61)
+        (rightTo p61 p60)
+        (downTo p74 p64)
+        (upTo p64 p74)
+        (rightTo p65 p64)
+        (leftTo p64 p65)
+        (upTo p55 p65)
+        (downTo p65 p55)
+        (downTo p75 p65)
+        (upTo p65 p75)
+        (leftTo p64 p65)
+        (rightTo p65 p64)
+        (rightTo p66 p65)
+        (leftTo p65 p66)
+        (upTo p56 p66)
+        (downTo p66 p56)
+        (downTo p76 p66)
+        (upTo p66 p76)
+        (leftTo p65 p66)
+        (rightTo p66 p65)
+        (upTo p59 p69)
+        (downTo p69 p59)
+        (downTo p79 p69)
+        (upTo p69 p79)
+        (upTo p61 p71)
+        (downTo p71 p61)
+        (rightTo p72 p71)
+        (leftTo p71 p72)
+        (downTo p82 p72)
+        (upTo p72 p82)
+        (leftTo p71 p72)
+        (rightTo p72 p71)
+        (rightTo p73 p72)
+        (leftTo p72 p73)
+        (downTo p83 p73)
+        (upTo p73 p83)
+        (leftTo p72 p73)
+        (rightTo p73 p72)
+        (rightTo p74 p73)
+        (leftTo p73 p74)
+        (upTo p64 p74)
+        (downTo p74 p64)
+        (downTo p84 p74)
+        (upTo p74 p84)
+        (leftTo p73 p74)
+        (rightTo p74 p73)
+        (rightTo p75 p74)
+        (leftTo p74 p75)
+        (upTo p65 p75)
+        (downTo p75 p65)
+        (downTo p85 p75)
+        (upTo p75 p85)
+        (leftTo p74 p75)
+        (rightTo p75 p74)
+        (rightTo p76 p75)
+        (leftTo p75 p76)
+        (upTo p66 p76)
+        (downTo p76 p66)
+        (downTo p86 p76)
+        (upTo p76 p86)
+        (leftTo p75 p76)
+        (rightTo p76 p75)
+        (rightTo p77 p76)
+        (leftTo p76 p77)
+        (downTo p87 p77)
+        (upTo p77 p87)
+        (leftTo p76 p77)
+        (rightTo p77 p76)
+        (rightTo p78 p77)
+        (leftTo p77 p78)
+        (leftTo p77 p78)
+        (rightTo p78 p77)
+        (rightTo p79 p78)
+        (leftTo p78 p79)
+        (upTo p69 p79)
+        (downTo p79 p69)
+        (downTo p89 p79)
+        (upTo p79 p89)
+        (leftTo p78 p79)
+        (rightTo p79 p78)
+        (upTo p72 p82)
+        (downTo p82 p72)
+        (downTo p92 p82)
+        (upTo p82 p92)
+        (rightTo p83 p82)
+        (leftTo p82 p83)
+        (upTo p73 p83)
+        (downTo p83 p73)
+        (downTo p93 p83)
+        (upTo p83 p93)
+        (leftTo p82 p83)
+        (rightTo p83 p82)
+        (rightTo p84 p83)
+        (leftTo p83 p84)
+        (upTo p74 p84)
+        (downTo p84 p74)
+        (downTo p94 p84)
+        (upTo p84 p94)
+        (leftTo p83 p84)
+        (rightTo p84 p83)
+        (rightTo p85 p84)
+        (leftTo p84 p85)
+        (upTo p75 p85)
+        (downTo p85 p75)
+        (downTo p95 p85)
+        (upTo p85 p95)
+        (leftTo p84 p85)
+        (rightTo p85 p84)
+        (rightTo p86 p85)
+        (leftTo p85 p86)
+        (upTo p76 p86)
+        (downTo p86 p76)
+        (downTo p96 p86)
+        (upTo p86 p96)
+        (leftTo p85 p86)
+        (rightTo p86 p85)
+        (rightTo p87 p86)
+        (leftTo p86 p87)
+        (upTo p77 p87)
+        (downTo p87 p77)
+        (leftTo p86 p87)
+        (rightTo p87 p86)
+        (upTo p79 p89)
+        (downTo p89 p79)
+        (downTo p99 p89)
+        (upTo p89 p99)
+        (rightTo p91 p90)
+        (leftTo p90 p91)
+        (leftTo p90 p91)
+        (rightTo p91 p90)
+        (rightTo p92 p91)
+        (leftTo p91 p92)
+        (upTo p82 p92)
+        (downTo p92 p82)
+        (leftTo p91 p92)
+        (rightTo p92 p91)
+        (rightTo p93 p92)
+        (leftTo p92 p93)
+        (upTo p83 p93)
+        (downTo p93 p83)
+        (leftTo p92 p93)
+        (rightTo p93 p92)
+        (rightTo p94 p93)
+        (leftTo p93 p94)
+        (upTo p84 p94)
+        (downTo p94 p84)
+        (leftTo p93 p94)
+        (rightTo p94 p93)
+        (rightTo p95 p94)
+        (leftTo p94 p95)
+        (upTo p85 p95)
+        (downTo p95 p85)
+        (leftTo p94 p95)
+        (rightTo p95 p94)
+        (rightTo p96 p95)
+        (leftTo p95 p96)
+        (upTo p86 p96)
+        (downTo p96 p86)
+        (leftTo p95 p96)
+        (rightTo p96 p95)
+        (upTo p89 p99)
+        (downTo p99 p89)
+  )
+  (:goal
+        (and
+          (oAt b17 p94)
+        )
+  )
+)

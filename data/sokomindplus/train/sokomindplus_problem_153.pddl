@@ -1,0 +1,577 @@
+(define (problem sokomindplus_problem)
+  (:domain sokomindplus)
+  (:objects
+        r - robot
+        b0 - obj
+        b1 - obj
+        b2 - obj
+        b3 - obj
+        b4 - obj
+        b5 - obj
+        b6 - obj
+        b7 - obj
+        b8 - obj
+        p0 - pos
+        p1 - pos
+        p2 - pos
+        p3 - pos
+        p4 - pos
+        p5 - pos
+        p6 - pos
+        p7 - pos
+        p8 - pos
+        p9 - pos
+        p10 - pos
+        p11 - pos
+        p12 - pos
+        p13 - pos
+        p14 - pos
+        p15 - pos
+        p16 - pos
+        p17 - pos
+        p18 - pos
+        p19 - pos
+        p20 - pos
+        p21 - pos
+        p22 - pos
+        p23 - pos
+        p24 - pos
+        p25 - pos
+        p26 - pos
+        p27 - pos
+        p28 - pos
+        p29 - pos
+        p30 - pos
+        p31 - pos
+        p32 - pos
+        p33 - pos
+        p34 - pos
+        p35 - pos
+        p36 - pos
+        p37 - pos
+        p38 - pos
+        p39 - pos
+        p40 - pos
+        p41 - pos
+        p42 - pos
+        p43 - pos
+        p44 - pos
+        p45 - pos
+        p46 - pos
+        p47 - pos
+        p48 - pos
+        p49 - pos
+        p50 - pos
+        p51 - pos
+        p52 - pos
+        p53 - pos
+        p54 - pos
+        p55 - pos
+        p56 - pos
+        p57 - pos
+        p58 - pos
+        p59 - pos
+        p60 - pos
+        p61 - pos
+        p62 - pos
+        p63 - pos
+        p64 - pos
+        p65 - pos
+        p66 - pos
+        p67 - pos
+        p68 - pos
+        p69 - pos
+        p70 - pos
+        p71 - pos
+        p72 - pos
+        p73 - pos
+        p74 - pos
+        p75 - pos
+        p76 - pos
+        p77 - pos
+        p78 - pos
+        p79 - pos
+        p80 - pos
+        p81 - pos
+        p82 - pos
+        p83 - pos
+        p84 - pos
+        p85 - pos
+        p86 - pos
+        p87 - pos
+        p88 - pos
+        p89 - pos
+        p90 - pos
+        p91 - pos
+        p92 - pos
+        p93 - pos
+        p94 - pos
+        p95 - pos
+        p96 - pos
+        p97 - pos
+        p98 - pos
+        p99 - pos
+  )
+  (:init
+        (rAt r p64)
+        (oAt b0 p25)
+        (isBox b0)
+        (oAt b1 p99)
+        (isBox b1)
+        (oAt b2 p72)
+        (isBox b2)
+        (oAt b3 p44)
+        (isBox b3)
+        (oAt b4 p9)
+        (isBox b4)
+        (oAt b5 p96)
+        (isBox b5)
+        (oAt b6 p39)
+        (isBox b6)
+        (oAt b7 p31)
+        (isBox b7)
+        (oAt b8 p46)
+        (isBox b8)
+        (posEmpty p1)
+        (posEmpty p3)
+        (posEmpty p4)
+        (posEmpty p5)
+        (posEmpty p6)
+        (posEmpty p10)
+        (posEmpty p11)
+        (posEmpty p12)
+        (posEmpty p16)
+        (posEmpty p17)
+        (posEmpty p19)
+        (posEmpty p20)
+        (posEmpty p21)
+        (posEmpty p22)
+        (posEmpty p23)
+        (posEmpty p24)
+        (posEmpty p26)
+        (posEmpty p27)
+        (posEmpty p29)
+        (posEmpty p30)
+        (posEmpty p32)
+        (posEmpty p34)
+        (posEmpty p36)
+        (posEmpty p37)
+        (posEmpty p40)
+        (posEmpty p41)
+        (posEmpty p45)
+        (posEmpty p47)
+        (posEmpty p48)
+        (posEmpty p51)
+        (posEmpty p52)
+        (posEmpty p53)
+        (posEmpty p55)
+        (posEmpty p57)
+        (posEmpty p58)
+        (posEmpty p59)
+        (posEmpty p61)
+        (posEmpty p62)
+        (posEmpty p63)
+        (posEmpty p64)
+        (posEmpty p67)
+        (posEmpty p68)
+        (posEmpty p69)
+        (posEmpty p70)
+        (posEmpty p71)
+        (posEmpty p73)
+        (posEmpty p74)
+        (posEmpty p75)
+        (posEmpty p76)
+        (posEmpty p78)
+        (posEmpty p81)
+        (posEmpty p82)
+        (posEmpty p83)
+        (posEmpty p84)
+        (posEmpty p86)
+        (posEmpty p87)
+        (posEmpty p88)
+        (posEmpty p90)
+        (posEmpty p92)
+        (posEmpty p94)
+        (posEmpty p95)
+        (posEmpty p97)
+        (posEmpty p98)
+        (downTo p11 p1)
+        (upTo p1 p11)
+        (rightTo p4 p3)
+        (leftTo p3 p4)
+        (leftTo p3 p4)
+        (rightTo p4 p3)
+        (rightTo p5 p4)
+        (leftTo p4 p5)
+        (leftTo p4 p5)
+        (rightTo p5 p4)
+        (rightTo p6 p5)
+        (leftTo p5 p6)
+        (downTo p16 p6)
+        (upTo p6 p16)
+        (leftTo p5 p6)
+        (rightTo p6 p5)
+        (downTo p19 p9)
+        (upTo p9 p19)
+        (downTo p20 p10)
+        (upTo p10 p20)
+        (rightTo p11 p10)
+        (leftTo p10 p11)
+        (upTo p1 p11)
+        (downTo p11 p1)
+        (downTo p21 p11)
+        (upTo p11 p21)
+        (leftTo p10 p11)
+        (rightTo p11 p10)
+        (rightTo p12 p11)
+        (leftTo p11 p12)
+        (downTo p22 p12)
+        (upTo p12 p22)
+        (leftTo p11 p12)
+        (rightTo p12 p11)
+        (upTo p6 p16)
+        (downTo p16 p6)
+        (downTo p26 p16)
+        (upTo p16 p26)
+        (rightTo p17 p16)
+        (leftTo p16 p17)
+        (downTo p27 p17)
+        (upTo p17 p27)
+        (leftTo p16 p17)
+        (rightTo p17 p16)
+        (upTo p9 p19)
+        (downTo p19 p9)
+        (downTo p29 p19)
+        (upTo p19 p29)
+        (upTo p10 p20)
+        (downTo p20 p10)
+        (downTo p30 p20)
+        (upTo p20 p30)
+        (rightTo p21 p20)
+        (leftTo p20 p21)
+        (upTo p11 p21)
+        (downTo p21 p11)
+        (downTo p31 p21)
+        (upTo p21 p31)
+        (leftTo p20 p21)
+        (rightTo p21 p20)
+        (rightTo p22 p21)
+        (leftTo p21 p22)
+        (upTo p12 p22)
+        (downTo p22 p12)
+        (downTo p32 p22)
+        (upTo p22 p32)
+        (leftTo p21 p22)
+        (rightTo p22 p21)
+        (rightTo p23 p22)
+        (leftTo p22 p23)
+        (leftTo p22 p23)
+        (rightTo p23 p22)
+        (rightTo p24 p23)
+        (leftTo p23 p24)
+        (downTo p34 p24)
+        (upTo p24 p34)
+        (leftTo p23 p24)
+        (rightTo p24 p23)
+        (rightTo p25 p24)
+        (leftTo p24 p25)
+        (leftTo p24 p25)
+        (rightTo p25 p24)
+        (rightTo p26 p25)
+        (leftTo p25 p26)
+        (upTo p16 p26)
+        (downTo p26 p16)
+        (downTo p36 p26)
+        (upTo p26 p36)
+        (leftTo p25 p26)
+        (rightTo p26 p25)
+        (rightTo p27 p26)
+        (leftTo p26 p27)
+        (upTo p17 p27)
+        (downTo p27 p17)
+        (downTo p37 p27)
+        (upTo p27 p37)
+        (leftTo p26 p27)
+        (rightTo p27 p26)
+        (upTo p19 p29)
+        (downTo p29 p19)
+        (downTo p39 p29)
+        (upTo p29 p39)
+        (upTo p20 p30)
+        (downTo p30 p20)
+        (downTo p40 p30)
+        (upTo p30 p40)
+        (rightTo p31 p30)
+        (leftTo p30 p31)
+        (upTo p21 p31)
+        (downTo p31 p21)
+        (downTo p41 p31)
+        (upTo p31 p41)
+        (leftTo p30 p31)
+        (rightTo p31 p30)
+        (rightTo p32 p31)
+        (leftTo p31 p32)
+        (upTo p22 p32)
+        (downTo p32 p22)
+        (leftTo p31 p32)
+        (rightTo p32 p31)
+        (upTo p24 p34)
+        (downTo p34 p24)
+        (downTo p44 p34)
+        (upTo p34 p44)
+        (upTo p26 p36)
+        (downTo p36 p26)
+        (downTo p46 p36)
+        (upTo p36 p46)
+        (rightTo p37 p36)
+        (leftTo p36 p37)
+        (upTo p27 p37)
+        (downTo p37 p27)
+        (downTo p47 p37)
+        (upTo p37 p47)
+        (leftTo p36 p37)
+        (rightTo p37 p36)
+        (upTo p29 p39)
+        (downTo p39 p29)
+        (upTo p30 p40)
+        (downTo p40 p30)
+        (rightTo p41 p40)
+        (leftTo p40 p41)
+        (upTo p31 p41)
+        (downTo p41 p31)
+        (downTo p51 p41)
+        (upTo p41 p51)
+        (leftTo p40 p41)
+        (rightTo p41 p40)
+        (upTo p34 p44)
+        (downTo p44 p34)
+        (rightTo p45 p44)
+        (leftTo p44 p45)
+        (downTo p55 p45)
+        (upTo p45 p55)
+        (leftTo p44 p45)
+        (rightTo p45 p44)
+        (rightTo p46 p45)
+        (leftTo p45 p46)
+        (upTo p36 p46)
+        (downTo p46 p36)
+        (leftTo p45 p46)
+        (rightTo p46 p45)
+        (rightTo p47 p46)
+        (leftTo p46 p47)
+        (upTo p37 p47)
+        (downTo p47 p37)
+        (downTo p57 p47)
+        (upTo p47 p57)
+        (leftTo p46 p47)
+        (rightTo p47 p46)
+        (rightTo p48 p47)
+        (leftTo p47 p48)
+        (downTo p58 p48)
+        (upTo p48 p58)
+        (leftTo p47 p48)
+        (rightTo p48 p47)
+        (upTo p41 p51)
+        (downTo p51 p41)
+        (downTo p61 p51)
+        (upTo p51 p61)
+        (rightTo p52 p51)
+        (leftTo p51 p52)
+        (downTo p62 p52)
+        (upTo p52 p62)
+        (leftTo p51 p52)
+        (rightTo p52 p51)
+        (rightTo p53 p52)
+        (leftTo p52 p53)
+        (downTo p63 p53)
+        (upTo p53 p63)
+        (leftTo p52 p53)
+        (rightTo p53 p52)
+        (upTo p45 p55)
+        (downTo p55 p45)
+        (upTo p47 p57)
+        (downTo p57 p47)
+        (downTo p67 p57)
+        (upTo p57 p67)
+        (rightTo p58 p57)
+        (leftTo p57 p58)
+        (upTo p48 p58)
+        (downTo p58 p48)
+        (downTo p68 p58)
+        (upTo p58 p68)
+        (leftTo p57 p58)
+        (rightTo p58 p57)
+        (rightTo p59 p58)
+        (leftTo p58 p59)
+        (downTo p69 p59)
+        (upTo p59 p69)
+        (leftTo p58 p59)
+        (rightTo p59 p58)
+        (upTo p51 p61)
+        (downTo p61 p51)
+        (downTo p71 p61)
+        (upTo p61 p71)
+        (rightTo p62 p61)
+        (leftTo p61 p62)
+        (upTo p52 p62)
+        (downTo p62 p52)
+        (downTo p72 p62)
+        (upTo p62 p72)
+        (leftTo p61 p62)
+        (rightTo p62 p61)
+        (rightTo p63 p62)
+        (leftTo p62 p63)
+        (upTo p53 p63)
+        (downTo p63 p53)
+        (downTo p73 p63)
+        (upTo p63 p73)
+        (leftTo p62 p63)
+        (rightTo p63 p62)
+        (rightTo p64 p63)
+        (leftTo p63 p64)
+        (downTo p74 p64)
+        (upTo p64 p74)
+        (leftTo p63 p64)
+        (rightTo p64 p63)
+        (upTo p57 p67)
+        (downTo p67 p57)
+        (rightTo p68 p67)
+        (leftTo p67 p68)
+        (upTo p58 p68)
+        (downTo p68 p58)
+        (downTo p78 p68)
+        (upTo p68 p78)
+        (leftTo p67 p68)
+        (rightTo p68 p67)
+        (rightTo p69 p68)
+        (leftTo p68 p69)
+        (upTo p59 p69)
+        (downTo p69 p59)
+        (leftTo p68 p69)
+        (rightTo p69 p68)
+        (rightTo p71 p70)
+        (leftTo p70 p71)
+        (upTo p61 p71)
+        (downTo p71 p61)
+        (downTo p81 p71)
+        (upTo p71 p81)
+        (leftTo p70 p71)
+        (rightTo p71 p70)
+        (rightTo p72 p71)
+        (leftTo p71 p72)
+        (upTo p62 p72)
+        (downTo p72 p62)
+        (downTo p82 p72)
+        (upTo p72 p82)
+        (leftTo p71 p72)
+        (rightTo p72 p71)
+        (rightTo p73 p72)
+        (leftTo p72 p73)
+        (upTo p63 p73)
+        (downTo p73 p63)
+        (downTo p83 p73)
+        (upTo p73 p83)
+        (leftTo p72 p73)
+        (rightTo p73 p72)
+        (rightTo p74 p73)
+        (leftTo p73 p74)
+        (upTo p64 p74)
+        (downTo p74 p64)
+        (downTo p84 p74)
+        (upTo p74 p84)
+        (leftTo p73 p74)
+        (rightTo p74 p73)
+        (rightTo p75 p74)
+        (leftTo p74 p75)
+        (leftTo p74 p75)
+        (rightTo p75 p74)
+        (rightTo p76 p75)
+        (leftTo p75 p76)
+        (downTo p86 p76)
+        (upTo p76 p86)
+        (leftTo p75 p76)
+        (rightTo p76 p75)
+        (upTo p68 p78)
+        (downTo p78 p68)
+        (downTo p88 p78)
+        (upTo p78 p88)
+        (upTo p71 p81)
+        (downTo p81 p71)
+        (rightTo p82 p81)
+        (leftTo p81 p82)
+        (upTo p72 p82)
+        (downTo p82 p72)
+        (downTo p92 p82)
+        (upTo p82 p92)
+        (leftTo p81 p82)
+        (rightTo p82 p81)
+        (rightTo p83 p82)
+        (leftTo p82 p83)
+        (upTo p73 p83)
+        (downTo p83 p73)
+        (leftTo p82 p83)
+        (rightTo p83 p82)
+        (rightTo p84 p83)
+        (leftTo p83 p84)
+        (upTo p74 p84)
+        (downTo p84 p74)
+        (downTo p94 p84)
+        (upTo p84 p94)
+        (leftTo p83 p84)
+        (rightTo p84 p83)
+        (upTo p76 p86)
+        (downTo p86 p76)
+        (downTo p96 p86)
+        (upTo p86 p96)
+        (rightTo p87 p86)
+        (leftTo p86 p87)
+        (downTo p97 p87)
+        (upTo p87 p97)
+        (leftTo p86 p87)
+        (rightTo p87 p86)
+        (rightTo p88 p87)
+        (leftTo p87 p88)
+        (upTo p78 p88)
+        (downTo p88 p78)
+        (downTo p98 p88)
+        (upTo p88 p98)
+        (leftTo p87 p88)
+        (rightTo p88 p87)
+        (upTo p82 p92)
+        (downTo p92 p82)
+        (upTo p84 p94)
+        (downTo p94 p84)
+        (rightTo p95 p94)
+        (leftTo p94 p95)
+        (leftTo p94 p95)
+        (rightTo p95 p94)
+        (rightTo p96 p95)
+        (leftTo p95 p96)
+        (upTo p86 p96)
+        (downTo p96 p86)
+        (leftTo p95 p96)
+        (rightTo p96 p95)
+        (rightTo p97 p96)
+        (leftTo p96 p97)
+        (upTo p87 p97)
+        (downTo p97 p87)
+        (leftTo p96 p97)
+        (rightTo p97 p96)
+        (rightTo p98 p97)
+        (leftTo p97 p98)
+        (upTo p88 p98)
+        (downTo p98 p88)
+        (leftTo p97 p98)
+        (rightTo p98 p97)
+        (rightTo p99 p98)
+        (leftTo p98 p99)
+        (leftTo p98 p99)
+        (rightTo p99 p98)
+  )
+  (:goal
+        (and
+          (oAt b0 p61)
+          (oAt b2 p53)
+        )
+  )
+)

@@ -1,0 +1,598 @@
+(define (problem sokomindplus_problem)
+  (:domain sokomindplus)
+  (:objects
+        r - robot
+        b0 - obj
+        b1 - obj
+        b2 - obj
+        b3 - obj
+        b4 - obj
+        b5 - obj
+        b6 - obj
+        b7 - obj
+        b8 - obj
+        b9 - obj
+        b10 - obj
+        b11 - obj
+        b12 - obj
+        p0 - pos
+        p1 - pos
+        p2 - pos
+        p3 - pos
+        p4 - pos
+        p5 - pos
+        p6 - pos
+        p7 - pos
+        p8 - pos
+        p9 - pos
+        p10 - pos
+        p11 - pos
+        p12 - pos
+        p13 - pos
+        p14 - pos
+        p15 - pos
+        p16 - pos
+        p17 - pos
+        p18 - pos
+        p19 - pos
+        p20 - pos
+        p21 - pos
+        p22 - pos
+        p23 - pos
+        p24 - pos
+        p25 - pos
+        p26 - pos
+        p27 - pos
+        p28 - pos
+        p29 - pos
+        p30 - pos
+        p31 - pos
+        p32 - pos
+        p33 - pos
+        p34 - pos
+        p35 - pos
+        p36 - pos
+        p37 - pos
+        p38 - pos
+        p39 - pos
+        p40 - pos
+        p41 - pos
+        p42 - pos
+        p43 - pos
+        p44 - pos
+        p45 - pos
+        p46 - pos
+        p47 - pos
+        p48 - pos
+        p49 - pos
+        p50 - pos
+        p51 - pos
+        p52 - pos
+        p53 - pos
+        p54 - pos
+        p55 - pos
+        p56 - pos
+        p57 - pos
+        p58 - pos
+        p59 - pos
+        p60 - pos
+        p61 - pos
+        p62 - pos
+        p63 - pos
+        p64 - pos
+        p65 - pos
+        p66 - pos
+        p67 - pos
+        p68 - pos
+        p69 - pos
+        p70 - pos
+        p71 - pos
+        p72 - pos
+        p73 - pos
+        p74 - pos
+        p75 - pos
+        p76 - pos
+        p77 - pos
+        p78 - pos
+        p79 - pos
+        p80 - pos
+        p81 - pos
+        p82 - pos
+        p83 - pos
+        p84 - pos
+        p85 - pos
+        p86 - pos
+        p87 - pos
+        p88 - pos
+        p89 - pos
+        p90 - pos
+        p91 - pos
+        p92 - pos
+        p93 - pos
+        p94 - pos
+        p95 - pos
+        p96 - pos
+        p97 - pos
+        p98 - pos
+        p99 - pos
+  )
+  (:init
+        (rAt r p29)
+        (oAt b0 p23)
+        (isBox b0)
+        (oAt b1 p86)
+        (isBox b1)
+        (oAt b2 p35)
+        (isBox b2)
+        (oAt b3 p76)
+        (isBox b3)
+        (oAt b4 p96)
+        (isBox b4)
+        (oAt b5 p5)
+        (isBox b5)
+        (oAt b6 p94)
+        (isBox b6)
+        (oAt b7 p26)
+        (isBox b7)
+        (oAt b8 p14)
+        (isBox b8)
+        (oAt b9 p20)
+        (isBox b9)
+        (oAt b10 p31)
+        (isBox b10)
+        (oAt b11 p78)
+        (isBox b11)
+        (oAt b12 p38)
+        (isBox b12)
+        (posEmpty p0)
+        (posEmpty p1)
+        (posEmpty p2)
+        (posEmpty p3)
+        (posEmpty p4)
+        (posEmpty p6)
+        (posEmpty p7)
+        (posEmpty p9)
+        (posEmpty p11)
+        (posEmpty p12)
+        (posEmpty p13)
+        (posEmpty p15)
+        (posEmpty p17)
+        (posEmpty p19)
+        (posEmpty p21)
+        (posEmpty p25)
+        (posEmpty p28)
+        (posEmpty p29)
+        (posEmpty p30)
+        (posEmpty p32)
+        (posEmpty p33)
+        (posEmpty p36)
+        (posEmpty p37)
+        (posEmpty p40)
+        (posEmpty p42)
+        (posEmpty p43)
+        (posEmpty p44)
+        (posEmpty p45)
+        (posEmpty p46)
+        (posEmpty p47)
+        (posEmpty p48)
+        (posEmpty p49)
+        (posEmpty p50)
+        (posEmpty p53)
+        (posEmpty p54)
+        (posEmpty p55)
+        (posEmpty p57)
+        (posEmpty p59)
+        (posEmpty p60)
+        (posEmpty p61)
+        (posEmpty p62)
+        (posEmpty p63)
+        (posEmpty p65)
+        (posEmpty p68)
+        (posEmpty p69)
+        (posEmpty p74)
+        (posEmpty p75)
+        (posEmpty p77)
+        (posEmpty p80)
+        (posEmpty p81)
+        (posEmpty p83)
+        (posEmpty p84)
+        (posEmpty p85)
+        (posEmpty p87)
+        (posEmpty p88)
+        (posEmpty p89)
+        (posEmpty p91)
+        (posEmpty p92)
+        (posEmpty p95)
+        (posEmpty p97)
+        (posEmpty p98)
+        (rightTo p1 p0)
+        (leftTo p0 p1)
+        (downTo p11 p1)
+        (upTo p1 p11)
+        (leftTo p0 p1)
+        (rightTo p1 p0)
+        (rightTo p2 p1)
+        (leftTo p1 p2)
+        (downTo p12 p2)
+        (upTo p2 p12)
+        (leftTo p1 p2)
+        (rightTo p2 p1)
+        (rightTo p3 p2)
+        (leftTo p2 p3)
+        (downTo p13 p3)
+        (upTo p3 p13)
+        (leftTo p2 p3)
+        (rightTo p3 p2)
+        (rightTo p4 p3)
+        (leftTo p3 p4)
+        (downTo p14 p4)
+        (upTo p4 p14)
+        (leftTo p3 p4)
+        (rightTo p4 p3)
+        (rightTo p5 p4)
+        (leftTo p4 p5)
+        (downTo p15 p5)
+        (upTo p5 p15)
+        (leftTo p4 p5)
+        (rightTo p5 p4)
+        (rightTo p6 p5)
+        (leftTo p5 p6)
+        (leftTo p5 p6)
+        (rightTo p6 p5)
+        (rightTo p7 p6)
+        (leftTo p6 p7)
+        (downTo p17 p7)
+        (upTo p7 p17)
+        (leftTo p6 p7)
+        (rightTo p7 p6)
+        (downTo p19 p9)
+        (upTo p9 p19)
+        (upTo p1 p11)
+        (downTo p11 p1)
+        (downTo p21 p11)
+        (upTo p11 p21)
+        (rightTo p12 p11)
+        (leftTo p11 p12)
+        (upTo p2 p12)
+        (downTo p12 p2)
+        (leftTo p11 p12)
+        (rightTo p12 p11)
+        (rightTo p13 p12)
+        (leftTo p12 p13)
+        (upTo p3 p13)
+        (downTo p13 p3)
+        (downTo p23 p13)
+        (upTo p13 p23)
+        (leftTo p12 p13)
+        (rightTo p13 p12)
+        (rightTo p14 p13)
+        (leftTo p13 p14)
+        (upTo p4 p14)
+        (downTo p14 p4)
+        (leftTo p13 p14)
+        (rightTo p14 p13)
+        (rightTo p15 p14)
+        (leftTo p14 p15)
+        (upTo p5 p15)
+        (downTo p15 p5)
+        (downTo p25 p15)
+        (upTo p15 p25)
+        (leftTo p14 p15)
+        (rightTo p15 p14)
+        (upTo p7 p17)
+        (downTo p17 p7)
+        (upTo p9 p19)
+        (downTo p19 p9)
+        (downTo p29 p19)
+        (upTo p19 p29)
+        (downTo p30 p20)
+        (upTo p20 p30)
+        (rightTo p21 p20)
+        (leftTo p20 p21)
+        (upTo p11 p21)
+        (downTo p21 p11)
+        (downTo p31 p21)
+        (upTo p21 p31)
+        (leftTo p20 p21)
+        (rightTo p21 p20)
+        (upTo p13 p23)
+        (downTo p23 p13)
+        (downTo p33 p23)
+        (upTo p23 p33)
+        (upTo p15 p25)
+        (downTo p25 p15)
+        (downTo p35 p25)
+        (upTo p25 p35)
+        (rightTo p26 p25)
+        (leftTo p25 p26)
+        (downTo p36 p26)
+        (upTo p26 p36)
+        (leftTo p25 p26)
+        (rightTo p26 p25)
+        (downTo p38 p28)
+        (upTo p28 p38)
+        (rightTo p29 p28)
+        (leftTo p28 p29)
+        (upTo p19 p29)
+        (downTo p29 p19)
+        (leftTo p28 p29)
+        (rightTo p29 p28)
+        (upTo p20 p30)
+        (downTo p30 p20)
+        (downTo p40 p30)
+        (upTo p30 p40)
+        (rightTo p31 p30)
+        (leftTo p30 p31)
+        (upTo p21 p31)
+        (downTo p31 p21)
+        (leftTo p30 p31)
+        (rightTo p31 p30)
+        (rightTo p32 p31)
+        (leftTo p31 p32)
+        (downTo p42 p32)
+        (upTo p32 p42)
+        (leftTo p31 p32)
+        (rightTo p32 p31)
+        (rightTo p33 p32)
+        (leftTo p32 p33)
+        (upTo p23 p33)
+        (downTo p33 p23)
+        (downTo p43 p33)
+        (upTo p33 p43)
+        (leftTo p32 p33)
+        (rightTo p33 p32)
+        (upTo p25 p35)
+        (downTo p35 p25)
+        (downTo p45 p35)
+        (upTo p35 p45)
+        (rightTo p36 p35)
+        (leftTo p35 p36)
+        (upTo p26 p36)
+        (downTo p36 p26)
+        (downTo p46 p36)
+        (upTo p36 p46)
+        (leftTo p35 p36)
+        (rightTo p36 p35)
+        (rightTo p37 p36)
+        (leftTo p36 p37)
+        (downTo p47 p37)
+        (upTo p37 p47)
+        (leftTo p36 p37)
+        (rightTo p37 p36)
+        (rightTo p38 p37)
+        (leftTo p37 p38)
+        (upTo p28 p38)
+        (downTo p38 p28)
+        (downTo p48 p38)
+        (upTo p38 p48)
+        (leftTo p37 p38)
+        (rightTo p38 p37)
+        (upTo p30 p40)
+        (downTo p40 p30)
+        (downTo p50 p40)
+        (upTo p40 p50)
+        (upTo p32 p42)
+        (downTo p42 p32)
+        (rightTo p43 p42)
+        (leftTo p42 p43)
+        (upTo p33 p43)
+        (downTo p43 p33)
+        (downTo p53 p43)
+        (upTo p43 p53)
+        (leftTo p42 p43)
+        (rightTo p43 p42)
+        (rightTo p44 p43)
+        (leftTo p43 p44)
+        (downTo p54 p44)
+        (upTo p44 p54)
+        (leftTo p43 p44)
+        (rightTo p44 p43)
+        (rightTo p45 p44)
+        (leftTo p44 p45)
+        (upTo p35 p45)
+        (downTo p45 p35)
+        (downTo p55 p45)
+        (upTo p45 p55)
+        (leftTo p44 p45)
+        (rightTo p45 p44)
+        (rightTo p46 p45)
+        (leftTo p45 p46)
+        (upTo p36 p46)
+        (downTo p46 p36)
+        (leftTo p45 p46)
+        (rightTo p46 p45)
+        (rightTo p47 p46)
+        (leftTo p46 p47)
+        (upTo p37 p47)
+        (downTo p47 p37)
+        (downTo p57 p47)
+        (upTo p47 p57)
+        (leftTo p46 p47)
+        (rightTo p47 p46)
+        (rightTo p48 p47)
+        (leftTo p47 p48)
+        (upTo p38 p48)
+        (downTo p48 p38)
+        (leftTo p47 p48)
+        (rightTo p48 p47)
+        (rightTo p49 p48)
+        (leftTo p48 p49)
+        (downTo p59 p49)
+        (upTo p49 p59)
+        (leftTo p48 p49)
+        (rightTo p49 p48)
+        (upTo p40 p50)
+        (downTo p50 p40)
+        (downTo p60 p50)
+        (upTo p50 p60)
+        (upTo p43 p53)
+        (downTo p53 p43)
+        (downTo p63 p53)
+        (upTo p53 p63)
+        (rightTo p54 p53)
+        (leftTo p53 p54)
+        (upTo p44 p54)
+        (downTo p54 p44)
+        (leftTo p53 p54)
+        (rightTo p54 p53)
+        (rightTo p55 p54)
+        (leftTo p54 p55)
+        (upTo p45 p55)
+        (downTo p55 p45)
+        (downTo p65 p55)
+        (upTo p55 p65)
+        (leftTo p54 p55)
+        (rightTo p55 p54)
+        (upTo p47 p57)
+        (downTo p57 p47)
+        (upTo p49 p59)
+        (downTo p59 p49)
+        (downTo p69 p59)
+        (upTo p59 p69)
+        (upTo p50 p60)
+        (downTo p60 p50)
+        (rightTo p61 p60)
+        (leftTo p60 p61)
+        (leftTo p60 p61)
+        (rightTo p61 p60)
+        (rightTo p62 p61)
+        (leftTo p61 p62)
+        (leftTo p61 p62)
+        (rightTo p62 p61)
+        (rightTo p63 p62)
+        (leftTo p62 p63)
+        (upTo p53 p63)
+        (downTo p63 p53)
+        (leftTo p62 p63)
+        (rightTo p63 p62)
+        (upTo p55 p65)
+        (downTo p65 p55)
+        (downTo p75 p65)
+        (upTo p65 p75)
+        (downTo p78 p68)
+        (upTo p68 p78)
+        (rightTo p69 p68)
+        (leftTo p68 p69)
+        (upTo p59 p69)
+        (downTo p69 p59)
+        (leftTo p68 p69)
+        (rightTo p69 p68)
+        (downTo p84 p74)
+        (upTo p74 p84)
+        (rightTo p75 p74)
+        (leftTo p74 p75)
+        (upTo p65 p75)
+        (downTo p75 p65)
+        (downTo p85 p75)
+        (upTo p75 p85)
+        (leftTo p74 p75)
+        (rightTo p75 p74)
+        (rightTo p76 p75)
+        (leftTo p75 p76)
+        (downTo p86 p76)
+        (upTo p76 p86)
+        (leftTo p75 p76)
+        (rightTo p76 p75)
+        (rightTo p77 p76)
+        (leftTo p76 p77)
+        (downTo p87 p77)
+        (upTo p77 p87)
+        (leftTo p76 p77)
+        (rightTo p77 p76)
+        (rightTo p78 p77)
+        (leftTo p77 p78)
+        (upTo p68 p78)
+        (downTo p78 p68)
+        (downTo p88 p78)
+        (upTo p78 p88)
+        (leftTo p77 p78)
+        (rightTo p78 p77)
+        (rightTo p81 p80)
+        (leftTo p80 p81)
+        (downTo p91 p81)
+        (upTo p81 p91)
+        (leftTo p80 p81)
+        (rightTo p81 p80)
+        (rightTo p84 p83)
+        (leftTo p83 p84)
+        (upTo p74 p84)
+        (downTo p84 p74)
+        (downTo p94 p84)
+        (upTo p84 p94)
+        (leftTo p83 p84)
+        (rightTo p84 p83)
+        (rightTo p85 p84)
+        (leftTo p84 p85)
+        (upTo p75 p85)
+        (downTo p85 p75)
+        (downTo p95 p85)
+        (upTo p85 p95)
+        (leftTo p84 p85)
+        (rightTo p85 p84)
+        (rightTo p86 p85)
+        (leftTo p85 p86)
+        (upTo p76 p86)
+        (downTo p86 p76)
+        (downTo p96 p86)
+        (upTo p86 p96)
+        (leftTo p85 p86)
+        (rightTo p86 p85)
+        (rightTo p87 p86)
+        (leftTo p86 p87)
+        (upTo p77 p87)
+        (downTo p87 p77)
+        (downTo p97 p87)
+        (upTo p87 p97)
+        (leftTo p86 p87)
+        (rightTo p87 p86)
+        (rightTo p88 p87)
+        (leftTo p87 p88)
+        (upTo p78 p88)
+        (downTo p88 p78)
+        (downTo p98 p88)
+        (upTo p88 p98)
+        (leftTo p87 p88)
+        (rightTo p88 p87)
+        (rightTo p89 p88)
+        (leftTo p88 p89)
+        (leftTo p88 p89)
+        (rightTo p89 p88)
+        (upTo p81 p91)
+        (downTo p91 p81)
+        (rightTo p92 p91)
+        (leftTo p91 p92)
+        (leftTo p91 p92)
+        (rightTo p92 p91)
+        (upTo p84 p94)
+        (downTo p94 p84)
+        (rightTo p95 p94)
+        (leftTo p94 p95)
+        (upTo p85 p95)
+        (downTo p95 p85)
+        (leftTo p94 p95)
+        (rightTo p95 p94)
+        (rightTo p96 p95)
+        (leftTo p95 p96)
+        (upTo p86 p96)
+        (downTo p96 p86)
+        (leftTo p95 p96)
+        (rightTo p96 p95)
+        (rightTo p97 p96)
+        (leftTo p96 p97)
+        (upTo p87 p97)
+        (downTo p97 p87)
+        (leftTo p96 p97)
+        (rightTo p97 p96)
+        (rightTo p98 p97)
+        (leftTo p97 p98)
+        (upTo p88 p98)
+        (downTo p98 p88)
+        (leftTo p97 p98)
+        (rightTo p98 p97)
+  )
+  (:goal
+        (and
+          (oAt b10 p2)
+        )
+  )
+)

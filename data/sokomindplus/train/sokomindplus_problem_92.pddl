@@ -1,0 +1,588 @@
+(define (problem sokomindplus_problem)
+  (:domain sokomindplus)
+  (:objects
+        r - robot
+        b0 - obj
+        b1 - obj
+        b2 - obj
+        b3 - obj
+        b4 - obj
+        b5 - obj
+        b6 - obj
+        b7 - obj
+        b8 - obj
+        b9 - obj
+        b10 - obj
+        p0 - pos
+        p1 - pos
+        p2 - pos
+        p3 - pos
+        p4 - pos
+        p5 - pos
+        p6 - pos
+        p7 - pos
+        p8 - pos
+        p9 - pos
+        p10 - pos
+        p11 - pos
+        p12 - pos
+        p13 - pos
+        p14 - pos
+        p15 - pos
+        p16 - pos
+        p17 - pos
+        p18 - pos
+        p19 - pos
+        p20 - pos
+        p21 - pos
+        p22 - pos
+        p23 - pos
+        p24 - pos
+        p25 - pos
+        p26 - pos
+        p27 - pos
+        p28 - pos
+        p29 - pos
+        p30 - pos
+        p31 - pos
+        p32 - pos
+        p33 - pos
+        p34 - pos
+        p35 - pos
+        p36 - pos
+        p37 - pos
+        p38 - pos
+        p39 - pos
+        p40 - pos
+        p41 - pos
+        p42 - pos
+        p43 - pos
+        p44 - pos
+        p45 - pos
+        p46 - pos
+        p47 - pos
+        p48 - pos
+        p49 - pos
+        p50 - pos
+        p51 - pos
+        p52 - pos
+        p53 - pos
+        p54 - pos
+        p55 - pos
+        p56 - pos
+        p57 - pos
+        p58 - pos
+        p59 - pos
+        p60 - pos
+        p61 - pos
+        p62 - pos
+        p63 - pos
+        p64 - pos
+        p65 - pos
+        p66 - pos
+        p67 - pos
+        p68 - pos
+        p69 - pos
+        p70 - pos
+        p71 - pos
+        p72 - pos
+        p73 - pos
+        p74 - pos
+        p75 - pos
+        p76 - pos
+        p77 - pos
+        p78 - pos
+        p79 - pos
+        p80 - pos
+        p81 - pos
+        p82 - pos
+        p83 - pos
+        p84 - pos
+        p85 - pos
+        p86 - pos
+        p87 - pos
+        p88 - pos
+        p89 - pos
+        p90 - pos
+        p91 - pos
+        p92 - pos
+        p93 - pos
+        p94 - pos
+        p95 - pos
+        p96 - pos
+        p97 - pos
+        p98 - pos
+        p99 - pos
+  )
+  (:init
+        (rAt r p22)
+        (oAt b0 p92)
+        (isBox b0)
+        (oAt b1 p59)
+        (isBox b1)
+        (oAt b2 p66)
+        (isBox b2)
+        (oAt b3 p23)
+        (isBox b3)
+        (oAt b4 p35)
+        (isBox b4)
+        (oAt b5 p24)
+        (isBox b5)
+        (oAt b6 p60)
+        (isBox b6)
+        (oAt b7 p70)
+        (isBox b7)
+        (oAt b8 p75)
+        (isBox b8)
+        (oAt b9 p81)
+        (isBox b9)
+        (oAt b10 p37)
+        (isBox b10)
+        (posEmpty p0)
+        (posEmpty p1)
+        (posEmpty p2)
+        (posEmpty p3)
+        (posEmpty p4)
+        (posEmpty p6)
+        (posEmpty p9)
+        (posEmpty p10)
+        (posEmpty p11)
+        (posEmpty p12)
+        (posEmpty p13)
+        (posEmpty p14)
+        (posEmpty p15)
+        (posEmpty p16)
+        (posEmpty p18)
+        (posEmpty p20)
+        (posEmpty p21)
+        (posEmpty p22)
+        (posEmpty p26)
+        (posEmpty p27)
+        (posEmpty p28)
+        (posEmpty p29)
+        (posEmpty p30)
+        (posEmpty p31)
+        (posEmpty p33)
+        (posEmpty p34)
+        (posEmpty p36)
+        (posEmpty p38)
+        (posEmpty p39)
+        (posEmpty p44)
+        (posEmpty p45)
+        (posEmpty p46)
+        (posEmpty p47)
+        (posEmpty p49)
+        (posEmpty p52)
+        (posEmpty p53)
+        (posEmpty p54)
+        (posEmpty p55)
+        (posEmpty p58)
+        (posEmpty p61)
+        (posEmpty p62)
+        (posEmpty p63)
+        (posEmpty p64)
+        (posEmpty p65)
+        (posEmpty p67)
+        (posEmpty p69)
+        (posEmpty p71)
+        (posEmpty p78)
+        (posEmpty p79)
+        (posEmpty p82)
+        (posEmpty p83)
+        (posEmpty p84)
+        (posEmpty p88)
+        (posEmpty p89)
+        (posEmpty p90)
+        (posEmpty p91)
+        (posEmpty p93)
+        (posEmpty p94)
+        (posEmpty p95)
+        (posEmpty p97)
+        (posEmpty p99)
+        (downTo p10 p0)
+        (upTo p0 p10)
+        (rightTo p1 p0)
+        (leftTo p0 p1)
+        (downTo p11 p1)
+        (upTo p1 p11)
+        (leftTo p0 p1)
+        (rightTo p1 p0)
+        (rightTo p2 p1)
+        (leftTo p1 p2)
+        (downTo p12 p2)
+        (upTo p2 p12)
+        (leftTo p1 p2)
+        (rightTo p2 p1)
+        (rightTo p3 p2)
+        (leftTo p2 p3)
+        (downTo p13 p3)
+        (upTo p3 p13)
+        (leftTo p2 p3)
+        (rightTo p3 p2)
+        (rightTo p4 p3)
+        (leftTo p3 p4)
+        (downTo p14 p4)
+        (upTo p4 p14)
+        (leftTo p3 p4)
+        (rightTo p4 p3)
+        (downTo p16 p6)
+        (upTo p6 p16)
+        (upTo p0 p10)
+        (downTo p10 p0)
+        (downTo p20 p10)
+        (upTo p10 p20)
+        (rightTo p11 p10)
+        (leftTo p10 p11)
+        (upTo p1 p11)
+        (downTo p11 p1)
+        (downTo p21 p11)
+        (upTo p11 p21)
+        (leftTo p10 p11)
+        (rightTo p11 p10)
+        (rightTo p12 p11)
+        (leftTo p11 p12)
+        (upTo p2 p12)
+        (downTo p12 p2)
+        (downTo p22 p12)
+        (upTo p12 p22)
+        (leftTo p11 p12)
+        (rightTo p12 p11)
+        (rightTo p13 p12)
+        (leftTo p12 p13)
+        (upTo p3 p13)
+        (downTo p13 p3)
+        (downTo p23 p13)
+        (upTo p13 p23)
+        (leftTo p12 p13)
+        (rightTo p13 p12)
+        (rightTo p14 p13)
+        (leftTo p13 p14)
+        (upTo p4 p14)
+        (downTo p14 p4)
+        (downTo p24 p14)
+        (upTo p14 p24)
+        (leftTo p13 p14)
+        (rightTo p14 p13)
+        (rightTo p15 p14)
+        (leftTo p14 p15)
+        (leftTo p14 p15)
+        (rightTo p15 p14)
+        (rightTo p16 p15)
+        (leftTo p15 p16)
+        (upTo p6 p16)
+        (downTo p16 p6)
+        (downTo p26 p16)
+        (upTo p16 p26)
+        (leftTo p15 p16)
+        (rightTo p16 p15)
+        (downTo p28 p18)
+        (upTo p18 p28)
+        (upTo p10 p20)
+        (downTo p20 p10)
+        (downTo p30 p20)
+        (upTo p20 p30)
+        (rightTo p21 p20)
+        (leftTo p20 p21)
+        (upTo p11 p21)
+        (downTo p21 p11)
+        (downTo p31 p21)
+        (upTo p21 p31)
+        (leftTo p20 p21)
+        (rightTo p21 p20)
+        (rightTo p22 p21)
+        (leftTo p21 p22)
+        (upTo p12 p22)
+        (downTo p22 p12)
+        (leftTo p21 p22)
+        (rightTo p22 p21)
+        (rightTo p23 p22)
+        (leftTo p22 p23)
+        (upTo p13 p23)
+        (downTo p23 p13)
+        (downTo p33 p23)
+        (upTo p23 p33)
+        (leftTo p22 p23)
+        (rightTo p23 p22)
+        (rightTo p24 p23)
+        (leftTo p23 p24)
+        (upTo p14 p24)
+        (downTo p24 p14)
+        (downTo p34 p24)
+        (upTo p24 p34)
+        (leftTo p23 p24)
+        (rightTo p24 p23)
+        (upTo p16 p26)
+        (downTo p26 p16)
+        (downTo p36 p26)
+        (upTo p26 p36)
+        (rightTo p27 p26)
+        (leftTo p26 p27)
+        (downTo p37 p27)
+        (upTo p27 p37)
+        (leftTo p26 p27)
+        (rightTo p27 p26)
+        (rightTo p28 p27)
+        (leftTo p27 p28)
+        (upTo p18 p28)
+        (downTo p28 p18)
+        (downTo p38 p28)
+        (upTo p28 p38)
+        (leftTo p27 p28)
+        (rightTo p28 p27)
+        (rightTo p29 p28)
+        (leftTo p28 p29)
+        (downTo p39 p29)
+        (upTo p29 p39)
+        (leftTo p28 p29)
+        (rightTo p29 p28)
+        (upTo p20 p30)
+        (downTo p30 p20)
+        (rightTo p31 p30)
+        (leftTo p30 p31)
+        (upTo p21 p31)
+        (downTo p31 p21)
+        (leftTo p30 p31)
+        (rightTo p31 p30)
+        (upTo p23 p33)
+        (downTo p33 p23)
+        (rightTo p34 p33)
+        (leftTo p33 p34)
+        (upTo p24 p34)
+        (downTo p34 p24)
+        (downTo p44 p34)
+        (upTo p34 p44)
+        (leftTo p33 p34)
+        (rightTo p34 p33)
+        (rightTo p35 p34)
+        (leftTo p34 p35)
+        (downTo p45 p35)
+        (upTo p35 p45)
+        (leftTo p34 p35)
+        (rightTo p35 p34)
+        (rightTo p36 p35)
+        (leftTo p35 p36)
+        (upTo p26 p36)
+        (downTo p36 p26)
+        (downTo p46 p36)
+        (upTo p36 p46)
+        (leftTo p35 p36)
+        (rightTo p36 p35)
+        (rightTo p37 p36)
+        (leftTo p36 p37)
+        (upTo p27 p37)
+        (downTo p37 p27)
+        (downTo p47 p37)
+        (upTo p37 p47)
+        (leftTo p36 p37)
+        (rightTo p37 p36)
+        (rightTo p38 p37)
+        (leftTo p37 p38)
+        (upTo p28 p38)
+        (downTo p38 p28)
+        (leftTo p37 p38)
+        (rightTo p38 p37)
+        (rightTo p39 p38)
+        (leftTo p38 p39)
+        (upTo p29 p39)
+        (downTo p39 p29)
+        (downTo p49 p39)
+        (upTo p39 p49)
+        (leftTo p38 p39)
+        (rightTo p39 p38)
+        (upTo p34 p44)
+        (downTo p44 p34)
+        (downTo p54 p44)
+        (upTo p44 p54)
+        (rightTo p45 p44)
+        (leftTo p44 p45)
+        (upTo p35 p45)
+        (downTo p45 p35)
+        (downTo p55 p45)
+        (upTo p45 p55)
+        (leftTo p44 p45)
+        (rightTo p45 p44)
+        (rightTo p46 p45)
+        (leftTo p45 p46)
+        (upTo p36 p46)
+        (downTo p46 p36)
+        (leftTo p45 p46)
+        (rightTo p46 p45)
+        (rightTo p47 p46)
+        (leftTo p46 p47)
+        (upTo p37 p47)
+        (downTo p47 p37)
+        (leftTo p46 p47)
+        (rightTo p47 p46)
+        (upTo p39 p49)
+        (downTo p49 p39)
+        (downTo p59 p49)
+        (upTo p49 p59)
+        (downTo p62 p52)
+        (upTo p52 p62)
+        (rightTo p53 p52)
+        (leftTo p52 p53)
+        (downTo p63 p53)
+        (upTo p53 p63)
+        (leftTo p52 p53)
+        (rightTo p53 p52)
+        (rightTo p54 p53)
+        (leftTo p53 p54)
+        (upTo p44 p54)
+        (downTo p54 p44)
+        (downTo p64 p54)
+        (upTo p54 p64)
+        (leftTo p53 p54)
+        (rightTo p54 p53)
+        (rightTo p55 p54)
+        (leftTo p54 p55)
+        (upTo p45 p55)
+        (downTo p55 p45)
+        (downTo p65 p55)
+        (upTo p55 p65)
+        (leftTo p54 p55)
+        (rightTo p55 p54)
+        (rightTo p59 p58)
+        (leftTo p58 p59)
+        (upTo p49 p59)
+        (downTo p59 p49)
+        (downTo p69 p59)
+        (upTo p59 p69)
+        (leftTo p58 p59)
+        (rightTo p59 p58)
+        (downTo p70 p60)
+        (upTo p60 p70)
+        (rightTo p61 p60)
+        (leftTo p60 p61)
+        (downTo p71 p61)
+        (upTo p61 p71)
+        (leftTo p60 p61)
+        (rightTo p61 p60)
+        (rightTo p62 p61)
+        (leftTo p61 p62)
+        (upTo p52 p62)
+        (downTo p62 p52)
+        (leftTo p61 p62)
+        (rightTo p62 p61)
+        (rightTo p63 p62)
+        (leftTo p62 p63)
+        (upTo p53 p63)
+        (downTo p63 p53)
+        (leftTo p62 p63)
+        (rightTo p63 p62)
+        (rightTo p64 p63)
+        (leftTo p63 p64)
+        (upTo p54 p64)
+        (downTo p64 p54)
+        (leftTo p63 p64)
+        (rightTo p64 p63)
+        (rightTo p65 p64)
+        (leftTo p64 p65)
+        (upTo p55 p65)
+        (downTo p65 p55)
+        (downTo p75 p65)
+        (upTo p65 p75)
+        (leftTo p64 p65)
+        (rightTo p65 p64)
+        (rightTo p66 p65)
+        (leftTo p65 p66)
+        (leftTo p65 p66)
+        (rightTo p66 p65)
+        (rightTo p67 p66)
+        (leftTo p66 p67)
+        (leftTo p66 p67)
+        (rightTo p67 p66)
+        (upTo p59 p69)
+        (downTo p69 p59)
+        (downTo p79 p69)
+        (upTo p69 p79)
+        (upTo p60 p70)
+        (downTo p70 p60)
+        (rightTo p71 p70)
+        (leftTo p70 p71)
+        (upTo p61 p71)
+        (downTo p71 p61)
+        (downTo p81 p71)
+        (upTo p71 p81)
+        (leftTo p70 p71)
+        (rightTo p71 p70)
+        (upTo p65 p75)
+        (downTo p75 p65)
+        (downTo p88 p78)
+        (upTo p78 p88)
+        (rightTo p79 p78)
+        (leftTo p78 p79)
+        (upTo p69 p79)
+        (downTo p79 p69)
+        (downTo p89 p79)
+        (upTo p79 p89)
+        (leftTo p78 p79)
+        (rightTo p79 p78)
+        (upTo p71 p81)
+        (downTo p81 p71)
+        (downTo p91 p81)
+        (upTo p81 p91)
+        (rightTo p82 p81)
+        (leftTo p81 p82)
+        (downTo p92 p82)
+        (upTo p82 p92)
+        (leftTo p81 p82)
+        (rightTo p82 p81)
+        (rightTo p83 p82)
+        (leftTo p82 p83)
+        (downTo p93 p83)
+        (upTo p83 p93)
+        (leftTo p82 p83)
+        (rightTo p83 p82)
+        (rightTo p84 p83)
+        (leftTo p83 p84)
+        (downTo p94 p84)
+        (upTo p84 p94)
+        (leftTo p83 p84)
+        (rightTo p84 p83)
+        (upTo p78 p88)
+        (downTo p88 p78)
+        (rightTo p89 p88)
+        (leftTo p88 p89)
+        (upTo p79 p89)
+        (downTo p89 p79)
+        (downTo p99 p89)
+        (upTo p89 p99)
+        (leftTo p88 p89)
+        (rightTo p89 p88)
+        (rightTo p91 p90)
+        (leftTo p90 p91)
+        (upTo p81 p91)
+        (downTo p91 p81)
+        (leftTo p90 p91)
+        (rightTo p91 p90)
+        (rightTo p92 p91)
+        (leftTo p91 p92)
+        (upTo p82 p92)
+        (downTo p92 p82)
+        (leftTo p91 p92)
+        (rightTo p92 p91)
+        (rightTo p93 p92)
+        (leftTo p92 p93)
+        (upTo p83 p93)
+        (downTo p93 p83)
+        (leftTo p92 p93)
+        (rightTo p93 p92)
+        (rightTo p94 p93)
+        (leftTo p93 p94)
+        (upTo p84 p94)
+        (downTo p94 p84)
+        (leftTo p93 p94)
+        (rightTo p94 p93)
+        (rightTo p95 p94)
+        (leftTo p94 p95)
+        (leftTo p94 p95)
+        (rightTo p95 p94)
+        (upTo p89 p99)
+        (downTo p99 p89)
+  )
+  (:goal
+        (and
+          (oAt b4 p1)
+        )
+  )
+)
