@@ -76,6 +76,13 @@ def _kill_group(proc: subprocess.Popen) -> None:
     proc.wait()
 
 
+def _kill_stragglers(proc: subprocess.Popen) -> None:
+    try:
+        os.killpg(proc.pid, signal.SIGKILL)
+    except (ProcessLookupError, PermissionError):
+        pass
+
+
 def run_killable(cmd: list, timeout: float, cwd: str | None = None) -> tuple:
     """Run ``cmd`` in its own process group; return (exit code or None on timeout, stdout, elapsed)."""
     start = time.monotonic()
@@ -84,6 +91,7 @@ def run_killable(cmd: list, timeout: float, cwd: str | None = None) -> tuple:
     )
     try:
         out, _ = proc.communicate(timeout=max(timeout, 0.01))
+        _kill_stragglers(proc)  # a driver that died (or was killed) may leave its search process behind
         return proc.returncode, out, time.monotonic() - start
     except subprocess.TimeoutExpired:
         _kill_group(proc)

@@ -84,3 +84,35 @@ def test_published_8x8_plan_validates(tmp_path):
     assert res.returncode == 0, res.stderr
     check = run_tool("validate", "--domain", dom, prob, out)
     assert check.returncode == 0, check.stderr
+
+
+def test_killed_planner_is_a_planner_error_and_leaves_nothing(tmp_path):
+    """Kill Fast Downward's search process under a running `plan`: one line, exit 30, no process left."""
+    import os
+    import signal
+    import subprocess
+    import time
+
+    from conftest import BIN
+
+    env = dict(os.environ, TMPDIR=str(tmp_path))
+    out = tmp_path / "plan.txt"
+    proc = subprocess.Popen([str(BIN / "plan"), "--domain", PIGEONS, str(TEST_DATA / "pigeons-hard.pddl"),
+                             "--time-limit", "60", "-o", str(out), "--report", str(tmp_path / "r.json")],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
+    deadline = time.monotonic() + 30
+    search = []
+    while not search and time.monotonic() < deadline:
+        time.sleep(0.1)
+        search = [p for p in fd_processes_of(str(tmp_path)) if "bin/downward" in
+                  open(f"/proc/{p}/cmdline", "rb").read().replace(b"\0", b" ").decode(errors="replace")]
+    assert search, "the search process never started"
+    for pid in search:
+        os.kill(pid, signal.SIGKILL)
+    stdout, stderr = proc.communicate(timeout=30)
+    assert proc.returncode == exitcodes.PLANNER_ERROR
+    assert stdout == "" and len(stderr.strip().splitlines()) == 1
+    assert stderr.strip().splitlines()[-1].startswith("plan: error:")
+    assert not out.exists()
+    assert json.loads((tmp_path / "r.json").read_text())["status"] == "error"
+    assert fd_processes_of(str(tmp_path)) == []
