@@ -201,7 +201,7 @@ $(EVAL)/reports/%.json:
 	scorer=$(call method_scorer,$(word 2,$(subst /, ,$*))); \
 	if [ $$scorer = none ]; then in=$(DATA)/test/$$s/$$t.pddl; else in=$(EVAL)/scores/$$s/$$scorer/$$t.json; fi; \
 	rc=0; plan3r $(call method_args,$(word 2,$(subst /, ,$*))) --budget $(call scaled,$(call set_budget,$(word 1,$(subst /, ,$*)))) \
-	  --ssp $$in -o /dev/null --report $@ 2> $(@:.json=.log) || rc=$$?; \
+	  --ssp $$in --report $@ > /dev/null 2> $(@:.json=.log) || rc=$$?; \
 	[ $$rc -eq 0 ] || [ $$rc -eq 12 ] || { cat $(@:.json=.log) >&2; exit $$rc; }
 
 results:
@@ -231,7 +231,7 @@ $(VAL_DIR)/scores.jsonl: $(VAL)/graphs.jsonl
 	score -m $(VAL_MODEL) $< --each $(VAL_DIR)/scores -o $@
 $(VAL_DIR)/reports/%.json: $(VAL_DIR)/scores.jsonl
 	@mkdir -p $(@D)
-	@rc=0; plan3r --budget $(call scaled,$(VAL_BUDGET)) --ssp $(VAL_DIR)/scores/$*.json -o /dev/null --report $@ \
+	@rc=0; plan3r --budget $(call scaled,$(VAL_BUDGET)) --ssp $(VAL_DIR)/scores/$*.json --report $@ > /dev/null \
 	  2> $(@:.json=.log) || rc=$$?; [ $$rc -eq 0 ] || [ $$rc -eq 12 ] || { cat $(@:.json=.log) >&2; exit $$rc; }
 $(VAL_DIR)/summary.json: $(VAL_TASKS:%=$(VAL_DIR)/reports/%.json)
 	epoch-metrics --reports $(VAL_DIR)/reports --budget $(call scaled,$(VAL_BUDGET)) -o $@

@@ -11,14 +11,27 @@ from .exitcodes import PLANNER_ERROR, ToolError
 
 
 def atomic_write(path, text: str) -> None:
-    """Write ``text`` to ``path`` through a temporary file in the same folder, so no partial file is left."""
+    """Write ``text`` to ``path`` atomically (see `atomic_write_with`)."""
+    atomic_write_with(path, lambda f: f.write(text), binary=False)
+
+
+def atomic_write_with(path, write, binary: bool = True) -> None:
+    """Call ``write(file)`` on a temporary file beside ``path``, then move it there: no partial file is left.
+
+    A path that exists and is not a regular file (/dev/null, a FIFO, /dev/stdout) is written in place:
+    replacing it would put a plain file where the device was."""
     path = Path(path)
+    mode = "wb" if binary else "w"
+    if path.exists() and not path.is_file():
+        with open(path, mode) as f:
+            write(f)
+        return
     if path.parent and not path.parent.exists():
         path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", dir=str(path.parent))
     try:
-        with os.fdopen(fd, "w") as f:
-            f.write(text)
+        with os.fdopen(fd, mode) as f:
+            write(f)
         umask = os.umask(0)
         os.umask(umask)
         os.chmod(tmp, 0o666 & ~umask)  # mkstemp makes 0600; an artifact is as readable as any new file

@@ -128,20 +128,10 @@ class Model:
 
     def save(self, path) -> None:
         """Write the model file atomically."""
-        import tempfile
+        from .files import atomic_write_with
 
-        path = str(path)
-        folder = os.path.dirname(os.path.abspath(path))
-        os.makedirs(folder, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(prefix=f".{os.path.basename(path)}.", dir=folder)
-        os.close(fd)
-        try:
-            torch.save(self.to_file_dict(), tmp)
-            os.replace(tmp, path)
-        except BaseException:
-            if os.path.exists(tmp):
-                os.unlink(tmp)
-            raise
+        data = self.to_file_dict()
+        atomic_write_with(path, lambda f: torch.save(data, f))
 
     def check_record(self, record: dict, where: str = "record") -> None:
         """Raise a ToolError (MODEL_ERROR) when a graph record is of another domain or vocabulary."""
