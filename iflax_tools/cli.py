@@ -9,12 +9,12 @@ import functools
 import json
 import signal
 import sys
-from pathlib import Path
 
 import click
 
 from .exitcodes import BAD_INPUT, INTERNAL_ERROR, ToolError
 from .files import atomic_write  # also imported from here by the tools
+from .pddl_task import read_text
 
 
 def tool(fn):
@@ -58,17 +58,9 @@ def emit(text: str, output=None) -> None:
 
 def read_input(path) -> str:
     """Return the text of a file or of stdin ('-'); a ToolError when unreadable or empty."""
-    if str(path) == "-":
-        text = sys.stdin.read()
-        where = "stdin"
-    else:
-        try:
-            text = Path(path).read_text()
-        except OSError as err:
-            raise ToolError(f"cannot read {path}: {err.strerror}", BAD_INPUT) from None
-        where = str(path)
+    text = read_text(path)
     if not text.strip():
-        raise ToolError(f"empty input: {where}", BAD_INPUT)
+        raise ToolError(f"empty input: {'stdin' if str(path) == '-' else path}", BAD_INPUT)
     return text
 
 

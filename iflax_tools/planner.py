@@ -101,16 +101,21 @@ def run_killable(cmd: list, timeout: float, cwd: str | None = None) -> tuple:
         raise
 
 
+def problem_file(problem, tmp: str) -> str:
+    """Return the path of a problem given as a path, or as PDDL text written into the folder ``tmp``."""
+    if isinstance(problem, str) and problem.lstrip().startswith("("):
+        path = os.path.join(tmp, "problem.pddl")
+        Path(path).write_text(problem)
+        return path
+    return os.path.abspath(str(problem))
+
+
 def plan(domain_path, problem, time_limit: float, memory_limit_mb: int | None = None) -> PlanResult:
     """Return the result of lama-first on a problem (a path, or PDDL text) within ``time_limit`` wall seconds."""
     if time_limit <= 0:
         return PlanResult(TIMEOUT, message="no time left")
     with tempfile.TemporaryDirectory(prefix="iflax-fd-") as tmp:
-        if isinstance(problem, str) and problem.lstrip().startswith("("):
-            problem_path = os.path.join(tmp, "problem.pddl")
-            Path(problem_path).write_text(problem)
-        else:
-            problem_path = os.path.abspath(str(problem))
+        problem_path = problem_file(problem, tmp)
         plan_file = os.path.join(tmp, "sas_plan")
         backstop = max(1, math.ceil(time_limit) + 1)  # FD's own limit is integer CPU seconds
         cmd = [

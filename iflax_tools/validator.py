@@ -9,7 +9,7 @@ from pathlib import Path
 
 from .exitcodes import PLANNER_ERROR, ToolError
 from .files import package_file
-from .planner import format_plan, run_killable
+from .planner import format_plan, problem_file, run_killable
 
 
 @dataclass
@@ -37,11 +37,7 @@ def _reason(out: str) -> str:
 def validate(domain_path, problem, steps: list, timeout: float = 60.0) -> Validation:
     """Return VAL's verdict on plan ``steps`` for a problem (path or PDDL text)."""
     with tempfile.TemporaryDirectory(prefix="iflax-val-") as tmp:
-        if isinstance(problem, str) and problem.lstrip().startswith("("):
-            problem_path = os.path.join(tmp, "problem.pddl")
-            Path(problem_path).write_text(problem)
-        else:
-            problem_path = str(problem)
+        problem_path = problem_file(problem, tmp)
         plan_path = os.path.join(tmp, "plan")
         Path(plan_path).write_text(format_plan(steps))
         code, out, _ = run_killable([validate_binary(), str(domain_path), problem_path, plan_path], timeout)

@@ -30,7 +30,7 @@ def render_svg(series: list) -> str:
     for k, (key, title) in enumerate(PANELS):
         x0 = k * w
         values = [d.get(key) for _, _, pts in series for _, d in pts if d.get(key) is not None]
-        top = max(values + [1e-9]) * 1.1 if key != "osr" else max(values + [1e-9]) * 1.1
+        top = max(values + [1e-9]) * 1.1
         parts.append(f'<text x="{x0 + w / 2}" y="14" text-anchor="middle">{title}</text>')
         parts.append(f'<rect x="{x0 + pad}" y="20" width="{w - pad - 10}" height="{h - 40}" fill="none" stroke="#999"/>')
         parts.append(f'<text x="{x0 + pad - 4}" y="24" text-anchor="end">{top:.2f}</text>')
