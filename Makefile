@@ -75,15 +75,17 @@ $(DATA)/val/manifest.json:
 	$(GEN) $(VAL_GEN) --jobs $(JOBS) --time-scale $(TIME_SCALE) -o $(@D)
 $(DATA)/test/%/manifest.json:
 	$(GEN) $(call test_gen,$(call set_spec,$*)) --count $(TEST_COUNT) --seed $(TEST_SEED) \
-	  --jobs $(JOBS) --time-scale $(TIME_SCALE) -o $(@D)
+	  --jobs $(JOBS) --time-scale $(TIME_SCALE) --draws $(DATA)/test/$*.draws.jsonl -o $(@D)
 
 # A test group (e.g. 10x10) draws all four levels from one sequence of seeds: each draw is planned once.
+# Test sets keep a draws log beside them (committed): more attempts, or a stopped run, plan only new draws.
 LEVELS := easy medium hard expert
 define test_group_rule
 $(foreach lv,$(LEVELS),$(DATA)/test/$(1)-$(lv)/manifest.json) &:
 	$(GEN) $(TEST_GROUP_ARGS_$(1)) --level all --count $(or $(TEST_GROUP_COUNT_$(1)),$(TEST_COUNT)) \
 	  $(if $(TEST_GROUP_MAX_$(1)),--max-attempts $(TEST_GROUP_MAX_$(1))) \
-	  --seed $(TEST_SEED) --jobs $(JOBS) --time-scale $(TIME_SCALE) -o '$(DATA)/test/$(1)-{level}'
+	  --seed $(TEST_SEED) --jobs $(JOBS) --time-scale $(TIME_SCALE) --draws $(DATA)/test/$(1).draws.jsonl \
+	  -o '$(DATA)/test/$(1)-{level}'
 endef
 $(foreach g,$(TEST_GROUPS),$(eval $(call test_group_rule,$(g))))
 

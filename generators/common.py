@@ -17,6 +17,10 @@ How it works:
   ``min_plan_length`` (an int, or a function of the problem text returning one). Times near an edge are measured three times and the median is used.
 - ``level="any"`` does not classify (one planner call with ``any_time_limit``); ``check=False``
   does not call the planner at all (every instance is kept, times are None).
+- ``draws`` (a JSONL path) records every measured attempt; a later run with the same seed and checks
+  reads its measurements back instead of planning again, so a long generation that was stopped, or one
+  asked for more attempts, goes on where it was. A timeout that used less than half its limit in CPU
+  seconds was starved by other load, not hard: it is not logged, so a later run measures it again.
 - Times depend on the machine (and wall times on its load): a set is byte-identical across runs when
   every instance's time falls in the same band, which CPU time and the median near edges make likely
   but not certain.
@@ -48,6 +52,7 @@ ALL = "all"  # every level in one pass: each draw is classified once and fills i
 CLOCKS = ("cpu", "wall")
 EDGE_MARGIN = 0.1  # a time within 10% of a band edge is measured again (median of 3)
 MANIFEST = "manifest.json"
+STARVED = 0.5  # a timeout with fewer CPU seconds than this share of its (wall) limit waited for the CPU
 
 
 @dataclass
@@ -65,6 +70,7 @@ class Instance:
     evaluated: int | None = None
     plan_length: int | None = None
     reason: str = ""  # why it was rejected; "" when accepted
+    measured: bool = field(default=False, repr=False)  # planned in this run (not read from the draws log)
 
 
 @dataclass
@@ -122,6 +128,12 @@ def _run_attempt(attempt: int) -> Instance:
     inst = Instance(attempt, seed, text)
     if not job["check"]:
         return inst
+    known = job["draws"].get(attempt)
+    if known and known["seed"] == seed and known["key"] == _draw_key(job, text):
+        for name in _DRAW_FIELDS:
+            setattr(inst, name, known[name])
+        return inst
+    inst.measured = True
     res, cpu = _timed_plan(job["domain_path"], text, job["time_limit"])
     inst.status, inst.evaluated = res.status, res.evaluated
     inst.wall_time, inst.cpu_time = round(res.wall_time, 3), round(cpu, 3)
@@ -140,6 +152,47 @@ def _run_attempt(attempt: int) -> Instance:
         inst.cpu_time = round(statistics.median(t[1] for t in times), 3)
     inst.time = inst.cpu_time if job["clock"] == "cpu" else inst.wall_time
     return inst
+
+
+_DRAW_FIELDS = ("status", "time", "wall_time", "cpu_time", "evaluated", "plan_length")
+
+
+def _draw_key(job: dict, text: str) -> str:
+    """Return a digest of everything a measurement depends on: problem, domain file and the checks."""
+    what = [text, Path(job["domain_path"]).read_text(), job["time_limit"], job["clock"], job["edges"],
+            job["level"] == ANY]
+    return hashlib.sha256(json.dumps(what).encode()).hexdigest()[:16]
+
+
+def read_draws(path) -> dict:
+    """Return attempt -> measurement from a draws log (empty when ``path`` is None or absent); a torn
+    last line (a run killed mid-write) is ignored."""
+    if path is None or not Path(path).exists():
+        return {}
+    draws = {}
+    for line in Path(path).read_text().splitlines():
+        try:
+            rec = json.loads(line)
+        except json.JSONDecodeError:
+            continue
+        draws[rec["attempt"]] = rec
+    return draws
+
+
+def _starved(inst: Instance, job: dict) -> bool:
+    return job["clock"] == "cpu" and inst.status == "timeout" and inst.cpu_time < STARVED * job["time_limit"]
+
+
+def _log_draw(path, job: dict, inst: Instance) -> None:
+    """Append the measurement of a freshly planned attempt to the draws log; errors and starved
+    timeouts are not kept."""
+    if path is None or not inst.measured or inst.status == "error" or _starved(inst, job):
+        return
+    rec = {"attempt": inst.attempt, "seed": inst.seed, "key": _draw_key(job, inst.text),
+           **{name: getattr(inst, name) for name in _DRAW_FIELDS}}
+    Path(path).parent.mkdir(parents=True, exist_ok=True)
+    with open(path, "a") as log:
+        log.write(json.dumps(rec) + "\n")
 
 
 def _timed_plan(domain_path, text, time_limit):
@@ -177,13 +230,14 @@ def _min_length(need, text: str) -> int:
 def generate(make_instance, domain_path, *, count: int, level: str = ANY, bands=None,
              min_plan_length: int = 0, time_scale: float = 1.0, base_seed: int = 0, jobs: int = 1,
              check: bool = True, max_attempts: int | None = None, any_time_limit: float = 60.0,
-             clock: str = "cpu", progress: bool = True):
+             clock: str = "cpu", progress: bool = True, draws=None):
     """Return the first ``count`` accepted instances in attempt order; a ToolError (UNSOLVED) after
     ``max_attempts`` (default ``max(200, 100 * count)``) attempts without enough of them.
 
     With ``level=ALL`` return ``{level: GeneratedSet}``, up to ``count`` instances of every level from
     one sequence of draws (each draw is planned once), instead of one GeneratedSet; a level still short
-    after ``max_attempts`` keeps what was found (``params["short"]``) instead of failing."""
+    after ``max_attempts`` keeps what was found (``params["short"]``) instead of failing.
+    ``draws``: the path of a draws log to read measurements from and append new ones to (None: none)."""
     if count < 1:
         raise ToolError("--count must be >= 1", BAD_INPUT)
     if jobs < 1:
@@ -212,7 +266,7 @@ def generate(make_instance, domain_path, *, count: int, level: str = ANY, bands=
         "make_instance": make_instance, "domain_path": str(domain_path), "base_seed": int(base_seed),
         "check": check, "level": level, "bands": edges, "time_scale": time_scale,
         "edges": [e * time_scale for e in edges] if edges else [], "time_limit": time_limit,
-        "min_plan_length": min_plan_length, "clock": clock,
+        "min_plan_length": min_plan_length, "clock": clock, "draws": read_draws(draws),
     }
     params = {
         "base_seed": int(base_seed), "count": count, "level": level, "bands": list(edges) if edges else None,
@@ -226,6 +280,7 @@ def generate(make_instance, domain_path, *, count: int, level: str = ANY, bands=
     try:
         for inst in _attempts(job, jobs, max_attempts):
             attempts += 1
+            _log_draw(draws, job, inst)
             _judge(inst, job)
             key = inst.level if level == ALL else level
             if not inst.reason and len(accepted[key]) == count:
@@ -322,7 +377,7 @@ def write_set(found: GeneratedSet, out_dir, domain_name: str, options: dict | No
         name = problem_file(domain_name, i)
         atomic_write(out / name, inst.text)
         paths.append(str(out / name))
-        entry = {k: v for k, v in asdict(inst).items() if k not in ("text", "reason")}
+        entry = {k: v for k, v in asdict(inst).items() if k not in ("text", "reason", "measured")}
         entries.append({"file": name, **entry})
     manifest = {
         "format": "iflax-instance-set", "version": 1, "domain": domain_name,

@@ -130,3 +130,15 @@ def test_bad_input_is_one_line_and_exit_40(args, message, tmp_path):
     assert res.stdout == "" and len(res.stderr.strip().splitlines()) == 1
     assert res.stderr.startswith("gen-maze: ") and message in res.stderr
     assert not list(tmp_path.iterdir())
+
+
+def test_a_draws_log_resumes_without_planning_again(tmp_path):
+    log = tmp_path / "draws.jsonl"
+    args = ("gen-maze", "--size", 6, "--count", 2, "--seed", 3, "--draws", log)
+    assert run_tool(*args, "-o", tmp_path / "a").returncode == 0
+    planned = log.read_text()
+    assert len(planned.splitlines()) >= 2
+    assert run_tool(*args, "-o", tmp_path / "b").returncode == 0
+    assert log.read_text() == planned
+    for name in ("mazenamo_problem_0.pddl", "mazenamo_problem_1.pddl"):
+        assert (tmp_path / "a" / name).read_bytes() == (tmp_path / "b" / name).read_bytes()

@@ -103,3 +103,35 @@ def test_all_levels_fill_quotas_from_one_sequence_of_draws(capsys):
     assert sets["easy"].params["short"] == {"medium": 0, "hard": 0, "expert": 0}
     assert sets["easy"].rejected.get("level easy full", 0) >= 1 and sets["easy"].attempts == 6
     assert "only 0 of 1 'medium'" in capsys.readouterr().err
+
+
+def test_a_draws_log_is_read_back_instead_of_planning_again(tmp_path):
+    log = tmp_path / "new" / "draws.jsonl"
+    args = dict(count=2, base_seed=3, jobs=1, any_time_limit=20, progress=False, draws=log)
+    first = common.generate(by_parity, PIGEONS, **args)
+    lines = log.read_text().splitlines()
+    assert len(lines) == first.attempts and {json.loads(x)["attempt"] for x in lines} == set(range(first.attempts))
+    again = common.generate(by_parity, PIGEONS, **args)
+    assert [i.text for i in again.instances] == [i.text for i in first.instances]
+    assert log.read_text().splitlines() == lines  # nothing planned, nothing appended
+    # The rerun believes the log: mark the first accepted draw unsolvable and it is skipped.
+    kept = first.instances[0].attempt
+    edited = [json.dumps({**json.loads(x), "status": "unsolvable"}) if json.loads(x)["attempt"] == kept else x
+              for x in lines]
+    log.write_text("\n".join(edited) + '\n{"attempt": 9')  # and a torn last line from a killed run
+    believed = common.generate(by_parity, PIGEONS, **args)
+    assert kept not in [i.attempt for i in believed.instances]
+    # Other checks (here a different time limit) measure again.
+    common.generate(by_parity, PIGEONS, **{**args, "any_time_limit": 21})
+    assert len(log.read_text().splitlines()) > len(lines) + 1
+
+
+def test_a_starved_timeout_is_not_logged(tmp_path):
+    log = tmp_path / "draws.jsonl"
+    job = {"domain_path": str(PIGEONS), "time_limit": 38.0, "clock": "cpu", "edges": [], "level": common.ALL}
+    starved = common.Instance(0, 1, SOLVABLE, status="timeout", cpu_time=3.7, wall_time=38.1, measured=True)
+    common._log_draw(log, job, starved)
+    assert not log.exists()
+    hard = common.Instance(1, 2, SOLVABLE, status="timeout", cpu_time=37.2, wall_time=38.1, measured=True)
+    common._log_draw(log, job, hard)
+    assert [json.loads(x)["attempt"] for x in log.read_text().splitlines()] == [1]

@@ -90,3 +90,19 @@ def test_comp_pairs_arguments_and_keeps_hubs_and_keys():
     assert comp(task, [], _rules()) == {"k", "l2", "l1", "l3", "p", "t"}
     nokey = parse_task(LOCKED.replace("(locked l2) (switch-for l3 l2) ", "") % "", load_domain(OURS))
     assert comp(nokey, ["t"], _rules()) == {"t", "l1"}
+
+
+def test_second_relaxation_sets_a_goal_package_on_a_dropped_one_on_the_ground():
+    from iflax_tools.pddl_task import parse_task
+    from iflax_tools.rules import relax
+
+    # p (goal) stands on q (not a goal): dropping q must leave p on the ground, not floating
+    stacked = LOCKED.replace("(at p l2) (on-ground p) (clear p)",
+                             "(at p l2) (on p q) (clear p) (OBJ q) (at q l2) (on-ground q)")
+    task = parse_task(stacked.replace("(:objects p k", "(:objects p q k") % "", load_domain(OURS))
+    relaxed = relax(task, _rules(), "RR2")
+    assert "q" not in relaxed.objects
+    assert {("on-ground", "p"), ("clear", "p")} <= relaxed.init and not any(a[0] == "on" for a in relaxed.init)
+    text = relaxed.to_pddl()
+    res = plan(OURS, text, 30)
+    assert res.solved and validate(OURS, text, res.plan).valid

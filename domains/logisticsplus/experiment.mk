@@ -1,14 +1,21 @@
 # LogisticsPlus experiment settings, read by the top-level Makefile (DOMAIN=logisticsplus).
 # The paper: train on 200 small instances, test on larger ones with a 30 s budget; 50 bilevel epochs.
-# Full-problem lama-first needs over 60 s on one test-preset instance here (mostly grounding), so the
-# test set is not split by level: NAME:PRESET:LEVEL:BUDGET.
+# Full-problem lama-first needs 30-95 CPU seconds on a test-preset instance here (almost all of it grounding),
+# above the 30 s budget, so the test set is not split by level: NAME:PRESET:LEVEL:BUDGET.
 GEN := gen-logistics
 TRAIN_GEN := --preset train --level any --count 200 --seed 1
 VAL_GEN := --preset train --level any --count 16 --seed 2
 VAL_BUDGET := 30
 TRAIN_BUDGET := 10
-EPOCHS := 50
+# Small training tasks use most of their objects (2391 of 4035 labelled positive): weight positives by the
+# negative/positive ratio, as MazeNamo's 10 does for its ~9 % positives, i.e. about 1 here.
+TRAIN_ARGS := --pos-weight 1 --lr 1e-3 --batch 16
+# The paper trains 50 bilevel epochs; one epoch costs ~1.5 min of planning here (6 min for the first, whose
+# untrained scorer keeps everything), so we train 10, with 30 gradient epochs each: the offline baseline's 300.
+EPOCHS := 10
+STEP_EPOCHS := 30
 TEST_SETS := test-any:test:any:30
+# TEST_COUNT: 20 test instances, as the paper (the default).
 TEST_SEED := 100
 TEST_GROUPS :=
 RULES_SET := test-any

@@ -14,7 +14,7 @@ from ..exitcodes import BAD_INPUT, ToolError
 
 def generation_options(problem_files: str, level_basis: str, clock: bool = False):
     """Return a decorator adding the shared options, in this order: --level, --count, --seed, --jobs,
-    --time-scale, (--clock when ``clock``), --no-check, --max-attempts, -o/--output (as ``out_dir``)."""
+    --time-scale, (--clock when ``clock``), --no-check, --max-attempts, --draws, -o/--output (as ``out_dir``)."""
     options = [
         click.option("--level", default="any", show_default=True,
                      help=f"easy|medium|hard|expert (by full-problem lama-first time; {level_basis}), any, or "
@@ -34,6 +34,9 @@ def generation_options(problem_files: str, level_basis: str, clock: bool = False
         click.option("--no-check", is_flag=True, help="Do not run the planner (only with --level any)."),
         click.option("--max-attempts", type=int, default=None,
                      help="Give up after this many draws [default: max(200, 100*count)]."),
+        click.option("--draws", type=click.Path(dir_okay=False), default=None,
+                     help="A JSONL log of every draw's measurement: read back instead of planning again, "
+                          "appended to as draws are planned (resumes a stopped or extended generation)."),
         click.option("-o", "--output", "out_dir", type=click.Path(file_okay=False), default=None,
                      help=f"Write {problem_files} and manifest.json into this folder; "
                           "without it one problem goes to stdout."),
@@ -70,7 +73,8 @@ def size_bands(table: dict, size: int, level: str):
 
 def run_generation(make_instance, domain_path, domain_name: str, *, options: dict, bands, min_plan_length,
                    level: str, count: int, seed: int, jobs: int, time_scale: float, no_check: bool,
-                   max_attempts, out_dir, clock: str = "cpu", any_time_limit: float = 60.0) -> None:
+                   max_attempts, out_dir, clock: str = "cpu", any_time_limit: float = 60.0,
+                   draws=None) -> None:
     """Generate and write the set(s) of ``out_dir`` (with ``options`` and the level in each manifest), or
     print one problem when there is no ``out_dir``; returns None. ``any_time_limit`` (seconds, before
     ``time_scale``) is the check of --level any when there are no bands; with bands, their last edge."""
@@ -86,7 +90,7 @@ def run_generation(make_instance, domain_path, domain_name: str, *, options: dic
         count=count, level=level, bands=bands, min_plan_length=min_plan_length,
         time_scale=time_scale, base_seed=seed, jobs=jobs, check=not no_check,
         max_attempts=max_attempts, any_time_limit=(bands[-1] if bands else any_time_limit) * time_scale,
-        clock=clock,
+        clock=clock, draws=draws,
     )
     if out_dir is None:
         emit(found.instances[0].text)

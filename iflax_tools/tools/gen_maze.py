@@ -12,7 +12,7 @@ from ._generation import generation_options, run_generation, size_bands
 @click.option("--size", type=int, required=True, help="Grid side n (an n x n maze, border walls included).")
 @generation_options("<domain>_problem_<i>.pddl", "sizes 8, 10, 12, 15", clock=True)
 @tool
-def main(size, level, count, seed, jobs, time_scale, clock, no_check, max_attempts, out_dir):
+def main(size, level, count, seed, jobs, time_scale, clock, no_check, max_attempts, draws, out_dir):
     """Generate MazeNamo problems with the published benchmark's distribution and levels."""
     from generators import mazenamo
 
@@ -22,7 +22,7 @@ def main(size, level, count, seed, jobs, time_scale, clock, no_check, max_attemp
         functools.partial(mazenamo.make_instance, size), mazenamo.DOMAIN_PATH, mazenamo.DOMAIN_NAME,
         options={"size": size}, bands=bands, min_plan_length=mazenamo.min_plan_length(size),
         any_time_limit=mazenamo.ANY_TIME_LIMIT, level=level, count=count, seed=seed, jobs=jobs,
-        time_scale=time_scale, clock=clock, no_check=no_check, max_attempts=max_attempts, out_dir=out_dir,
+        time_scale=time_scale, clock=clock, no_check=no_check, max_attempts=max_attempts, draws=draws, out_dir=out_dir,
     )
 
 
