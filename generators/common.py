@@ -19,8 +19,7 @@ How it works:
   does not call the planner at all (every instance is kept, times are None).
 - ``draws`` (a JSONL path) records every measured attempt; a later run with the same seed and checks
   reads its measurements back instead of planning again, so a long generation that was stopped, or one
-  asked for more attempts, goes on where it was. A timeout that used less than half its limit in CPU
-  seconds was starved by other load, not hard: it is not logged, so a later run measures it again.
+  asked for more attempts, goes on where it was.
 - Times depend on the machine (and wall times on its load): a set is byte-identical across runs when
   every instance's time falls in the same band, which CPU time and the median near edges make likely
   but not certain.
@@ -52,7 +51,6 @@ ALL = "all"  # every level in one pass: each draw is classified once and fills i
 CLOCKS = ("cpu", "wall")
 EDGE_MARGIN = 0.1  # a time within 10% of a band edge is measured again (median of 3)
 MANIFEST = "manifest.json"
-STARVED = 0.5  # a timeout with fewer CPU seconds than this share of its (wall) limit waited for the CPU
 
 
 @dataclass
@@ -179,14 +177,9 @@ def read_draws(path) -> dict:
     return draws
 
 
-def _starved(inst: Instance, job: dict) -> bool:
-    return job["clock"] == "cpu" and inst.status == "timeout" and inst.cpu_time < STARVED * job["time_limit"]
-
-
 def _log_draw(path, job: dict, inst: Instance) -> None:
-    """Append the measurement of a freshly planned attempt to the draws log; errors and starved
-    timeouts are not kept."""
-    if path is None or not inst.measured or inst.status == "error" or _starved(inst, job):
+    """Append the measurement of a freshly planned attempt to the draws log (errors are not kept)."""
+    if path is None or not inst.measured or inst.status == "error":
         return
     rec = {"attempt": inst.attempt, "seed": inst.seed, "key": _draw_key(job, inst.text),
            **{name: getattr(inst, name) for name in _DRAW_FIELDS}}

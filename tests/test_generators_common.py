@@ -125,13 +125,3 @@ def test_a_draws_log_is_read_back_instead_of_planning_again(tmp_path):
     common.generate(by_parity, PIGEONS, **{**args, "any_time_limit": 21})
     assert len(log.read_text().splitlines()) > len(lines) + 1
 
-
-def test_a_starved_timeout_is_not_logged(tmp_path):
-    log = tmp_path / "draws.jsonl"
-    job = {"domain_path": str(PIGEONS), "time_limit": 38.0, "clock": "cpu", "edges": [], "level": common.ALL}
-    starved = common.Instance(0, 1, SOLVABLE, status="timeout", cpu_time=3.7, wall_time=38.1, measured=True)
-    common._log_draw(log, job, starved)
-    assert not log.exists()
-    hard = common.Instance(1, 2, SOLVABLE, status="timeout", cpu_time=37.2, wall_time=38.1, measured=True)
-    common._log_draw(log, job, hard)
-    assert [json.loads(x)["attempt"] for x in log.read_text().splitlines()] == [1]
