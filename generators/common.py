@@ -157,8 +157,7 @@ _DRAW_FIELDS = ("status", "time", "wall_time", "cpu_time", "evaluated", "plan_le
 
 def _draw_key(job: dict, text: str) -> str:
     """Return a digest of everything a measurement depends on: problem, domain file and the checks."""
-    what = [text, Path(job["domain_path"]).read_text(), job["time_limit"], job["clock"], job["edges"],
-            job["level"] == ANY]
+    what = [text, job["domain_text"], job["time_limit"], job["clock"], job["edges"], job["level"] == ANY]
     return hashlib.sha256(json.dumps(what).encode()).hexdigest()[:16]
 
 
@@ -183,7 +182,6 @@ def _log_draw(path, job: dict, inst: Instance) -> None:
         return
     rec = {"attempt": inst.attempt, "seed": inst.seed, "key": _draw_key(job, inst.text),
            **{name: getattr(inst, name) for name in _DRAW_FIELDS}}
-    Path(path).parent.mkdir(parents=True, exist_ok=True)
     with open(path, "a") as log:
         log.write(json.dumps(rec) + "\n")
 
@@ -260,7 +258,10 @@ def generate(make_instance, domain_path, *, count: int, level: str = ANY, bands=
         "check": check, "level": level, "bands": edges, "time_scale": time_scale,
         "edges": [e * time_scale for e in edges] if edges else [], "time_limit": time_limit,
         "min_plan_length": min_plan_length, "clock": clock, "draws": read_draws(draws),
+        "domain_text": Path(domain_path).read_text() if draws else None,  # read once, for the draws' keys
     }
+    if draws:
+        Path(draws).parent.mkdir(parents=True, exist_ok=True)
     params = {
         "base_seed": int(base_seed), "count": count, "level": level, "bands": list(edges) if edges else None,
         "time_scale": time_scale, "check": check,

@@ -124,4 +124,3 @@ def test_a_draws_log_is_read_back_instead_of_planning_again(tmp_path):
     # Other checks (here a different time limit) measure again.
     common.generate(by_parity, PIGEONS, **{**args, "any_time_limit": 21})
     assert len(log.read_text().splitlines()) > len(lines) + 1
-
