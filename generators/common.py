@@ -170,9 +170,9 @@ def read_draws(path) -> dict:
     for line in Path(path).read_text().splitlines():
         try:
             rec = json.loads(line)
-        except json.JSONDecodeError:
+            draws[rec["attempt"]] = rec
+        except (json.JSONDecodeError, KeyError, TypeError):
             continue
-        draws[rec["attempt"]] = rec
     return draws
 
 
@@ -257,11 +257,16 @@ def generate(make_instance, domain_path, *, count: int, level: str = ANY, bands=
         "make_instance": make_instance, "domain_path": str(domain_path), "base_seed": int(base_seed),
         "check": check, "level": level, "bands": edges, "time_scale": time_scale,
         "edges": [e * time_scale for e in edges] if edges else [], "time_limit": time_limit,
-        "min_plan_length": min_plan_length, "clock": clock, "draws": read_draws(draws),
-        "domain_text": Path(domain_path).read_text() if draws else None,  # read once, for the draws' keys
+        "min_plan_length": min_plan_length, "clock": clock,
     }
     if draws:
-        Path(draws).parent.mkdir(parents=True, exist_ok=True)
+        try:  # fail before any planning, not after the first draw
+            Path(draws).parent.mkdir(parents=True, exist_ok=True)
+            open(draws, "a").close()
+        except OSError as err:
+            raise ToolError(f"cannot write the draws log {draws}: {err.strerror}", BAD_INPUT) from None
+    job["draws"] = read_draws(draws)
+    job["domain_text"] = Path(domain_path).read_text() if draws else None  # read once, for the draws' keys
     params = {
         "base_seed": int(base_seed), "count": count, "level": level, "bands": list(edges) if edges else None,
         "time_scale": time_scale, "check": check,

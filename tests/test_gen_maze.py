@@ -123,6 +123,7 @@ def test_different_seeds_differ():
     (("--size", 8, "--count", 3), "need -o"),
     (("--size", 8, "--level", "easy", "--no-check"), "--no-check needs --level any"),
     (("--size", 8, "--count", 0, "-o", "x"), "--count must be >= 1"),
+    (("--size", 6, "--count", 2, "--draws", "/proc/none/draws.jsonl", "-o", "x"), "cannot write the draws log"),
 ])
 def test_bad_input_is_one_line_and_exit_40(args, message, tmp_path):
     res = run_tool("gen-maze", *args, cwd=tmp_path)
