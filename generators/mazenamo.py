@@ -1,9 +1,12 @@
-"""MazeNamo instances with the published benchmark's distribution, names and file layout.
+"""MazeNamo instances with the published benchmark's names and file layout.
 
 An n x n grid with a border of walls; every interior cell is independently a wall, a heavy box, a
 light box or empty (CELL_PROBABILITIES); the robot stands on a random empty cell with a random
 heading and the goal ``(rAt r p_g)`` is another random empty cell. Positions are ``p{row*n+col}``
 (row 0 at the top), obstacles ``o{index+1}`` after their cell, the robot ``r``.
+
+The probabilities reproduce the published 8x8 easy set's make-up; the published 10x10 training set
+holds more boxes and fewer walls (see docs/results.md, "What the published levels mean").
 """
 
 from __future__ import annotations

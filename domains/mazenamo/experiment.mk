@@ -13,11 +13,11 @@ TEST_SEED := 100
 TEST_GROUPS := 10x10 12x12
 TEST_GROUP_ARGS_10x10 := --size 10
 TEST_GROUP_ARGS_12x12 := --size 12
-# Draws per group: hard and expert mazes are rare (on this machine ~1 in 50 10x10 draws is hard); a level still
-# short after these many draws keeps what was found (its manifest says so).
-TEST_GROUP_MAX_10x10 := 150
-TEST_GROUP_MAX_12x12 := 30
-TEST_GROUP_COUNT_12x12 := 10
+# Draws per group: hard and expert mazes are rare (on this machine ~1 in 110 10x10 draws is hard, ~1 in 400
+# expert; ~1 in 100 12x12 draws is hard, ~1 in 150 expert); a level still short after these many draws keeps
+# what was found (its manifest says so). The draws logs beside the sets hold every measured draw.
+TEST_GROUP_MAX_10x10 := 1275
+TEST_GROUP_MAX_12x12 := 315
 # The relaxation-rule ablation runs on these test sets (the hardest we have; the paper uses 15x15 expert).
 RULES_SET := 10x10-hard 12x12-hard 12x12-expert 10x10-medium
 RULES := RR1 RR2 RR3 RR4 RR5

@@ -25,32 +25,27 @@
 		p10 - pos
 		o11 - obstacle
 		p11 - pos
-		o12 - obstacle
 		p12 - pos
-		o13 - obstacle
 		p13 - pos
+		o14 - obstacle
 		p14 - pos
+		o15 - obstacle
 		p15 - pos
+		o16 - obstacle
 		p16 - pos
-		o17 - obstacle
 		p17 - pos
-		o18 - obstacle
 		p18 - pos
-		o19 - obstacle
 		p19 - pos
 		o20 - obstacle
 		p20 - pos
 		o21 - obstacle
 		p21 - pos
-		o22 - obstacle
 		p22 - pos
-		o23 - obstacle
 		p23 - pos
 		p24 - pos
-		o25 - obstacle
 		p25 - pos
-		o26 - obstacle
 		p26 - pos
+		o27 - obstacle
 		p27 - pos
 		p28 - pos
 		o29 - obstacle
@@ -59,6 +54,7 @@
 		p30 - pos
 		o31 - obstacle
 		p31 - pos
+		o32 - obstacle
 		p32 - pos
 		o33 - obstacle
 		p33 - pos
@@ -74,14 +70,15 @@
 		p40 - pos
 		o41 - obstacle
 		p41 - pos
+		o42 - obstacle
 		p42 - pos
 		p43 - pos
-		o44 - obstacle
 		p44 - pos
 		p45 - pos
+		o46 - obstacle
 		p46 - pos
-		o47 - obstacle
 		p47 - pos
+		o48 - obstacle
 		p48 - pos
 		p49 - pos
 		o50 - obstacle
@@ -91,10 +88,11 @@
 		o52 - obstacle
 		p52 - pos
 		p53 - pos
+		o54 - obstacle
 		p54 - pos
+		o55 - obstacle
 		p55 - pos
 		p56 - pos
-		o57 - obstacle
 		p57 - pos
 		p58 - pos
 		p59 - pos
@@ -103,14 +101,14 @@
 		o61 - obstacle
 		p61 - pos
 		p62 - pos
+		o63 - obstacle
 		p63 - pos
+		o64 - obstacle
 		p64 - pos
-		o65 - obstacle
 		p65 - pos
+		o66 - obstacle
 		p66 - pos
-		o67 - obstacle
 		p67 - pos
-		o68 - obstacle
 		p68 - pos
 		o69 - obstacle
 		p69 - pos
@@ -118,14 +116,14 @@
 		p70 - pos
 		o71 - obstacle
 		p71 - pos
-		o72 - obstacle
 		p72 - pos
+		o73 - obstacle
 		p73 - pos
+		o74 - obstacle
 		p74 - pos
-		o75 - obstacle
 		p75 - pos
-		o76 - obstacle
 		p76 - pos
+		o77 - obstacle
 		p77 - pos
 		p78 - pos
 		p79 - pos
@@ -138,11 +136,10 @@
 		p84 - pos
 		o85 - obstacle
 		p85 - pos
+		o86 - obstacle
 		p86 - pos
-		o87 - obstacle
 		p87 - pos
 		p88 - pos
-		o89 - obstacle
 		p89 - pos
 		o90 - obstacle
 		p90 - pos
@@ -167,9 +164,9 @@
 		o100 - obstacle
     )
     (:init
-		(rAt r p72)
+		(rAt r p18)
 		(handempty)
-		(dirIsLeft r)
+		(dirIsUp r)
 		(oAt o1 p0)
 		(upTo p0 p10)
 		(leftTo p0 p1)
@@ -212,54 +209,46 @@
 		(upTo p10 p20)
 		(downTo p10 p0)
 		(leftTo p10 p11)
-		(oAt o12 p11)
-		(isHeavy o12)
-		(isMoveable o12)
-		(onGround o12)
-		(clear o12)
+		(posEmpty p11)
 		(upTo p11 p21)
 		(downTo p11 p1)
 		(leftTo p11 p12)
 		(rightTo p11 p10)
-		(oAt o13 p12)
-		(isLight o13)
-		(isMoveable o13)
-		(onGround o13)
-		(clear o13)
+		(posEmpty p12)
 		(upTo p12 p22)
 		(downTo p12 p2)
 		(leftTo p12 p13)
 		(rightTo p12 p11)
-		(posEmpty p13)
+		(oAt o14 p13)
 		(upTo p13 p23)
 		(downTo p13 p3)
 		(leftTo p13 p14)
 		(rightTo p13 p12)
-		(posEmpty p14)
+		(oAt o15 p14)
+		(isHeavy o15)
+		(isMoveable o15)
+		(onGround o15)
+		(clear o15)
 		(upTo p14 p24)
 		(downTo p14 p4)
 		(leftTo p14 p15)
 		(rightTo p14 p13)
-		(posEmpty p15)
+		(oAt o16 p15)
 		(upTo p15 p25)
 		(downTo p15 p5)
 		(leftTo p15 p16)
 		(rightTo p15 p14)
-		(oAt o17 p16)
+		(posEmpty p16)
 		(upTo p16 p26)
 		(downTo p16 p6)
 		(leftTo p16 p17)
 		(rightTo p16 p15)
-		(oAt o18 p17)
-		(isLight o18)
-		(isMoveable o18)
-		(onGround o18)
-		(clear o18)
+		(posEmpty p17)
 		(upTo p17 p27)
 		(downTo p17 p7)
 		(leftTo p17 p18)
 		(rightTo p17 p16)
-		(oAt o19 p18)
+		(posEmpty p18)
 		(upTo p18 p28)
 		(downTo p18 p8)
 		(leftTo p18 p19)
@@ -272,16 +261,12 @@
 		(upTo p20 p30)
 		(downTo p20 p10)
 		(leftTo p20 p21)
-		(oAt o22 p21)
-		(isLight o22)
-		(isMoveable o22)
-		(onGround o22)
-		(clear o22)
+		(posEmpty p21)
 		(upTo p21 p31)
 		(downTo p21 p11)
 		(leftTo p21 p22)
 		(rightTo p21 p20)
-		(oAt o23 p22)
+		(posEmpty p22)
 		(upTo p22 p32)
 		(downTo p22 p12)
 		(leftTo p22 p23)
@@ -291,21 +276,17 @@
 		(downTo p23 p13)
 		(leftTo p23 p24)
 		(rightTo p23 p22)
-		(oAt o25 p24)
-		(isHeavy o25)
-		(isMoveable o25)
-		(onGround o25)
-		(clear o25)
+		(posEmpty p24)
 		(upTo p24 p34)
 		(downTo p24 p14)
 		(leftTo p24 p25)
 		(rightTo p24 p23)
-		(oAt o26 p25)
+		(posEmpty p25)
 		(upTo p25 p35)
 		(downTo p25 p15)
 		(leftTo p25 p26)
 		(rightTo p25 p24)
-		(posEmpty p26)
+		(oAt o27 p26)
 		(upTo p26 p36)
 		(downTo p26 p16)
 		(leftTo p26 p27)
@@ -332,7 +313,11 @@
 		(upTo p30 p40)
 		(downTo p30 p20)
 		(leftTo p30 p31)
-		(posEmpty p31)
+		(oAt o32 p31)
+		(isLight o32)
+		(isMoveable o32)
+		(onGround o32)
+		(clear o32)
 		(upTo p31 p41)
 		(downTo p31 p21)
 		(leftTo p31 p32)
@@ -380,7 +365,11 @@
 		(upTo p40 p50)
 		(downTo p40 p30)
 		(leftTo p40 p41)
-		(posEmpty p41)
+		(oAt o42 p41)
+		(isHeavy o42)
+		(isMoveable o42)
+		(onGround o42)
+		(clear o42)
 		(upTo p41 p51)
 		(downTo p41 p31)
 		(leftTo p41 p42)
@@ -390,11 +379,7 @@
 		(downTo p42 p32)
 		(leftTo p42 p43)
 		(rightTo p42 p41)
-		(oAt o44 p43)
-		(isHeavy o44)
-		(isMoveable o44)
-		(onGround o44)
-		(clear o44)
+		(posEmpty p43)
 		(upTo p43 p53)
 		(downTo p43 p33)
 		(leftTo p43 p44)
@@ -404,21 +389,25 @@
 		(downTo p44 p34)
 		(leftTo p44 p45)
 		(rightTo p44 p43)
-		(posEmpty p45)
+		(oAt o46 p45)
+		(isLight o46)
+		(isMoveable o46)
+		(onGround o46)
+		(clear o46)
 		(upTo p45 p55)
 		(downTo p45 p35)
 		(leftTo p45 p46)
 		(rightTo p45 p44)
-		(oAt o47 p46)
-		(isHeavy o47)
-		(isMoveable o47)
-		(onGround o47)
-		(clear o47)
+		(posEmpty p46)
 		(upTo p46 p56)
 		(downTo p46 p36)
 		(leftTo p46 p47)
 		(rightTo p46 p45)
-		(posEmpty p47)
+		(oAt o48 p47)
+		(isHeavy o48)
+		(isMoveable o48)
+		(onGround o48)
+		(clear o48)
 		(upTo p47 p57)
 		(downTo p47 p37)
 		(leftTo p47 p48)
@@ -450,12 +439,16 @@
 		(downTo p52 p42)
 		(leftTo p52 p53)
 		(rightTo p52 p51)
-		(posEmpty p53)
+		(oAt o54 p53)
 		(upTo p53 p63)
 		(downTo p53 p43)
 		(leftTo p53 p54)
 		(rightTo p53 p52)
-		(posEmpty p54)
+		(oAt o55 p54)
+		(isHeavy o55)
+		(isMoveable o55)
+		(onGround o55)
+		(clear o55)
 		(upTo p54 p64)
 		(downTo p54 p44)
 		(leftTo p54 p55)
@@ -465,11 +458,7 @@
 		(downTo p55 p45)
 		(leftTo p55 p56)
 		(rightTo p55 p54)
-		(oAt o57 p56)
-		(isLight o57)
-		(isMoveable o57)
-		(onGround o57)
-		(clear o57)
+		(posEmpty p56)
 		(upTo p56 p66)
 		(downTo p56 p46)
 		(leftTo p56 p57)
@@ -497,45 +486,45 @@
 		(downTo p61 p51)
 		(leftTo p61 p62)
 		(rightTo p61 p60)
-		(posEmpty p62)
+		(oAt o63 p62)
+		(isHeavy o63)
+		(isMoveable o63)
+		(onGround o63)
+		(clear o63)
 		(upTo p62 p72)
 		(downTo p62 p52)
 		(leftTo p62 p63)
 		(rightTo p62 p61)
-		(posEmpty p63)
+		(oAt o64 p63)
+		(isHeavy o64)
+		(isMoveable o64)
+		(onGround o64)
+		(clear o64)
 		(upTo p63 p73)
 		(downTo p63 p53)
 		(leftTo p63 p64)
 		(rightTo p63 p62)
-		(oAt o65 p64)
+		(posEmpty p64)
 		(upTo p64 p74)
 		(downTo p64 p54)
 		(leftTo p64 p65)
 		(rightTo p64 p63)
-		(posEmpty p65)
+		(oAt o66 p65)
 		(upTo p65 p75)
 		(downTo p65 p55)
 		(leftTo p65 p66)
 		(rightTo p65 p64)
-		(oAt o67 p66)
+		(posEmpty p66)
 		(upTo p66 p76)
 		(downTo p66 p56)
 		(leftTo p66 p67)
 		(rightTo p66 p65)
-		(oAt o68 p67)
-		(isHeavy o68)
-		(isMoveable o68)
-		(onGround o68)
-		(clear o68)
+		(posEmpty p67)
 		(upTo p67 p77)
 		(downTo p67 p57)
 		(leftTo p67 p68)
 		(rightTo p67 p66)
 		(oAt o69 p68)
-		(isLight o69)
-		(isMoveable o69)
-		(onGround o69)
-		(clear o69)
 		(upTo p68 p78)
 		(downTo p68 p58)
 		(leftTo p68 p69)
@@ -548,36 +537,32 @@
 		(upTo p70 p80)
 		(downTo p70 p60)
 		(leftTo p70 p71)
-		(oAt o72 p71)
+		(posEmpty p71)
 		(upTo p71 p81)
 		(downTo p71 p61)
 		(leftTo p71 p72)
 		(rightTo p71 p70)
-		(posEmpty p72)
+		(oAt o73 p72)
 		(upTo p72 p82)
 		(downTo p72 p62)
 		(leftTo p72 p73)
 		(rightTo p72 p71)
-		(posEmpty p73)
+		(oAt o74 p73)
 		(upTo p73 p83)
 		(downTo p73 p63)
 		(leftTo p73 p74)
 		(rightTo p73 p72)
-		(oAt o75 p74)
-		(isHeavy o75)
-		(isMoveable o75)
-		(onGround o75)
-		(clear o75)
+		(posEmpty p74)
 		(upTo p74 p84)
 		(downTo p74 p64)
 		(leftTo p74 p75)
 		(rightTo p74 p73)
-		(oAt o76 p75)
+		(posEmpty p75)
 		(upTo p75 p85)
 		(downTo p75 p65)
 		(leftTo p75 p76)
 		(rightTo p75 p74)
-		(posEmpty p76)
+		(oAt o77 p76)
 		(upTo p76 p86)
 		(downTo p76 p66)
 		(leftTo p76 p77)
@@ -616,20 +601,20 @@
 		(leftTo p83 p84)
 		(rightTo p83 p82)
 		(oAt o85 p84)
-		(isHeavy o85)
-		(isMoveable o85)
-		(onGround o85)
-		(clear o85)
 		(upTo p84 p94)
 		(downTo p84 p74)
 		(leftTo p84 p85)
 		(rightTo p84 p83)
-		(posEmpty p85)
+		(oAt o86 p85)
+		(isHeavy o86)
+		(isMoveable o86)
+		(onGround o86)
+		(clear o86)
 		(upTo p85 p95)
 		(downTo p85 p75)
 		(leftTo p85 p86)
 		(rightTo p85 p84)
-		(oAt o87 p86)
+		(posEmpty p86)
 		(upTo p86 p96)
 		(downTo p86 p76)
 		(leftTo p86 p87)
@@ -639,11 +624,7 @@
 		(downTo p87 p77)
 		(leftTo p87 p88)
 		(rightTo p87 p86)
-		(oAt o89 p88)
-		(isLight o89)
-		(isMoveable o89)
-		(onGround o89)
-		(clear o89)
+		(posEmpty p88)
 		(upTo p88 p98)
 		(downTo p88 p78)
 		(leftTo p88 p89)
@@ -692,6 +673,6 @@
 		(rightTo p99 p98)
     )
     (:goal
-		(rAt r p58)
+		(rAt r p11)
     )
     )

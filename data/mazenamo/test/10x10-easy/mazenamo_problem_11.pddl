@@ -25,15 +25,18 @@
 		p10 - pos
 		o11 - obstacle
 		p11 - pos
+		o12 - obstacle
 		p12 - pos
 		o13 - obstacle
 		p13 - pos
 		p14 - pos
 		p15 - pos
 		p16 - pos
+		o17 - obstacle
 		p17 - pos
 		o18 - obstacle
 		p18 - pos
+		o19 - obstacle
 		p19 - pos
 		o20 - obstacle
 		p20 - pos
@@ -41,6 +44,7 @@
 		p21 - pos
 		o22 - obstacle
 		p22 - pos
+		o23 - obstacle
 		p23 - pos
 		p24 - pos
 		o25 - obstacle
@@ -49,19 +53,19 @@
 		p26 - pos
 		p27 - pos
 		p28 - pos
+		o29 - obstacle
 		p29 - pos
 		o30 - obstacle
 		p30 - pos
 		o31 - obstacle
 		p31 - pos
-		o32 - obstacle
 		p32 - pos
+		o33 - obstacle
 		p33 - pos
 		p34 - pos
+		o35 - obstacle
 		p35 - pos
-		o36 - obstacle
 		p36 - pos
-		o37 - obstacle
 		p37 - pos
 		p38 - pos
 		o39 - obstacle
@@ -70,9 +74,9 @@
 		p40 - pos
 		o41 - obstacle
 		p41 - pos
-		o42 - obstacle
 		p42 - pos
 		p43 - pos
+		o44 - obstacle
 		p44 - pos
 		p45 - pos
 		p46 - pos
@@ -84,9 +88,9 @@
 		p50 - pos
 		o51 - obstacle
 		p51 - pos
+		o52 - obstacle
 		p52 - pos
 		p53 - pos
-		o54 - obstacle
 		p54 - pos
 		p55 - pos
 		p56 - pos
@@ -101,9 +105,12 @@
 		p62 - pos
 		p63 - pos
 		p64 - pos
+		o65 - obstacle
 		p65 - pos
 		p66 - pos
+		o67 - obstacle
 		p67 - pos
+		o68 - obstacle
 		p68 - pos
 		o69 - obstacle
 		p69 - pos
@@ -113,31 +120,27 @@
 		p71 - pos
 		o72 - obstacle
 		p72 - pos
-		o73 - obstacle
 		p73 - pos
 		p74 - pos
 		o75 - obstacle
 		p75 - pos
 		o76 - obstacle
 		p76 - pos
-		o77 - obstacle
 		p77 - pos
 		p78 - pos
-		o79 - obstacle
 		p79 - pos
 		o80 - obstacle
 		p80 - pos
 		o81 - obstacle
 		p81 - pos
 		p82 - pos
-		o83 - obstacle
 		p83 - pos
 		p84 - pos
 		o85 - obstacle
 		p85 - pos
 		p86 - pos
+		o87 - obstacle
 		p87 - pos
-		o88 - obstacle
 		p88 - pos
 		o89 - obstacle
 		p89 - pos
@@ -164,9 +167,9 @@
 		o100 - obstacle
     )
     (:init
-		(rAt r p13)
+		(rAt r p72)
 		(handempty)
-		(dirIsUp r)
+		(dirIsLeft r)
 		(oAt o1 p0)
 		(upTo p0 p10)
 		(leftTo p0 p1)
@@ -209,7 +212,11 @@
 		(upTo p10 p20)
 		(downTo p10 p0)
 		(leftTo p10 p11)
-		(posEmpty p11)
+		(oAt o12 p11)
+		(isHeavy o12)
+		(isMoveable o12)
+		(onGround o12)
+		(clear o12)
 		(upTo p11 p21)
 		(downTo p11 p1)
 		(leftTo p11 p12)
@@ -238,17 +245,21 @@
 		(downTo p15 p5)
 		(leftTo p15 p16)
 		(rightTo p15 p14)
-		(posEmpty p16)
+		(oAt o17 p16)
 		(upTo p16 p26)
 		(downTo p16 p6)
 		(leftTo p16 p17)
 		(rightTo p16 p15)
 		(oAt o18 p17)
+		(isLight o18)
+		(isMoveable o18)
+		(onGround o18)
+		(clear o18)
 		(upTo p17 p27)
 		(downTo p17 p7)
 		(leftTo p17 p18)
 		(rightTo p17 p16)
-		(posEmpty p18)
+		(oAt o19 p18)
 		(upTo p18 p28)
 		(downTo p18 p8)
 		(leftTo p18 p19)
@@ -262,7 +273,7 @@
 		(downTo p20 p10)
 		(leftTo p20 p21)
 		(oAt o22 p21)
-		(isHeavy o22)
+		(isLight o22)
 		(isMoveable o22)
 		(onGround o22)
 		(clear o22)
@@ -270,7 +281,7 @@
 		(downTo p21 p11)
 		(leftTo p21 p22)
 		(rightTo p21 p20)
-		(posEmpty p22)
+		(oAt o23 p22)
 		(upTo p22 p32)
 		(downTo p22 p12)
 		(leftTo p22 p23)
@@ -281,6 +292,10 @@
 		(leftTo p23 p24)
 		(rightTo p23 p22)
 		(oAt o25 p24)
+		(isHeavy o25)
+		(isMoveable o25)
+		(onGround o25)
+		(clear o25)
 		(upTo p24 p34)
 		(downTo p24 p14)
 		(leftTo p24 p25)
@@ -300,7 +315,11 @@
 		(downTo p27 p17)
 		(leftTo p27 p28)
 		(rightTo p27 p26)
-		(posEmpty p28)
+		(oAt o29 p28)
+		(isLight o29)
+		(isMoveable o29)
+		(onGround o29)
+		(clear o29)
 		(upTo p28 p38)
 		(downTo p28 p18)
 		(leftTo p28 p29)
@@ -313,12 +332,12 @@
 		(upTo p30 p40)
 		(downTo p30 p20)
 		(leftTo p30 p31)
-		(oAt o32 p31)
+		(posEmpty p31)
 		(upTo p31 p41)
 		(downTo p31 p21)
 		(leftTo p31 p32)
 		(rightTo p31 p30)
-		(posEmpty p32)
+		(oAt o33 p32)
 		(upTo p32 p42)
 		(downTo p32 p22)
 		(leftTo p32 p33)
@@ -328,21 +347,17 @@
 		(downTo p33 p23)
 		(leftTo p33 p34)
 		(rightTo p33 p32)
-		(posEmpty p34)
+		(oAt o35 p34)
 		(upTo p34 p44)
 		(downTo p34 p24)
 		(leftTo p34 p35)
 		(rightTo p34 p33)
-		(oAt o36 p35)
+		(posEmpty p35)
 		(upTo p35 p45)
 		(downTo p35 p25)
 		(leftTo p35 p36)
 		(rightTo p35 p34)
-		(oAt o37 p36)
-		(isHeavy o37)
-		(isMoveable o37)
-		(onGround o37)
-		(clear o37)
+		(posEmpty p36)
 		(upTo p36 p46)
 		(downTo p36 p26)
 		(leftTo p36 p37)
@@ -353,10 +368,6 @@
 		(leftTo p37 p38)
 		(rightTo p37 p36)
 		(oAt o39 p38)
-		(isHeavy o39)
-		(isMoveable o39)
-		(onGround o39)
-		(clear o39)
 		(upTo p38 p48)
 		(downTo p38 p28)
 		(leftTo p38 p39)
@@ -369,11 +380,7 @@
 		(upTo p40 p50)
 		(downTo p40 p30)
 		(leftTo p40 p41)
-		(oAt o42 p41)
-		(isLight o42)
-		(isMoveable o42)
-		(onGround o42)
-		(clear o42)
+		(posEmpty p41)
 		(upTo p41 p51)
 		(downTo p41 p31)
 		(leftTo p41 p42)
@@ -383,7 +390,11 @@
 		(downTo p42 p32)
 		(leftTo p42 p43)
 		(rightTo p42 p41)
-		(posEmpty p43)
+		(oAt o44 p43)
+		(isHeavy o44)
+		(isMoveable o44)
+		(onGround o44)
+		(clear o44)
 		(upTo p43 p53)
 		(downTo p43 p33)
 		(leftTo p43 p44)
@@ -425,7 +436,11 @@
 		(upTo p50 p60)
 		(downTo p50 p40)
 		(leftTo p50 p51)
-		(posEmpty p51)
+		(oAt o52 p51)
+		(isLight o52)
+		(isMoveable o52)
+		(onGround o52)
+		(clear o52)
 		(upTo p51 p61)
 		(downTo p51 p41)
 		(leftTo p51 p52)
@@ -435,11 +450,7 @@
 		(downTo p52 p42)
 		(leftTo p52 p53)
 		(rightTo p52 p51)
-		(oAt o54 p53)
-		(isLight o54)
-		(isMoveable o54)
-		(onGround o54)
-		(clear o54)
+		(posEmpty p53)
 		(upTo p53 p63)
 		(downTo p53 p43)
 		(leftTo p53 p54)
@@ -455,6 +466,10 @@
 		(leftTo p55 p56)
 		(rightTo p55 p54)
 		(oAt o57 p56)
+		(isLight o57)
+		(isMoveable o57)
+		(onGround o57)
+		(clear o57)
 		(upTo p56 p66)
 		(downTo p56 p46)
 		(leftTo p56 p57)
@@ -492,7 +507,7 @@
 		(downTo p63 p53)
 		(leftTo p63 p64)
 		(rightTo p63 p62)
-		(posEmpty p64)
+		(oAt o65 p64)
 		(upTo p64 p74)
 		(downTo p64 p54)
 		(leftTo p64 p65)
@@ -502,17 +517,25 @@
 		(downTo p65 p55)
 		(leftTo p65 p66)
 		(rightTo p65 p64)
-		(posEmpty p66)
+		(oAt o67 p66)
 		(upTo p66 p76)
 		(downTo p66 p56)
 		(leftTo p66 p67)
 		(rightTo p66 p65)
-		(posEmpty p67)
+		(oAt o68 p67)
+		(isHeavy o68)
+		(isMoveable o68)
+		(onGround o68)
+		(clear o68)
 		(upTo p67 p77)
 		(downTo p67 p57)
 		(leftTo p67 p68)
 		(rightTo p67 p66)
 		(oAt o69 p68)
+		(isLight o69)
+		(isMoveable o69)
+		(onGround o69)
+		(clear o69)
 		(upTo p68 p78)
 		(downTo p68 p58)
 		(leftTo p68 p69)
@@ -530,11 +553,7 @@
 		(downTo p71 p61)
 		(leftTo p71 p72)
 		(rightTo p71 p70)
-		(oAt o73 p72)
-		(isLight o73)
-		(isMoveable o73)
-		(onGround o73)
-		(clear o73)
+		(posEmpty p72)
 		(upTo p72 p82)
 		(downTo p72 p62)
 		(leftTo p72 p73)
@@ -545,6 +564,10 @@
 		(leftTo p73 p74)
 		(rightTo p73 p72)
 		(oAt o75 p74)
+		(isHeavy o75)
+		(isMoveable o75)
+		(onGround o75)
+		(clear o75)
 		(upTo p74 p84)
 		(downTo p74 p64)
 		(leftTo p74 p75)
@@ -554,7 +577,7 @@
 		(downTo p75 p65)
 		(leftTo p75 p76)
 		(rightTo p75 p74)
-		(oAt o77 p76)
+		(posEmpty p76)
 		(upTo p76 p86)
 		(downTo p76 p66)
 		(leftTo p76 p77)
@@ -564,7 +587,7 @@
 		(downTo p77 p67)
 		(leftTo p77 p78)
 		(rightTo p77 p76)
-		(oAt o79 p78)
+		(posEmpty p78)
 		(upTo p78 p88)
 		(downTo p78 p68)
 		(leftTo p78 p79)
@@ -582,11 +605,7 @@
 		(downTo p81 p71)
 		(leftTo p81 p82)
 		(rightTo p81 p80)
-		(oAt o83 p82)
-		(isLight o83)
-		(isMoveable o83)
-		(onGround o83)
-		(clear o83)
+		(posEmpty p82)
 		(upTo p82 p92)
 		(downTo p82 p72)
 		(leftTo p82 p83)
@@ -610,18 +629,18 @@
 		(downTo p85 p75)
 		(leftTo p85 p86)
 		(rightTo p85 p84)
-		(posEmpty p86)
+		(oAt o87 p86)
 		(upTo p86 p96)
 		(downTo p86 p76)
 		(leftTo p86 p87)
 		(rightTo p86 p85)
-		(oAt o88 p87)
+		(posEmpty p87)
 		(upTo p87 p97)
 		(downTo p87 p77)
 		(leftTo p87 p88)
 		(rightTo p87 p86)
 		(oAt o89 p88)
-		(isHeavy o89)
+		(isLight o89)
 		(isMoveable o89)
 		(onGround o89)
 		(clear o89)
@@ -673,6 +692,6 @@
 		(rightTo p99 p98)
     )
     (:goal
-		(rAt r p77)
+		(rAt r p58)
     )
     )

@@ -25,30 +25,29 @@
 		p10 - pos
 		o11 - obstacle
 		p11 - pos
-		o12 - obstacle
 		p12 - pos
+		o13 - obstacle
 		p13 - pos
-		o14 - obstacle
 		p14 - pos
-		o15 - obstacle
 		p15 - pos
 		p16 - pos
 		p17 - pos
+		o18 - obstacle
 		p18 - pos
 		p19 - pos
 		o20 - obstacle
 		p20 - pos
 		o21 - obstacle
 		p21 - pos
+		o22 - obstacle
 		p22 - pos
-		o23 - obstacle
 		p23 - pos
 		p24 - pos
+		o25 - obstacle
 		p25 - pos
 		o26 - obstacle
 		p26 - pos
 		p27 - pos
-		o28 - obstacle
 		p28 - pos
 		p29 - pos
 		o30 - obstacle
@@ -60,11 +59,12 @@
 		p33 - pos
 		p34 - pos
 		p35 - pos
+		o36 - obstacle
 		p36 - pos
 		o37 - obstacle
 		p37 - pos
-		o38 - obstacle
 		p38 - pos
+		o39 - obstacle
 		p39 - pos
 		o40 - obstacle
 		p40 - pos
@@ -76,49 +76,45 @@
 		p44 - pos
 		p45 - pos
 		p46 - pos
+		o47 - obstacle
 		p47 - pos
 		p48 - pos
-		o49 - obstacle
 		p49 - pos
 		o50 - obstacle
 		p50 - pos
 		o51 - obstacle
 		p51 - pos
-		o52 - obstacle
 		p52 - pos
-		o53 - obstacle
 		p53 - pos
+		o54 - obstacle
 		p54 - pos
 		p55 - pos
 		p56 - pos
+		o57 - obstacle
 		p57 - pos
-		o58 - obstacle
 		p58 - pos
 		p59 - pos
 		o60 - obstacle
 		p60 - pos
 		o61 - obstacle
 		p61 - pos
-		o62 - obstacle
 		p62 - pos
-		o63 - obstacle
 		p63 - pos
-		o64 - obstacle
 		p64 - pos
 		p65 - pos
 		p66 - pos
-		o67 - obstacle
 		p67 - pos
 		p68 - pos
+		o69 - obstacle
 		p69 - pos
 		o70 - obstacle
 		p70 - pos
 		o71 - obstacle
 		p71 - pos
+		o72 - obstacle
 		p72 - pos
 		o73 - obstacle
 		p73 - pos
-		o74 - obstacle
 		p74 - pos
 		o75 - obstacle
 		p75 - pos
@@ -127,6 +123,7 @@
 		o77 - obstacle
 		p77 - pos
 		p78 - pos
+		o79 - obstacle
 		p79 - pos
 		o80 - obstacle
 		p80 - pos
@@ -135,13 +132,14 @@
 		p82 - pos
 		o83 - obstacle
 		p83 - pos
-		o84 - obstacle
 		p84 - pos
+		o85 - obstacle
 		p85 - pos
 		p86 - pos
 		p87 - pos
 		o88 - obstacle
 		p88 - pos
+		o89 - obstacle
 		p89 - pos
 		o90 - obstacle
 		p90 - pos
@@ -166,9 +164,9 @@
 		o100 - obstacle
     )
     (:init
-		(rAt r p85)
+		(rAt r p13)
 		(handempty)
-		(dirIsLeft r)
+		(dirIsUp r)
 		(oAt o1 p0)
 		(upTo p0 p10)
 		(leftTo p0 p1)
@@ -211,30 +209,26 @@
 		(upTo p10 p20)
 		(downTo p10 p0)
 		(leftTo p10 p11)
-		(oAt o12 p11)
-		(isHeavy o12)
-		(isMoveable o12)
-		(onGround o12)
-		(clear o12)
+		(posEmpty p11)
 		(upTo p11 p21)
 		(downTo p11 p1)
 		(leftTo p11 p12)
 		(rightTo p11 p10)
-		(posEmpty p12)
+		(oAt o13 p12)
+		(isLight o13)
+		(isMoveable o13)
+		(onGround o13)
+		(clear o13)
 		(upTo p12 p22)
 		(downTo p12 p2)
 		(leftTo p12 p13)
 		(rightTo p12 p11)
-		(oAt o14 p13)
+		(posEmpty p13)
 		(upTo p13 p23)
 		(downTo p13 p3)
 		(leftTo p13 p14)
 		(rightTo p13 p12)
-		(oAt o15 p14)
-		(isLight o15)
-		(isMoveable o15)
-		(onGround o15)
-		(clear o15)
+		(posEmpty p14)
 		(upTo p14 p24)
 		(downTo p14 p4)
 		(leftTo p14 p15)
@@ -249,7 +243,7 @@
 		(downTo p16 p6)
 		(leftTo p16 p17)
 		(rightTo p16 p15)
-		(posEmpty p17)
+		(oAt o18 p17)
 		(upTo p17 p27)
 		(downTo p17 p7)
 		(leftTo p17 p18)
@@ -267,12 +261,16 @@
 		(upTo p20 p30)
 		(downTo p20 p10)
 		(leftTo p20 p21)
-		(posEmpty p21)
+		(oAt o22 p21)
+		(isHeavy o22)
+		(isMoveable o22)
+		(onGround o22)
+		(clear o22)
 		(upTo p21 p31)
 		(downTo p21 p11)
 		(leftTo p21 p22)
 		(rightTo p21 p20)
-		(oAt o23 p22)
+		(posEmpty p22)
 		(upTo p22 p32)
 		(downTo p22 p12)
 		(leftTo p22 p23)
@@ -282,7 +280,7 @@
 		(downTo p23 p13)
 		(leftTo p23 p24)
 		(rightTo p23 p22)
-		(posEmpty p24)
+		(oAt o25 p24)
 		(upTo p24 p34)
 		(downTo p24 p14)
 		(leftTo p24 p25)
@@ -297,11 +295,7 @@
 		(downTo p26 p16)
 		(leftTo p26 p27)
 		(rightTo p26 p25)
-		(oAt o28 p27)
-		(isLight o28)
-		(isMoveable o28)
-		(onGround o28)
-		(clear o28)
+		(posEmpty p27)
 		(upTo p27 p37)
 		(downTo p27 p17)
 		(leftTo p27 p28)
@@ -320,10 +314,6 @@
 		(downTo p30 p20)
 		(leftTo p30 p31)
 		(oAt o32 p31)
-		(isHeavy o32)
-		(isMoveable o32)
-		(onGround o32)
-		(clear o32)
 		(upTo p31 p41)
 		(downTo p31 p21)
 		(leftTo p31 p32)
@@ -343,7 +333,7 @@
 		(downTo p34 p24)
 		(leftTo p34 p35)
 		(rightTo p34 p33)
-		(posEmpty p35)
+		(oAt o36 p35)
 		(upTo p35 p45)
 		(downTo p35 p25)
 		(leftTo p35 p36)
@@ -357,16 +347,16 @@
 		(downTo p36 p26)
 		(leftTo p36 p37)
 		(rightTo p36 p35)
-		(oAt o38 p37)
-		(isLight o38)
-		(isMoveable o38)
-		(onGround o38)
-		(clear o38)
+		(posEmpty p37)
 		(upTo p37 p47)
 		(downTo p37 p27)
 		(leftTo p37 p38)
 		(rightTo p37 p36)
-		(posEmpty p38)
+		(oAt o39 p38)
+		(isHeavy o39)
+		(isMoveable o39)
+		(onGround o39)
+		(clear o39)
 		(upTo p38 p48)
 		(downTo p38 p28)
 		(leftTo p38 p39)
@@ -380,6 +370,10 @@
 		(downTo p40 p30)
 		(leftTo p40 p41)
 		(oAt o42 p41)
+		(isLight o42)
+		(isMoveable o42)
+		(onGround o42)
+		(clear o42)
 		(upTo p41 p51)
 		(downTo p41 p31)
 		(leftTo p41 p42)
@@ -404,7 +398,11 @@
 		(downTo p45 p35)
 		(leftTo p45 p46)
 		(rightTo p45 p44)
-		(posEmpty p46)
+		(oAt o47 p46)
+		(isHeavy o47)
+		(isMoveable o47)
+		(onGround o47)
+		(clear o47)
 		(upTo p46 p56)
 		(downTo p46 p36)
 		(leftTo p46 p47)
@@ -414,11 +412,7 @@
 		(downTo p47 p37)
 		(leftTo p47 p48)
 		(rightTo p47 p46)
-		(oAt o49 p48)
-		(isLight o49)
-		(isMoveable o49)
-		(onGround o49)
-		(clear o49)
+		(posEmpty p48)
 		(upTo p48 p58)
 		(downTo p48 p38)
 		(leftTo p48 p49)
@@ -431,25 +425,21 @@
 		(upTo p50 p60)
 		(downTo p50 p40)
 		(leftTo p50 p51)
-		(oAt o52 p51)
-		(isLight o52)
-		(isMoveable o52)
-		(onGround o52)
-		(clear o52)
+		(posEmpty p51)
 		(upTo p51 p61)
 		(downTo p51 p41)
 		(leftTo p51 p52)
 		(rightTo p51 p50)
-		(oAt o53 p52)
-		(isLight o53)
-		(isMoveable o53)
-		(onGround o53)
-		(clear o53)
+		(posEmpty p52)
 		(upTo p52 p62)
 		(downTo p52 p42)
 		(leftTo p52 p53)
 		(rightTo p52 p51)
-		(posEmpty p53)
+		(oAt o54 p53)
+		(isLight o54)
+		(isMoveable o54)
+		(onGround o54)
+		(clear o54)
 		(upTo p53 p63)
 		(downTo p53 p43)
 		(leftTo p53 p54)
@@ -464,16 +454,12 @@
 		(downTo p55 p45)
 		(leftTo p55 p56)
 		(rightTo p55 p54)
-		(posEmpty p56)
+		(oAt o57 p56)
 		(upTo p56 p66)
 		(downTo p56 p46)
 		(leftTo p56 p57)
 		(rightTo p56 p55)
-		(oAt o58 p57)
-		(isLight o58)
-		(isMoveable o58)
-		(onGround o58)
-		(clear o58)
+		(posEmpty p57)
 		(upTo p57 p67)
 		(downTo p57 p47)
 		(leftTo p57 p58)
@@ -491,21 +477,17 @@
 		(upTo p60 p70)
 		(downTo p60 p50)
 		(leftTo p60 p61)
-		(oAt o62 p61)
-		(isLight o62)
-		(isMoveable o62)
-		(onGround o62)
-		(clear o62)
+		(posEmpty p61)
 		(upTo p61 p71)
 		(downTo p61 p51)
 		(leftTo p61 p62)
 		(rightTo p61 p60)
-		(oAt o63 p62)
+		(posEmpty p62)
 		(upTo p62 p72)
 		(downTo p62 p52)
 		(leftTo p62 p63)
 		(rightTo p62 p61)
-		(oAt o64 p63)
+		(posEmpty p63)
 		(upTo p63 p73)
 		(downTo p63 p53)
 		(leftTo p63 p64)
@@ -520,11 +502,7 @@
 		(downTo p65 p55)
 		(leftTo p65 p66)
 		(rightTo p65 p64)
-		(oAt o67 p66)
-		(isLight o67)
-		(isMoveable o67)
-		(onGround o67)
-		(clear o67)
+		(posEmpty p66)
 		(upTo p66 p76)
 		(downTo p66 p56)
 		(leftTo p66 p67)
@@ -534,7 +512,7 @@
 		(downTo p67 p57)
 		(leftTo p67 p68)
 		(rightTo p67 p66)
-		(posEmpty p68)
+		(oAt o69 p68)
 		(upTo p68 p78)
 		(downTo p68 p58)
 		(leftTo p68 p69)
@@ -547,13 +525,13 @@
 		(upTo p70 p80)
 		(downTo p70 p60)
 		(leftTo p70 p71)
-		(posEmpty p71)
+		(oAt o72 p71)
 		(upTo p71 p81)
 		(downTo p71 p61)
 		(leftTo p71 p72)
 		(rightTo p71 p70)
 		(oAt o73 p72)
-		(isHeavy o73)
+		(isLight o73)
 		(isMoveable o73)
 		(onGround o73)
 		(clear o73)
@@ -561,11 +539,7 @@
 		(downTo p72 p62)
 		(leftTo p72 p73)
 		(rightTo p72 p71)
-		(oAt o74 p73)
-		(isLight o74)
-		(isMoveable o74)
-		(onGround o74)
-		(clear o74)
+		(posEmpty p73)
 		(upTo p73 p83)
 		(downTo p73 p63)
 		(leftTo p73 p74)
@@ -581,10 +555,6 @@
 		(leftTo p75 p76)
 		(rightTo p75 p74)
 		(oAt o77 p76)
-		(isLight o77)
-		(isMoveable o77)
-		(onGround o77)
-		(clear o77)
 		(upTo p76 p86)
 		(downTo p76 p66)
 		(leftTo p76 p77)
@@ -594,7 +564,7 @@
 		(downTo p77 p67)
 		(leftTo p77 p78)
 		(rightTo p77 p76)
-		(posEmpty p78)
+		(oAt o79 p78)
 		(upTo p78 p88)
 		(downTo p78 p68)
 		(leftTo p78 p79)
@@ -613,7 +583,7 @@
 		(leftTo p81 p82)
 		(rightTo p81 p80)
 		(oAt o83 p82)
-		(isHeavy o83)
+		(isLight o83)
 		(isMoveable o83)
 		(onGround o83)
 		(clear o83)
@@ -621,16 +591,16 @@
 		(downTo p82 p72)
 		(leftTo p82 p83)
 		(rightTo p82 p81)
-		(oAt o84 p83)
-		(isLight o84)
-		(isMoveable o84)
-		(onGround o84)
-		(clear o84)
+		(posEmpty p83)
 		(upTo p83 p93)
 		(downTo p83 p73)
 		(leftTo p83 p84)
 		(rightTo p83 p82)
-		(posEmpty p84)
+		(oAt o85 p84)
+		(isHeavy o85)
+		(isMoveable o85)
+		(onGround o85)
+		(clear o85)
 		(upTo p84 p94)
 		(downTo p84 p74)
 		(leftTo p84 p85)
@@ -650,7 +620,11 @@
 		(downTo p87 p77)
 		(leftTo p87 p88)
 		(rightTo p87 p86)
-		(posEmpty p88)
+		(oAt o89 p88)
+		(isHeavy o89)
+		(isMoveable o89)
+		(onGround o89)
+		(clear o89)
 		(upTo p88 p98)
 		(downTo p88 p78)
 		(leftTo p88 p89)
@@ -699,6 +673,6 @@
 		(rightTo p99 p98)
     )
     (:goal
-		(rAt r p26)
+		(rAt r p77)
     )
     )

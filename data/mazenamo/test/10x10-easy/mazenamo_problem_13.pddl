@@ -27,32 +27,26 @@
 		p11 - pos
 		o12 - obstacle
 		p12 - pos
-		o13 - obstacle
 		p13 - pos
 		o14 - obstacle
 		p14 - pos
+		o15 - obstacle
 		p15 - pos
-		o16 - obstacle
 		p16 - pos
 		p17 - pos
-		o18 - obstacle
 		p18 - pos
-		o19 - obstacle
 		p19 - pos
 		o20 - obstacle
 		p20 - pos
 		o21 - obstacle
 		p21 - pos
-		o22 - obstacle
 		p22 - pos
 		o23 - obstacle
 		p23 - pos
-		o24 - obstacle
 		p24 - pos
-		o25 - obstacle
 		p25 - pos
+		o26 - obstacle
 		p26 - pos
-		o27 - obstacle
 		p27 - pos
 		o28 - obstacle
 		p28 - pos
@@ -63,45 +57,42 @@
 		p31 - pos
 		o32 - obstacle
 		p32 - pos
-		o33 - obstacle
 		p33 - pos
-		o34 - obstacle
 		p34 - pos
 		p35 - pos
-		o36 - obstacle
 		p36 - pos
 		o37 - obstacle
 		p37 - pos
+		o38 - obstacle
 		p38 - pos
-		o39 - obstacle
 		p39 - pos
 		o40 - obstacle
 		p40 - pos
 		o41 - obstacle
 		p41 - pos
+		o42 - obstacle
 		p42 - pos
-		o43 - obstacle
 		p43 - pos
-		o44 - obstacle
 		p44 - pos
 		p45 - pos
-		o46 - obstacle
 		p46 - pos
-		o47 - obstacle
 		p47 - pos
 		p48 - pos
+		o49 - obstacle
 		p49 - pos
 		o50 - obstacle
 		p50 - pos
 		o51 - obstacle
 		p51 - pos
+		o52 - obstacle
 		p52 - pos
+		o53 - obstacle
 		p53 - pos
-		o54 - obstacle
 		p54 - pos
 		p55 - pos
 		p56 - pos
 		p57 - pos
+		o58 - obstacle
 		p58 - pos
 		p59 - pos
 		o60 - obstacle
@@ -110,10 +101,10 @@
 		p61 - pos
 		o62 - obstacle
 		p62 - pos
+		o63 - obstacle
 		p63 - pos
 		o64 - obstacle
 		p64 - pos
-		o65 - obstacle
 		p65 - pos
 		p66 - pos
 		o67 - obstacle
@@ -125,11 +116,13 @@
 		o71 - obstacle
 		p71 - pos
 		p72 - pos
+		o73 - obstacle
 		p73 - pos
 		o74 - obstacle
 		p74 - pos
 		o75 - obstacle
 		p75 - pos
+		o76 - obstacle
 		p76 - pos
 		o77 - obstacle
 		p77 - pos
@@ -146,11 +139,9 @@
 		p84 - pos
 		p85 - pos
 		p86 - pos
-		o87 - obstacle
 		p87 - pos
 		o88 - obstacle
 		p88 - pos
-		o89 - obstacle
 		p89 - pos
 		o90 - obstacle
 		p90 - pos
@@ -177,7 +168,7 @@
     (:init
 		(rAt r p85)
 		(handempty)
-		(dirIsDown r)
+		(dirIsLeft r)
 		(oAt o1 p0)
 		(upTo p0 p10)
 		(leftTo p0 p1)
@@ -221,7 +212,7 @@
 		(downTo p10 p0)
 		(leftTo p10 p11)
 		(oAt o12 p11)
-		(isLight o12)
+		(isHeavy o12)
 		(isMoveable o12)
 		(onGround o12)
 		(clear o12)
@@ -229,11 +220,7 @@
 		(downTo p11 p1)
 		(leftTo p11 p12)
 		(rightTo p11 p10)
-		(oAt o13 p12)
-		(isLight o13)
-		(isMoveable o13)
-		(onGround o13)
-		(clear o13)
+		(posEmpty p12)
 		(upTo p12 p22)
 		(downTo p12 p2)
 		(leftTo p12 p13)
@@ -243,12 +230,16 @@
 		(downTo p13 p3)
 		(leftTo p13 p14)
 		(rightTo p13 p12)
-		(posEmpty p14)
+		(oAt o15 p14)
+		(isLight o15)
+		(isMoveable o15)
+		(onGround o15)
+		(clear o15)
 		(upTo p14 p24)
 		(downTo p14 p4)
 		(leftTo p14 p15)
 		(rightTo p14 p13)
-		(oAt o16 p15)
+		(posEmpty p15)
 		(upTo p15 p25)
 		(downTo p15 p5)
 		(leftTo p15 p16)
@@ -258,16 +249,12 @@
 		(downTo p16 p6)
 		(leftTo p16 p17)
 		(rightTo p16 p15)
-		(oAt o18 p17)
-		(isLight o18)
-		(isMoveable o18)
-		(onGround o18)
-		(clear o18)
+		(posEmpty p17)
 		(upTo p17 p27)
 		(downTo p17 p7)
 		(leftTo p17 p18)
 		(rightTo p17 p16)
-		(oAt o19 p18)
+		(posEmpty p18)
 		(upTo p18 p28)
 		(downTo p18 p8)
 		(leftTo p18 p19)
@@ -280,11 +267,7 @@
 		(upTo p20 p30)
 		(downTo p20 p10)
 		(leftTo p20 p21)
-		(oAt o22 p21)
-		(isHeavy o22)
-		(isMoveable o22)
-		(onGround o22)
-		(clear o22)
+		(posEmpty p21)
 		(upTo p21 p31)
 		(downTo p21 p11)
 		(leftTo p21 p22)
@@ -294,31 +277,31 @@
 		(downTo p22 p12)
 		(leftTo p22 p23)
 		(rightTo p22 p21)
-		(oAt o24 p23)
+		(posEmpty p23)
 		(upTo p23 p33)
 		(downTo p23 p13)
 		(leftTo p23 p24)
 		(rightTo p23 p22)
-		(oAt o25 p24)
+		(posEmpty p24)
 		(upTo p24 p34)
 		(downTo p24 p14)
 		(leftTo p24 p25)
 		(rightTo p24 p23)
-		(posEmpty p25)
+		(oAt o26 p25)
 		(upTo p25 p35)
 		(downTo p25 p15)
 		(leftTo p25 p26)
 		(rightTo p25 p24)
-		(oAt o27 p26)
-		(isLight o27)
-		(isMoveable o27)
-		(onGround o27)
-		(clear o27)
+		(posEmpty p26)
 		(upTo p26 p36)
 		(downTo p26 p16)
 		(leftTo p26 p27)
 		(rightTo p26 p25)
 		(oAt o28 p27)
+		(isLight o28)
+		(isMoveable o28)
+		(onGround o28)
+		(clear o28)
 		(upTo p27 p37)
 		(downTo p27 p17)
 		(leftTo p27 p28)
@@ -345,20 +328,12 @@
 		(downTo p31 p21)
 		(leftTo p31 p32)
 		(rightTo p31 p30)
-		(oAt o33 p32)
-		(isLight o33)
-		(isMoveable o33)
-		(onGround o33)
-		(clear o33)
+		(posEmpty p32)
 		(upTo p32 p42)
 		(downTo p32 p22)
 		(leftTo p32 p33)
 		(rightTo p32 p31)
-		(oAt o34 p33)
-		(isLight o34)
-		(isMoveable o34)
-		(onGround o34)
-		(clear o34)
+		(posEmpty p33)
 		(upTo p33 p43)
 		(downTo p33 p23)
 		(leftTo p33 p34)
@@ -368,26 +343,30 @@
 		(downTo p34 p24)
 		(leftTo p34 p35)
 		(rightTo p34 p33)
-		(oAt o36 p35)
+		(posEmpty p35)
 		(upTo p35 p45)
 		(downTo p35 p25)
 		(leftTo p35 p36)
 		(rightTo p35 p34)
 		(oAt o37 p36)
+		(isHeavy o37)
+		(isMoveable o37)
+		(onGround o37)
+		(clear o37)
 		(upTo p36 p46)
 		(downTo p36 p26)
 		(leftTo p36 p37)
 		(rightTo p36 p35)
-		(posEmpty p37)
+		(oAt o38 p37)
+		(isLight o38)
+		(isMoveable o38)
+		(onGround o38)
+		(clear o38)
 		(upTo p37 p47)
 		(downTo p37 p27)
 		(leftTo p37 p38)
 		(rightTo p37 p36)
-		(oAt o39 p38)
-		(isLight o39)
-		(isMoveable o39)
-		(onGround o39)
-		(clear o39)
+		(posEmpty p38)
 		(upTo p38 p48)
 		(downTo p38 p28)
 		(leftTo p38 p39)
@@ -400,25 +379,17 @@
 		(upTo p40 p50)
 		(downTo p40 p30)
 		(leftTo p40 p41)
-		(posEmpty p41)
+		(oAt o42 p41)
 		(upTo p41 p51)
 		(downTo p41 p31)
 		(leftTo p41 p42)
 		(rightTo p41 p40)
-		(oAt o43 p42)
-		(isHeavy o43)
-		(isMoveable o43)
-		(onGround o43)
-		(clear o43)
+		(posEmpty p42)
 		(upTo p42 p52)
 		(downTo p42 p32)
 		(leftTo p42 p43)
 		(rightTo p42 p41)
-		(oAt o44 p43)
-		(isHeavy o44)
-		(isMoveable o44)
-		(onGround o44)
-		(clear o44)
+		(posEmpty p43)
 		(upTo p43 p53)
 		(downTo p43 p33)
 		(leftTo p43 p44)
@@ -428,16 +399,12 @@
 		(downTo p44 p34)
 		(leftTo p44 p45)
 		(rightTo p44 p43)
-		(oAt o46 p45)
-		(isLight o46)
-		(isMoveable o46)
-		(onGround o46)
-		(clear o46)
+		(posEmpty p45)
 		(upTo p45 p55)
 		(downTo p45 p35)
 		(leftTo p45 p46)
 		(rightTo p45 p44)
-		(oAt o47 p46)
+		(posEmpty p46)
 		(upTo p46 p56)
 		(downTo p46 p36)
 		(leftTo p46 p47)
@@ -447,7 +414,11 @@
 		(downTo p47 p37)
 		(leftTo p47 p48)
 		(rightTo p47 p46)
-		(posEmpty p48)
+		(oAt o49 p48)
+		(isLight o49)
+		(isMoveable o49)
+		(onGround o49)
+		(clear o49)
 		(upTo p48 p58)
 		(downTo p48 p38)
 		(leftTo p48 p49)
@@ -460,17 +431,25 @@
 		(upTo p50 p60)
 		(downTo p50 p40)
 		(leftTo p50 p51)
-		(posEmpty p51)
+		(oAt o52 p51)
+		(isLight o52)
+		(isMoveable o52)
+		(onGround o52)
+		(clear o52)
 		(upTo p51 p61)
 		(downTo p51 p41)
 		(leftTo p51 p52)
 		(rightTo p51 p50)
-		(posEmpty p52)
+		(oAt o53 p52)
+		(isLight o53)
+		(isMoveable o53)
+		(onGround o53)
+		(clear o53)
 		(upTo p52 p62)
 		(downTo p52 p42)
 		(leftTo p52 p53)
 		(rightTo p52 p51)
-		(oAt o54 p53)
+		(posEmpty p53)
 		(upTo p53 p63)
 		(downTo p53 p43)
 		(leftTo p53 p54)
@@ -490,7 +469,11 @@
 		(downTo p56 p46)
 		(leftTo p56 p57)
 		(rightTo p56 p55)
-		(posEmpty p57)
+		(oAt o58 p57)
+		(isLight o58)
+		(isMoveable o58)
+		(onGround o58)
+		(clear o58)
 		(upTo p57 p67)
 		(downTo p57 p47)
 		(leftTo p57 p58)
@@ -517,7 +500,7 @@
 		(downTo p61 p51)
 		(leftTo p61 p62)
 		(rightTo p61 p60)
-		(posEmpty p62)
+		(oAt o63 p62)
 		(upTo p62 p72)
 		(downTo p62 p52)
 		(leftTo p62 p63)
@@ -527,7 +510,7 @@
 		(downTo p63 p53)
 		(leftTo p63 p64)
 		(rightTo p63 p62)
-		(oAt o65 p64)
+		(posEmpty p64)
 		(upTo p64 p74)
 		(downTo p64 p54)
 		(leftTo p64 p65)
@@ -538,6 +521,10 @@
 		(leftTo p65 p66)
 		(rightTo p65 p64)
 		(oAt o67 p66)
+		(isLight o67)
+		(isMoveable o67)
+		(onGround o67)
+		(clear o67)
 		(upTo p66 p76)
 		(downTo p66 p56)
 		(leftTo p66 p67)
@@ -565,7 +552,11 @@
 		(downTo p71 p61)
 		(leftTo p71 p72)
 		(rightTo p71 p70)
-		(posEmpty p72)
+		(oAt o73 p72)
+		(isHeavy o73)
+		(isMoveable o73)
+		(onGround o73)
+		(clear o73)
 		(upTo p72 p82)
 		(downTo p72 p62)
 		(leftTo p72 p73)
@@ -584,12 +575,16 @@
 		(downTo p74 p64)
 		(leftTo p74 p75)
 		(rightTo p74 p73)
-		(posEmpty p75)
+		(oAt o76 p75)
 		(upTo p75 p85)
 		(downTo p75 p65)
 		(leftTo p75 p76)
 		(rightTo p75 p74)
 		(oAt o77 p76)
+		(isLight o77)
+		(isMoveable o77)
+		(onGround o77)
+		(clear o77)
 		(upTo p76 p86)
 		(downTo p76 p66)
 		(leftTo p76 p77)
@@ -618,11 +613,19 @@
 		(leftTo p81 p82)
 		(rightTo p81 p80)
 		(oAt o83 p82)
+		(isHeavy o83)
+		(isMoveable o83)
+		(onGround o83)
+		(clear o83)
 		(upTo p82 p92)
 		(downTo p82 p72)
 		(leftTo p82 p83)
 		(rightTo p82 p81)
 		(oAt o84 p83)
+		(isLight o84)
+		(isMoveable o84)
+		(onGround o84)
+		(clear o84)
 		(upTo p83 p93)
 		(downTo p83 p73)
 		(leftTo p83 p84)
@@ -637,29 +640,17 @@
 		(downTo p85 p75)
 		(leftTo p85 p86)
 		(rightTo p85 p84)
-		(oAt o87 p86)
-		(isHeavy o87)
-		(isMoveable o87)
-		(onGround o87)
-		(clear o87)
+		(posEmpty p86)
 		(upTo p86 p96)
 		(downTo p86 p76)
 		(leftTo p86 p87)
 		(rightTo p86 p85)
 		(oAt o88 p87)
-		(isHeavy o88)
-		(isMoveable o88)
-		(onGround o88)
-		(clear o88)
 		(upTo p87 p97)
 		(downTo p87 p77)
 		(leftTo p87 p88)
 		(rightTo p87 p86)
-		(oAt o89 p88)
-		(isLight o89)
-		(isMoveable o89)
-		(onGround o89)
-		(clear o89)
+		(posEmpty p88)
 		(upTo p88 p98)
 		(downTo p88 p78)
 		(leftTo p88 p89)
@@ -708,6 +699,6 @@
 		(rightTo p99 p98)
     )
     (:goal
-		(rAt r p37)
+		(rAt r p26)
     )
     )

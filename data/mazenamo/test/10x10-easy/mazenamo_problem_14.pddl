@@ -25,15 +25,17 @@
 		p10 - pos
 		o11 - obstacle
 		p11 - pos
+		o12 - obstacle
 		p12 - pos
 		o13 - obstacle
 		p13 - pos
+		o14 - obstacle
 		p14 - pos
 		p15 - pos
 		o16 - obstacle
 		p16 - pos
-		o17 - obstacle
 		p17 - pos
+		o18 - obstacle
 		p18 - pos
 		o19 - obstacle
 		p19 - pos
@@ -41,28 +43,35 @@
 		p20 - pos
 		o21 - obstacle
 		p21 - pos
+		o22 - obstacle
 		p22 - pos
 		o23 - obstacle
 		p23 - pos
+		o24 - obstacle
 		p24 - pos
+		o25 - obstacle
 		p25 - pos
-		o26 - obstacle
 		p26 - pos
 		o27 - obstacle
 		p27 - pos
+		o28 - obstacle
 		p28 - pos
 		p29 - pos
 		o30 - obstacle
 		p30 - pos
 		o31 - obstacle
 		p31 - pos
+		o32 - obstacle
 		p32 - pos
+		o33 - obstacle
 		p33 - pos
+		o34 - obstacle
 		p34 - pos
 		p35 - pos
+		o36 - obstacle
 		p36 - pos
+		o37 - obstacle
 		p37 - pos
-		o38 - obstacle
 		p38 - pos
 		o39 - obstacle
 		p39 - pos
@@ -70,47 +79,42 @@
 		p40 - pos
 		o41 - obstacle
 		p41 - pos
-		o42 - obstacle
 		p42 - pos
 		o43 - obstacle
 		p43 - pos
+		o44 - obstacle
 		p44 - pos
 		p45 - pos
+		o46 - obstacle
 		p46 - pos
+		o47 - obstacle
 		p47 - pos
-		o48 - obstacle
 		p48 - pos
-		o49 - obstacle
 		p49 - pos
 		o50 - obstacle
 		p50 - pos
 		o51 - obstacle
 		p51 - pos
-		o52 - obstacle
 		p52 - pos
-		o53 - obstacle
 		p53 - pos
 		o54 - obstacle
 		p54 - pos
-		o55 - obstacle
 		p55 - pos
 		p56 - pos
-		o57 - obstacle
 		p57 - pos
 		p58 - pos
-		o59 - obstacle
 		p59 - pos
 		o60 - obstacle
 		p60 - pos
 		o61 - obstacle
 		p61 - pos
+		o62 - obstacle
 		p62 - pos
-		o63 - obstacle
 		p63 - pos
 		o64 - obstacle
 		p64 - pos
+		o65 - obstacle
 		p65 - pos
-		o66 - obstacle
 		p66 - pos
 		o67 - obstacle
 		p67 - pos
@@ -127,23 +131,26 @@
 		o75 - obstacle
 		p75 - pos
 		p76 - pos
+		o77 - obstacle
 		p77 - pos
 		p78 - pos
-		o79 - obstacle
 		p79 - pos
 		o80 - obstacle
 		p80 - pos
 		o81 - obstacle
 		p81 - pos
 		p82 - pos
+		o83 - obstacle
 		p83 - pos
+		o84 - obstacle
 		p84 - pos
 		p85 - pos
-		o86 - obstacle
 		p86 - pos
+		o87 - obstacle
 		p87 - pos
 		o88 - obstacle
 		p88 - pos
+		o89 - obstacle
 		p89 - pos
 		o90 - obstacle
 		p90 - pos
@@ -168,9 +175,9 @@
 		o100 - obstacle
     )
     (:init
-		(rAt r p86)
+		(rAt r p85)
 		(handempty)
-		(dirIsLeft r)
+		(dirIsDown r)
 		(oAt o1 p0)
 		(upTo p0 p10)
 		(leftTo p0 p1)
@@ -213,17 +220,25 @@
 		(upTo p10 p20)
 		(downTo p10 p0)
 		(leftTo p10 p11)
-		(posEmpty p11)
+		(oAt o12 p11)
+		(isLight o12)
+		(isMoveable o12)
+		(onGround o12)
+		(clear o12)
 		(upTo p11 p21)
 		(downTo p11 p1)
 		(leftTo p11 p12)
 		(rightTo p11 p10)
 		(oAt o13 p12)
+		(isLight o13)
+		(isMoveable o13)
+		(onGround o13)
+		(clear o13)
 		(upTo p12 p22)
 		(downTo p12 p2)
 		(leftTo p12 p13)
 		(rightTo p12 p11)
-		(posEmpty p13)
+		(oAt o14 p13)
 		(upTo p13 p23)
 		(downTo p13 p3)
 		(leftTo p13 p14)
@@ -238,16 +253,16 @@
 		(downTo p15 p5)
 		(leftTo p15 p16)
 		(rightTo p15 p14)
-		(oAt o17 p16)
-		(isLight o17)
-		(isMoveable o17)
-		(onGround o17)
-		(clear o17)
+		(posEmpty p16)
 		(upTo p16 p26)
 		(downTo p16 p6)
 		(leftTo p16 p17)
 		(rightTo p16 p15)
-		(posEmpty p17)
+		(oAt o18 p17)
+		(isLight o18)
+		(isMoveable o18)
+		(onGround o18)
+		(clear o18)
 		(upTo p17 p27)
 		(downTo p17 p7)
 		(leftTo p17 p18)
@@ -265,7 +280,11 @@
 		(upTo p20 p30)
 		(downTo p20 p10)
 		(leftTo p20 p21)
-		(posEmpty p21)
+		(oAt o22 p21)
+		(isHeavy o22)
+		(isMoveable o22)
+		(onGround o22)
+		(clear o22)
 		(upTo p21 p31)
 		(downTo p21 p11)
 		(leftTo p21 p22)
@@ -275,27 +294,31 @@
 		(downTo p22 p12)
 		(leftTo p22 p23)
 		(rightTo p22 p21)
-		(posEmpty p23)
+		(oAt o24 p23)
 		(upTo p23 p33)
 		(downTo p23 p13)
 		(leftTo p23 p24)
 		(rightTo p23 p22)
-		(posEmpty p24)
+		(oAt o25 p24)
 		(upTo p24 p34)
 		(downTo p24 p14)
 		(leftTo p24 p25)
 		(rightTo p24 p23)
-		(oAt o26 p25)
+		(posEmpty p25)
 		(upTo p25 p35)
 		(downTo p25 p15)
 		(leftTo p25 p26)
 		(rightTo p25 p24)
 		(oAt o27 p26)
+		(isLight o27)
+		(isMoveable o27)
+		(onGround o27)
+		(clear o27)
 		(upTo p26 p36)
 		(downTo p26 p16)
 		(leftTo p26 p27)
 		(rightTo p26 p25)
-		(posEmpty p27)
+		(oAt o28 p27)
 		(upTo p27 p37)
 		(downTo p27 p17)
 		(leftTo p27 p28)
@@ -313,17 +336,29 @@
 		(upTo p30 p40)
 		(downTo p30 p20)
 		(leftTo p30 p31)
-		(posEmpty p31)
+		(oAt o32 p31)
+		(isHeavy o32)
+		(isMoveable o32)
+		(onGround o32)
+		(clear o32)
 		(upTo p31 p41)
 		(downTo p31 p21)
 		(leftTo p31 p32)
 		(rightTo p31 p30)
-		(posEmpty p32)
+		(oAt o33 p32)
+		(isLight o33)
+		(isMoveable o33)
+		(onGround o33)
+		(clear o33)
 		(upTo p32 p42)
 		(downTo p32 p22)
 		(leftTo p32 p33)
 		(rightTo p32 p31)
-		(posEmpty p33)
+		(oAt o34 p33)
+		(isLight o34)
+		(isMoveable o34)
+		(onGround o34)
+		(clear o34)
 		(upTo p33 p43)
 		(downTo p33 p23)
 		(leftTo p33 p34)
@@ -333,21 +368,17 @@
 		(downTo p34 p24)
 		(leftTo p34 p35)
 		(rightTo p34 p33)
-		(posEmpty p35)
+		(oAt o36 p35)
 		(upTo p35 p45)
 		(downTo p35 p25)
 		(leftTo p35 p36)
 		(rightTo p35 p34)
-		(posEmpty p36)
+		(oAt o37 p36)
 		(upTo p36 p46)
 		(downTo p36 p26)
 		(leftTo p36 p37)
 		(rightTo p36 p35)
-		(oAt o38 p37)
-		(isLight o38)
-		(isMoveable o38)
-		(onGround o38)
-		(clear o38)
+		(posEmpty p37)
 		(upTo p37 p47)
 		(downTo p37 p27)
 		(leftTo p37 p38)
@@ -369,21 +400,25 @@
 		(upTo p40 p50)
 		(downTo p40 p30)
 		(leftTo p40 p41)
-		(oAt o42 p41)
-		(isLight o42)
-		(isMoveable o42)
-		(onGround o42)
-		(clear o42)
+		(posEmpty p41)
 		(upTo p41 p51)
 		(downTo p41 p31)
 		(leftTo p41 p42)
 		(rightTo p41 p40)
 		(oAt o43 p42)
+		(isHeavy o43)
+		(isMoveable o43)
+		(onGround o43)
+		(clear o43)
 		(upTo p42 p52)
 		(downTo p42 p32)
 		(leftTo p42 p43)
 		(rightTo p42 p41)
-		(posEmpty p43)
+		(oAt o44 p43)
+		(isHeavy o44)
+		(isMoveable o44)
+		(onGround o44)
+		(clear o44)
 		(upTo p43 p53)
 		(downTo p43 p33)
 		(leftTo p43 p44)
@@ -393,26 +428,26 @@
 		(downTo p44 p34)
 		(leftTo p44 p45)
 		(rightTo p44 p43)
-		(posEmpty p45)
+		(oAt o46 p45)
+		(isLight o46)
+		(isMoveable o46)
+		(onGround o46)
+		(clear o46)
 		(upTo p45 p55)
 		(downTo p45 p35)
 		(leftTo p45 p46)
 		(rightTo p45 p44)
-		(posEmpty p46)
+		(oAt o47 p46)
 		(upTo p46 p56)
 		(downTo p46 p36)
 		(leftTo p46 p47)
 		(rightTo p46 p45)
-		(oAt o48 p47)
+		(posEmpty p47)
 		(upTo p47 p57)
 		(downTo p47 p37)
 		(leftTo p47 p48)
 		(rightTo p47 p46)
-		(oAt o49 p48)
-		(isLight o49)
-		(isMoveable o49)
-		(onGround o49)
-		(clear o49)
+		(posEmpty p48)
 		(upTo p48 p58)
 		(downTo p48 p38)
 		(leftTo p48 p49)
@@ -425,34 +460,22 @@
 		(upTo p50 p60)
 		(downTo p50 p40)
 		(leftTo p50 p51)
-		(oAt o52 p51)
-		(isHeavy o52)
-		(isMoveable o52)
-		(onGround o52)
-		(clear o52)
+		(posEmpty p51)
 		(upTo p51 p61)
 		(downTo p51 p41)
 		(leftTo p51 p52)
 		(rightTo p51 p50)
-		(oAt o53 p52)
-		(isHeavy o53)
-		(isMoveable o53)
-		(onGround o53)
-		(clear o53)
+		(posEmpty p52)
 		(upTo p52 p62)
 		(downTo p52 p42)
 		(leftTo p52 p53)
 		(rightTo p52 p51)
 		(oAt o54 p53)
-		(isLight o54)
-		(isMoveable o54)
-		(onGround o54)
-		(clear o54)
 		(upTo p53 p63)
 		(downTo p53 p43)
 		(leftTo p53 p54)
 		(rightTo p53 p52)
-		(oAt o55 p54)
+		(posEmpty p54)
 		(upTo p54 p64)
 		(downTo p54 p44)
 		(leftTo p54 p55)
@@ -462,11 +485,7 @@
 		(downTo p55 p45)
 		(leftTo p55 p56)
 		(rightTo p55 p54)
-		(oAt o57 p56)
-		(isHeavy o57)
-		(isMoveable o57)
-		(onGround o57)
-		(clear o57)
+		(posEmpty p56)
 		(upTo p56 p66)
 		(downTo p56 p46)
 		(leftTo p56 p57)
@@ -476,11 +495,7 @@
 		(downTo p57 p47)
 		(leftTo p57 p58)
 		(rightTo p57 p56)
-		(oAt o59 p58)
-		(isHeavy o59)
-		(isMoveable o59)
-		(onGround o59)
-		(clear o59)
+		(posEmpty p58)
 		(upTo p58 p68)
 		(downTo p58 p48)
 		(leftTo p58 p59)
@@ -493,16 +508,16 @@
 		(upTo p60 p70)
 		(downTo p60 p50)
 		(leftTo p60 p61)
-		(posEmpty p61)
+		(oAt o62 p61)
+		(isLight o62)
+		(isMoveable o62)
+		(onGround o62)
+		(clear o62)
 		(upTo p61 p71)
 		(downTo p61 p51)
 		(leftTo p61 p62)
 		(rightTo p61 p60)
-		(oAt o63 p62)
-		(isLight o63)
-		(isMoveable o63)
-		(onGround o63)
-		(clear o63)
+		(posEmpty p62)
 		(upTo p62 p72)
 		(downTo p62 p52)
 		(leftTo p62 p63)
@@ -512,16 +527,12 @@
 		(downTo p63 p53)
 		(leftTo p63 p64)
 		(rightTo p63 p62)
-		(posEmpty p64)
+		(oAt o65 p64)
 		(upTo p64 p74)
 		(downTo p64 p54)
 		(leftTo p64 p65)
 		(rightTo p64 p63)
-		(oAt o66 p65)
-		(isHeavy o66)
-		(isMoveable o66)
-		(onGround o66)
-		(clear o66)
+		(posEmpty p65)
 		(upTo p65 p75)
 		(downTo p65 p55)
 		(leftTo p65 p66)
@@ -560,7 +571,7 @@
 		(leftTo p72 p73)
 		(rightTo p72 p71)
 		(oAt o74 p73)
-		(isHeavy o74)
+		(isLight o74)
 		(isMoveable o74)
 		(onGround o74)
 		(clear o74)
@@ -578,7 +589,7 @@
 		(downTo p75 p65)
 		(leftTo p75 p76)
 		(rightTo p75 p74)
-		(posEmpty p76)
+		(oAt o77 p76)
 		(upTo p76 p86)
 		(downTo p76 p66)
 		(leftTo p76 p77)
@@ -588,11 +599,7 @@
 		(downTo p77 p67)
 		(leftTo p77 p78)
 		(rightTo p77 p76)
-		(oAt o79 p78)
-		(isLight o79)
-		(isMoveable o79)
-		(onGround o79)
-		(clear o79)
+		(posEmpty p78)
 		(upTo p78 p88)
 		(downTo p78 p68)
 		(leftTo p78 p79)
@@ -610,12 +617,12 @@
 		(downTo p81 p71)
 		(leftTo p81 p82)
 		(rightTo p81 p80)
-		(posEmpty p82)
+		(oAt o83 p82)
 		(upTo p82 p92)
 		(downTo p82 p72)
 		(leftTo p82 p83)
 		(rightTo p82 p81)
-		(posEmpty p83)
+		(oAt o84 p83)
 		(upTo p83 p93)
 		(downTo p83 p73)
 		(leftTo p83 p84)
@@ -625,26 +632,34 @@
 		(downTo p84 p74)
 		(leftTo p84 p85)
 		(rightTo p84 p83)
-		(oAt o86 p85)
-		(isLight o86)
-		(isMoveable o86)
-		(onGround o86)
-		(clear o86)
+		(posEmpty p85)
 		(upTo p85 p95)
 		(downTo p85 p75)
 		(leftTo p85 p86)
 		(rightTo p85 p84)
-		(posEmpty p86)
+		(oAt o87 p86)
+		(isHeavy o87)
+		(isMoveable o87)
+		(onGround o87)
+		(clear o87)
 		(upTo p86 p96)
 		(downTo p86 p76)
 		(leftTo p86 p87)
 		(rightTo p86 p85)
 		(oAt o88 p87)
+		(isHeavy o88)
+		(isMoveable o88)
+		(onGround o88)
+		(clear o88)
 		(upTo p87 p97)
 		(downTo p87 p77)
 		(leftTo p87 p88)
 		(rightTo p87 p86)
-		(posEmpty p88)
+		(oAt o89 p88)
+		(isLight o89)
+		(isMoveable o89)
+		(onGround o89)
+		(clear o89)
 		(upTo p88 p98)
 		(downTo p88 p78)
 		(leftTo p88 p89)
@@ -693,6 +708,6 @@
 		(rightTo p99 p98)
     )
     (:goal
-		(rAt r p17)
+		(rAt r p37)
     )
     )

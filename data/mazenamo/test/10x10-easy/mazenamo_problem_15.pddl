@@ -25,23 +25,25 @@
 		p10 - pos
 		o11 - obstacle
 		p11 - pos
-		o12 - obstacle
 		p12 - pos
+		o13 - obstacle
 		p13 - pos
 		p14 - pos
 		p15 - pos
+		o16 - obstacle
 		p16 - pos
+		o17 - obstacle
 		p17 - pos
 		p18 - pos
+		o19 - obstacle
 		p19 - pos
 		o20 - obstacle
 		p20 - pos
 		o21 - obstacle
 		p21 - pos
-		o22 - obstacle
 		p22 - pos
+		o23 - obstacle
 		p23 - pos
-		o24 - obstacle
 		p24 - pos
 		p25 - pos
 		o26 - obstacle
@@ -49,22 +51,18 @@
 		o27 - obstacle
 		p27 - pos
 		p28 - pos
-		o29 - obstacle
 		p29 - pos
 		o30 - obstacle
 		p30 - pos
 		o31 - obstacle
 		p31 - pos
-		o32 - obstacle
 		p32 - pos
 		p33 - pos
 		p34 - pos
-		o35 - obstacle
 		p35 - pos
-		o36 - obstacle
 		p36 - pos
-		o37 - obstacle
 		p37 - pos
+		o38 - obstacle
 		p38 - pos
 		o39 - obstacle
 		p39 - pos
@@ -74,24 +72,27 @@
 		p41 - pos
 		o42 - obstacle
 		p42 - pos
+		o43 - obstacle
 		p43 - pos
 		p44 - pos
-		o45 - obstacle
 		p45 - pos
-		o46 - obstacle
 		p46 - pos
-		o47 - obstacle
 		p47 - pos
 		o48 - obstacle
 		p48 - pos
+		o49 - obstacle
 		p49 - pos
 		o50 - obstacle
 		p50 - pos
 		o51 - obstacle
 		p51 - pos
+		o52 - obstacle
 		p52 - pos
+		o53 - obstacle
 		p53 - pos
+		o54 - obstacle
 		p54 - pos
+		o55 - obstacle
 		p55 - pos
 		p56 - pos
 		o57 - obstacle
@@ -104,11 +105,12 @@
 		o61 - obstacle
 		p61 - pos
 		p62 - pos
+		o63 - obstacle
 		p63 - pos
 		o64 - obstacle
 		p64 - pos
-		o65 - obstacle
 		p65 - pos
+		o66 - obstacle
 		p66 - pos
 		o67 - obstacle
 		p67 - pos
@@ -119,16 +121,15 @@
 		o71 - obstacle
 		p71 - pos
 		p72 - pos
-		o73 - obstacle
 		p73 - pos
+		o74 - obstacle
 		p74 - pos
+		o75 - obstacle
 		p75 - pos
-		o76 - obstacle
 		p76 - pos
-		o77 - obstacle
 		p77 - pos
-		o78 - obstacle
 		p78 - pos
+		o79 - obstacle
 		p79 - pos
 		o80 - obstacle
 		p80 - pos
@@ -136,14 +137,13 @@
 		p81 - pos
 		p82 - pos
 		p83 - pos
-		o84 - obstacle
 		p84 - pos
 		p85 - pos
+		o86 - obstacle
 		p86 - pos
-		o87 - obstacle
 		p87 - pos
+		o88 - obstacle
 		p88 - pos
-		o89 - obstacle
 		p89 - pos
 		o90 - obstacle
 		p90 - pos
@@ -168,9 +168,9 @@
 		o100 - obstacle
     )
     (:init
-		(rAt r p68)
+		(rAt r p86)
 		(handempty)
-		(dirIsRight r)
+		(dirIsLeft r)
 		(oAt o1 p0)
 		(upTo p0 p10)
 		(leftTo p0 p1)
@@ -213,16 +213,12 @@
 		(upTo p10 p20)
 		(downTo p10 p0)
 		(leftTo p10 p11)
-		(oAt o12 p11)
-		(isLight o12)
-		(isMoveable o12)
-		(onGround o12)
-		(clear o12)
+		(posEmpty p11)
 		(upTo p11 p21)
 		(downTo p11 p1)
 		(leftTo p11 p12)
 		(rightTo p11 p10)
-		(posEmpty p12)
+		(oAt o13 p12)
 		(upTo p12 p22)
 		(downTo p12 p2)
 		(leftTo p12 p13)
@@ -237,12 +233,16 @@
 		(downTo p14 p4)
 		(leftTo p14 p15)
 		(rightTo p14 p13)
-		(posEmpty p15)
+		(oAt o16 p15)
 		(upTo p15 p25)
 		(downTo p15 p5)
 		(leftTo p15 p16)
 		(rightTo p15 p14)
-		(posEmpty p16)
+		(oAt o17 p16)
+		(isLight o17)
+		(isMoveable o17)
+		(onGround o17)
+		(clear o17)
 		(upTo p16 p26)
 		(downTo p16 p6)
 		(leftTo p16 p17)
@@ -252,7 +252,7 @@
 		(downTo p17 p7)
 		(leftTo p17 p18)
 		(rightTo p17 p16)
-		(posEmpty p18)
+		(oAt o19 p18)
 		(upTo p18 p28)
 		(downTo p18 p8)
 		(leftTo p18 p19)
@@ -265,21 +265,17 @@
 		(upTo p20 p30)
 		(downTo p20 p10)
 		(leftTo p20 p21)
-		(oAt o22 p21)
+		(posEmpty p21)
 		(upTo p21 p31)
 		(downTo p21 p11)
 		(leftTo p21 p22)
 		(rightTo p21 p20)
-		(posEmpty p22)
+		(oAt o23 p22)
 		(upTo p22 p32)
 		(downTo p22 p12)
 		(leftTo p22 p23)
 		(rightTo p22 p21)
-		(oAt o24 p23)
-		(isLight o24)
-		(isMoveable o24)
-		(onGround o24)
-		(clear o24)
+		(posEmpty p23)
 		(upTo p23 p33)
 		(downTo p23 p13)
 		(leftTo p23 p24)
@@ -295,10 +291,6 @@
 		(leftTo p25 p26)
 		(rightTo p25 p24)
 		(oAt o27 p26)
-		(isLight o27)
-		(isMoveable o27)
-		(onGround o27)
-		(clear o27)
 		(upTo p26 p36)
 		(downTo p26 p16)
 		(leftTo p26 p27)
@@ -308,11 +300,7 @@
 		(downTo p27 p17)
 		(leftTo p27 p28)
 		(rightTo p27 p26)
-		(oAt o29 p28)
-		(isLight o29)
-		(isMoveable o29)
-		(onGround o29)
-		(clear o29)
+		(posEmpty p28)
 		(upTo p28 p38)
 		(downTo p28 p18)
 		(leftTo p28 p29)
@@ -325,7 +313,7 @@
 		(upTo p30 p40)
 		(downTo p30 p20)
 		(leftTo p30 p31)
-		(oAt o32 p31)
+		(posEmpty p31)
 		(upTo p31 p41)
 		(downTo p31 p21)
 		(leftTo p31 p32)
@@ -340,30 +328,26 @@
 		(downTo p33 p23)
 		(leftTo p33 p34)
 		(rightTo p33 p32)
-		(oAt o35 p34)
-		(isLight o35)
-		(isMoveable o35)
-		(onGround o35)
-		(clear o35)
+		(posEmpty p34)
 		(upTo p34 p44)
 		(downTo p34 p24)
 		(leftTo p34 p35)
 		(rightTo p34 p33)
-		(oAt o36 p35)
+		(posEmpty p35)
 		(upTo p35 p45)
 		(downTo p35 p25)
 		(leftTo p35 p36)
 		(rightTo p35 p34)
-		(oAt o37 p36)
-		(isHeavy o37)
-		(isMoveable o37)
-		(onGround o37)
-		(clear o37)
+		(posEmpty p36)
 		(upTo p36 p46)
 		(downTo p36 p26)
 		(leftTo p36 p37)
 		(rightTo p36 p35)
-		(posEmpty p37)
+		(oAt o38 p37)
+		(isLight o38)
+		(isMoveable o38)
+		(onGround o38)
+		(clear o38)
 		(upTo p37 p47)
 		(downTo p37 p27)
 		(leftTo p37 p38)
@@ -386,11 +370,15 @@
 		(downTo p40 p30)
 		(leftTo p40 p41)
 		(oAt o42 p41)
+		(isLight o42)
+		(isMoveable o42)
+		(onGround o42)
+		(clear o42)
 		(upTo p41 p51)
 		(downTo p41 p31)
 		(leftTo p41 p42)
 		(rightTo p41 p40)
-		(posEmpty p42)
+		(oAt o43 p42)
 		(upTo p42 p52)
 		(downTo p42 p32)
 		(leftTo p42 p43)
@@ -400,21 +388,17 @@
 		(downTo p43 p33)
 		(leftTo p43 p44)
 		(rightTo p43 p42)
-		(oAt o45 p44)
+		(posEmpty p44)
 		(upTo p44 p54)
 		(downTo p44 p34)
 		(leftTo p44 p45)
 		(rightTo p44 p43)
-		(oAt o46 p45)
-		(isHeavy o46)
-		(isMoveable o46)
-		(onGround o46)
-		(clear o46)
+		(posEmpty p45)
 		(upTo p45 p55)
 		(downTo p45 p35)
 		(leftTo p45 p46)
 		(rightTo p45 p44)
-		(oAt o47 p46)
+		(posEmpty p46)
 		(upTo p46 p56)
 		(downTo p46 p36)
 		(leftTo p46 p47)
@@ -424,7 +408,11 @@
 		(downTo p47 p37)
 		(leftTo p47 p48)
 		(rightTo p47 p46)
-		(posEmpty p48)
+		(oAt o49 p48)
+		(isLight o49)
+		(isMoveable o49)
+		(onGround o49)
+		(clear o49)
 		(upTo p48 p58)
 		(downTo p48 p38)
 		(leftTo p48 p49)
@@ -437,22 +425,34 @@
 		(upTo p50 p60)
 		(downTo p50 p40)
 		(leftTo p50 p51)
-		(posEmpty p51)
+		(oAt o52 p51)
+		(isHeavy o52)
+		(isMoveable o52)
+		(onGround o52)
+		(clear o52)
 		(upTo p51 p61)
 		(downTo p51 p41)
 		(leftTo p51 p52)
 		(rightTo p51 p50)
-		(posEmpty p52)
+		(oAt o53 p52)
+		(isHeavy o53)
+		(isMoveable o53)
+		(onGround o53)
+		(clear o53)
 		(upTo p52 p62)
 		(downTo p52 p42)
 		(leftTo p52 p53)
 		(rightTo p52 p51)
-		(posEmpty p53)
+		(oAt o54 p53)
+		(isLight o54)
+		(isMoveable o54)
+		(onGround o54)
+		(clear o54)
 		(upTo p53 p63)
 		(downTo p53 p43)
 		(leftTo p53 p54)
 		(rightTo p53 p52)
-		(posEmpty p54)
+		(oAt o55 p54)
 		(upTo p54 p64)
 		(downTo p54 p44)
 		(leftTo p54 p55)
@@ -463,7 +463,7 @@
 		(leftTo p55 p56)
 		(rightTo p55 p54)
 		(oAt o57 p56)
-		(isLight o57)
+		(isHeavy o57)
 		(isMoveable o57)
 		(onGround o57)
 		(clear o57)
@@ -477,7 +477,7 @@
 		(leftTo p57 p58)
 		(rightTo p57 p56)
 		(oAt o59 p58)
-		(isLight o59)
+		(isHeavy o59)
 		(isMoveable o59)
 		(onGround o59)
 		(clear o59)
@@ -498,30 +498,30 @@
 		(downTo p61 p51)
 		(leftTo p61 p62)
 		(rightTo p61 p60)
-		(posEmpty p62)
+		(oAt o63 p62)
+		(isLight o63)
+		(isMoveable o63)
+		(onGround o63)
+		(clear o63)
 		(upTo p62 p72)
 		(downTo p62 p52)
 		(leftTo p62 p63)
 		(rightTo p62 p61)
 		(oAt o64 p63)
-		(isLight o64)
-		(isMoveable o64)
-		(onGround o64)
-		(clear o64)
 		(upTo p63 p73)
 		(downTo p63 p53)
 		(leftTo p63 p64)
 		(rightTo p63 p62)
-		(oAt o65 p64)
-		(isLight o65)
-		(isMoveable o65)
-		(onGround o65)
-		(clear o65)
+		(posEmpty p64)
 		(upTo p64 p74)
 		(downTo p64 p54)
 		(leftTo p64 p65)
 		(rightTo p64 p63)
-		(posEmpty p65)
+		(oAt o66 p65)
+		(isHeavy o66)
+		(isMoveable o66)
+		(onGround o66)
+		(clear o66)
 		(upTo p65 p75)
 		(downTo p65 p55)
 		(leftTo p65 p66)
@@ -554,45 +554,45 @@
 		(downTo p71 p61)
 		(leftTo p71 p72)
 		(rightTo p71 p70)
-		(oAt o73 p72)
+		(posEmpty p72)
 		(upTo p72 p82)
 		(downTo p72 p62)
 		(leftTo p72 p73)
 		(rightTo p72 p71)
-		(posEmpty p73)
+		(oAt o74 p73)
+		(isHeavy o74)
+		(isMoveable o74)
+		(onGround o74)
+		(clear o74)
 		(upTo p73 p83)
 		(downTo p73 p63)
 		(leftTo p73 p74)
 		(rightTo p73 p72)
-		(posEmpty p74)
+		(oAt o75 p74)
 		(upTo p74 p84)
 		(downTo p74 p64)
 		(leftTo p74 p75)
 		(rightTo p74 p73)
-		(oAt o76 p75)
-		(isLight o76)
-		(isMoveable o76)
-		(onGround o76)
-		(clear o76)
+		(posEmpty p75)
 		(upTo p75 p85)
 		(downTo p75 p65)
 		(leftTo p75 p76)
 		(rightTo p75 p74)
-		(oAt o77 p76)
-		(isHeavy o77)
-		(isMoveable o77)
-		(onGround o77)
-		(clear o77)
+		(posEmpty p76)
 		(upTo p76 p86)
 		(downTo p76 p66)
 		(leftTo p76 p77)
 		(rightTo p76 p75)
-		(oAt o78 p77)
+		(posEmpty p77)
 		(upTo p77 p87)
 		(downTo p77 p67)
 		(leftTo p77 p78)
 		(rightTo p77 p76)
-		(posEmpty p78)
+		(oAt o79 p78)
+		(isLight o79)
+		(isMoveable o79)
+		(onGround o79)
+		(clear o79)
 		(upTo p78 p88)
 		(downTo p78 p68)
 		(leftTo p78 p79)
@@ -615,7 +615,7 @@
 		(downTo p82 p72)
 		(leftTo p82 p83)
 		(rightTo p82 p81)
-		(oAt o84 p83)
+		(posEmpty p83)
 		(upTo p83 p93)
 		(downTo p83 p73)
 		(leftTo p83 p84)
@@ -625,26 +625,26 @@
 		(downTo p84 p74)
 		(leftTo p84 p85)
 		(rightTo p84 p83)
-		(posEmpty p85)
+		(oAt o86 p85)
+		(isLight o86)
+		(isMoveable o86)
+		(onGround o86)
+		(clear o86)
 		(upTo p85 p95)
 		(downTo p85 p75)
 		(leftTo p85 p86)
 		(rightTo p85 p84)
-		(oAt o87 p86)
+		(posEmpty p86)
 		(upTo p86 p96)
 		(downTo p86 p76)
 		(leftTo p86 p87)
 		(rightTo p86 p85)
-		(posEmpty p87)
+		(oAt o88 p87)
 		(upTo p87 p97)
 		(downTo p87 p77)
 		(leftTo p87 p88)
 		(rightTo p87 p86)
-		(oAt o89 p88)
-		(isHeavy o89)
-		(isMoveable o89)
-		(onGround o89)
-		(clear o89)
+		(posEmpty p88)
 		(upTo p88 p98)
 		(downTo p88 p78)
 		(leftTo p88 p89)
@@ -693,6 +693,6 @@
 		(rightTo p99 p98)
     )
     (:goal
-		(rAt r p32)
+		(rAt r p17)
     )
     )

@@ -29,12 +29,9 @@
 		p12 - pos
 		p13 - pos
 		p14 - pos
-		o15 - obstacle
 		p15 - pos
 		p16 - pos
-		o17 - obstacle
 		p17 - pos
-		o18 - obstacle
 		p18 - pos
 		p19 - pos
 		o20 - obstacle
@@ -47,9 +44,12 @@
 		o24 - obstacle
 		p24 - pos
 		p25 - pos
+		o26 - obstacle
 		p26 - pos
+		o27 - obstacle
 		p27 - pos
 		p28 - pos
+		o29 - obstacle
 		p29 - pos
 		o30 - obstacle
 		p30 - pos
@@ -59,12 +59,12 @@
 		p32 - pos
 		p33 - pos
 		p34 - pos
+		o35 - obstacle
 		p35 - pos
 		o36 - obstacle
 		p36 - pos
 		o37 - obstacle
 		p37 - pos
-		o38 - obstacle
 		p38 - pos
 		o39 - obstacle
 		p39 - pos
@@ -72,81 +72,78 @@
 		p40 - pos
 		o41 - obstacle
 		p41 - pos
+		o42 - obstacle
 		p42 - pos
 		p43 - pos
 		p44 - pos
 		o45 - obstacle
 		p45 - pos
+		o46 - obstacle
 		p46 - pos
+		o47 - obstacle
 		p47 - pos
+		o48 - obstacle
 		p48 - pos
 		p49 - pos
 		o50 - obstacle
 		p50 - pos
 		o51 - obstacle
 		p51 - pos
-		o52 - obstacle
 		p52 - pos
 		p53 - pos
-		o54 - obstacle
 		p54 - pos
-		o55 - obstacle
 		p55 - pos
 		p56 - pos
 		o57 - obstacle
 		p57 - pos
 		p58 - pos
+		o59 - obstacle
 		p59 - pos
 		o60 - obstacle
 		p60 - pos
 		o61 - obstacle
 		p61 - pos
 		p62 - pos
-		o63 - obstacle
 		p63 - pos
 		o64 - obstacle
 		p64 - pos
+		o65 - obstacle
 		p65 - pos
 		p66 - pos
+		o67 - obstacle
 		p67 - pos
-		o68 - obstacle
 		p68 - pos
 		p69 - pos
 		o70 - obstacle
 		p70 - pos
 		o71 - obstacle
 		p71 - pos
-		o72 - obstacle
 		p72 - pos
 		o73 - obstacle
 		p73 - pos
-		o74 - obstacle
 		p74 - pos
-		o75 - obstacle
 		p75 - pos
 		o76 - obstacle
 		p76 - pos
 		o77 - obstacle
 		p77 - pos
+		o78 - obstacle
 		p78 - pos
-		o79 - obstacle
 		p79 - pos
 		o80 - obstacle
 		p80 - pos
 		o81 - obstacle
 		p81 - pos
-		o82 - obstacle
 		p82 - pos
 		p83 - pos
 		o84 - obstacle
 		p84 - pos
-		o85 - obstacle
 		p85 - pos
-		o86 - obstacle
 		p86 - pos
+		o87 - obstacle
 		p87 - pos
-		o88 - obstacle
 		p88 - pos
+		o89 - obstacle
 		p89 - pos
 		o90 - obstacle
 		p90 - pos
@@ -171,7 +168,7 @@
 		o100 - obstacle
     )
     (:init
-		(rAt r p47)
+		(rAt r p68)
 		(handempty)
 		(dirIsRight r)
 		(oAt o1 p0)
@@ -217,6 +214,10 @@
 		(downTo p10 p0)
 		(leftTo p10 p11)
 		(oAt o12 p11)
+		(isLight o12)
+		(isMoveable o12)
+		(onGround o12)
+		(clear o12)
 		(upTo p11 p21)
 		(downTo p11 p1)
 		(leftTo p11 p12)
@@ -231,11 +232,7 @@
 		(downTo p13 p3)
 		(leftTo p13 p14)
 		(rightTo p13 p12)
-		(oAt o15 p14)
-		(isHeavy o15)
-		(isMoveable o15)
-		(onGround o15)
-		(clear o15)
+		(posEmpty p14)
 		(upTo p14 p24)
 		(downTo p14 p4)
 		(leftTo p14 p15)
@@ -245,12 +242,12 @@
 		(downTo p15 p5)
 		(leftTo p15 p16)
 		(rightTo p15 p14)
-		(oAt o17 p16)
+		(posEmpty p16)
 		(upTo p16 p26)
 		(downTo p16 p6)
 		(leftTo p16 p17)
 		(rightTo p16 p15)
-		(oAt o18 p17)
+		(posEmpty p17)
 		(upTo p17 p27)
 		(downTo p17 p7)
 		(leftTo p17 p18)
@@ -269,10 +266,6 @@
 		(downTo p20 p10)
 		(leftTo p20 p21)
 		(oAt o22 p21)
-		(isLight o22)
-		(isMoveable o22)
-		(onGround o22)
-		(clear o22)
 		(upTo p21 p31)
 		(downTo p21 p11)
 		(leftTo p21 p22)
@@ -296,12 +289,16 @@
 		(downTo p24 p14)
 		(leftTo p24 p25)
 		(rightTo p24 p23)
-		(posEmpty p25)
+		(oAt o26 p25)
 		(upTo p25 p35)
 		(downTo p25 p15)
 		(leftTo p25 p26)
 		(rightTo p25 p24)
-		(posEmpty p26)
+		(oAt o27 p26)
+		(isLight o27)
+		(isMoveable o27)
+		(onGround o27)
+		(clear o27)
 		(upTo p26 p36)
 		(downTo p26 p16)
 		(leftTo p26 p27)
@@ -311,7 +308,11 @@
 		(downTo p27 p17)
 		(leftTo p27 p28)
 		(rightTo p27 p26)
-		(posEmpty p28)
+		(oAt o29 p28)
+		(isLight o29)
+		(isMoveable o29)
+		(onGround o29)
+		(clear o29)
 		(upTo p28 p38)
 		(downTo p28 p18)
 		(leftTo p28 p29)
@@ -339,22 +340,22 @@
 		(downTo p33 p23)
 		(leftTo p33 p34)
 		(rightTo p33 p32)
-		(posEmpty p34)
+		(oAt o35 p34)
+		(isLight o35)
+		(isMoveable o35)
+		(onGround o35)
+		(clear o35)
 		(upTo p34 p44)
 		(downTo p34 p24)
 		(leftTo p34 p35)
 		(rightTo p34 p33)
 		(oAt o36 p35)
-		(isLight o36)
-		(isMoveable o36)
-		(onGround o36)
-		(clear o36)
 		(upTo p35 p45)
 		(downTo p35 p25)
 		(leftTo p35 p36)
 		(rightTo p35 p34)
 		(oAt o37 p36)
-		(isLight o37)
+		(isHeavy o37)
 		(isMoveable o37)
 		(onGround o37)
 		(clear o37)
@@ -362,12 +363,16 @@
 		(downTo p36 p26)
 		(leftTo p36 p37)
 		(rightTo p36 p35)
-		(oAt o38 p37)
+		(posEmpty p37)
 		(upTo p37 p47)
 		(downTo p37 p27)
 		(leftTo p37 p38)
 		(rightTo p37 p36)
 		(oAt o39 p38)
+		(isLight o39)
+		(isMoveable o39)
+		(onGround o39)
+		(clear o39)
 		(upTo p38 p48)
 		(downTo p38 p28)
 		(leftTo p38 p39)
@@ -380,7 +385,7 @@
 		(upTo p40 p50)
 		(downTo p40 p30)
 		(leftTo p40 p41)
-		(posEmpty p41)
+		(oAt o42 p41)
 		(upTo p41 p51)
 		(downTo p41 p31)
 		(leftTo p41 p42)
@@ -400,17 +405,21 @@
 		(downTo p44 p34)
 		(leftTo p44 p45)
 		(rightTo p44 p43)
-		(posEmpty p45)
+		(oAt o46 p45)
+		(isHeavy o46)
+		(isMoveable o46)
+		(onGround o46)
+		(clear o46)
 		(upTo p45 p55)
 		(downTo p45 p35)
 		(leftTo p45 p46)
 		(rightTo p45 p44)
-		(posEmpty p46)
+		(oAt o47 p46)
 		(upTo p46 p56)
 		(downTo p46 p36)
 		(leftTo p46 p47)
 		(rightTo p46 p45)
-		(posEmpty p47)
+		(oAt o48 p47)
 		(upTo p47 p57)
 		(downTo p47 p37)
 		(leftTo p47 p48)
@@ -428,7 +437,7 @@
 		(upTo p50 p60)
 		(downTo p50 p40)
 		(leftTo p50 p51)
-		(oAt o52 p51)
+		(posEmpty p51)
 		(upTo p51 p61)
 		(downTo p51 p41)
 		(leftTo p51 p52)
@@ -438,16 +447,12 @@
 		(downTo p52 p42)
 		(leftTo p52 p53)
 		(rightTo p52 p51)
-		(oAt o54 p53)
-		(isLight o54)
-		(isMoveable o54)
-		(onGround o54)
-		(clear o54)
+		(posEmpty p53)
 		(upTo p53 p63)
 		(downTo p53 p43)
 		(leftTo p53 p54)
 		(rightTo p53 p52)
-		(oAt o55 p54)
+		(posEmpty p54)
 		(upTo p54 p64)
 		(downTo p54 p44)
 		(leftTo p54 p55)
@@ -458,7 +463,7 @@
 		(leftTo p55 p56)
 		(rightTo p55 p54)
 		(oAt o57 p56)
-		(isHeavy o57)
+		(isLight o57)
 		(isMoveable o57)
 		(onGround o57)
 		(clear o57)
@@ -471,7 +476,11 @@
 		(downTo p57 p47)
 		(leftTo p57 p58)
 		(rightTo p57 p56)
-		(posEmpty p58)
+		(oAt o59 p58)
+		(isLight o59)
+		(isMoveable o59)
+		(onGround o59)
+		(clear o59)
 		(upTo p58 p68)
 		(downTo p58 p48)
 		(leftTo p58 p59)
@@ -489,21 +498,25 @@
 		(downTo p61 p51)
 		(leftTo p61 p62)
 		(rightTo p61 p60)
-		(oAt o63 p62)
-		(isLight o63)
-		(isMoveable o63)
-		(onGround o63)
-		(clear o63)
+		(posEmpty p62)
 		(upTo p62 p72)
 		(downTo p62 p52)
 		(leftTo p62 p63)
 		(rightTo p62 p61)
 		(oAt o64 p63)
+		(isLight o64)
+		(isMoveable o64)
+		(onGround o64)
+		(clear o64)
 		(upTo p63 p73)
 		(downTo p63 p53)
 		(leftTo p63 p64)
 		(rightTo p63 p62)
-		(posEmpty p64)
+		(oAt o65 p64)
+		(isLight o65)
+		(isMoveable o65)
+		(onGround o65)
+		(clear o65)
 		(upTo p64 p74)
 		(downTo p64 p54)
 		(leftTo p64 p65)
@@ -513,16 +526,12 @@
 		(downTo p65 p55)
 		(leftTo p65 p66)
 		(rightTo p65 p64)
-		(posEmpty p66)
+		(oAt o67 p66)
 		(upTo p66 p76)
 		(downTo p66 p56)
 		(leftTo p66 p67)
 		(rightTo p66 p65)
-		(oAt o68 p67)
-		(isLight o68)
-		(isMoveable o68)
-		(onGround o68)
-		(clear o68)
+		(posEmpty p67)
 		(upTo p67 p77)
 		(downTo p67 p57)
 		(leftTo p67 p68)
@@ -540,11 +549,7 @@
 		(upTo p70 p80)
 		(downTo p70 p60)
 		(leftTo p70 p71)
-		(oAt o72 p71)
-		(isLight o72)
-		(isMoveable o72)
-		(onGround o72)
-		(clear o72)
+		(posEmpty p71)
 		(upTo p71 p81)
 		(downTo p71 p61)
 		(leftTo p71 p72)
@@ -554,27 +559,27 @@
 		(downTo p72 p62)
 		(leftTo p72 p73)
 		(rightTo p72 p71)
-		(oAt o74 p73)
+		(posEmpty p73)
 		(upTo p73 p83)
 		(downTo p73 p63)
 		(leftTo p73 p74)
 		(rightTo p73 p72)
-		(oAt o75 p74)
-		(isHeavy o75)
-		(isMoveable o75)
-		(onGround o75)
-		(clear o75)
+		(posEmpty p74)
 		(upTo p74 p84)
 		(downTo p74 p64)
 		(leftTo p74 p75)
 		(rightTo p74 p73)
 		(oAt o76 p75)
+		(isLight o76)
+		(isMoveable o76)
+		(onGround o76)
+		(clear o76)
 		(upTo p75 p85)
 		(downTo p75 p65)
 		(leftTo p75 p76)
 		(rightTo p75 p74)
 		(oAt o77 p76)
-		(isLight o77)
+		(isHeavy o77)
 		(isMoveable o77)
 		(onGround o77)
 		(clear o77)
@@ -582,12 +587,12 @@
 		(downTo p76 p66)
 		(leftTo p76 p77)
 		(rightTo p76 p75)
-		(posEmpty p77)
+		(oAt o78 p77)
 		(upTo p77 p87)
 		(downTo p77 p67)
 		(leftTo p77 p78)
 		(rightTo p77 p76)
-		(oAt o79 p78)
+		(posEmpty p78)
 		(upTo p78 p88)
 		(downTo p78 p68)
 		(leftTo p78 p79)
@@ -600,7 +605,7 @@
 		(upTo p80 p90)
 		(downTo p80 p70)
 		(leftTo p80 p81)
-		(oAt o82 p81)
+		(posEmpty p81)
 		(upTo p81 p91)
 		(downTo p81 p71)
 		(leftTo p81 p82)
@@ -615,39 +620,31 @@
 		(downTo p83 p73)
 		(leftTo p83 p84)
 		(rightTo p83 p82)
-		(oAt o85 p84)
-		(isLight o85)
-		(isMoveable o85)
-		(onGround o85)
-		(clear o85)
+		(posEmpty p84)
 		(upTo p84 p94)
 		(downTo p84 p74)
 		(leftTo p84 p85)
 		(rightTo p84 p83)
-		(oAt o86 p85)
-		(isLight o86)
-		(isMoveable o86)
-		(onGround o86)
-		(clear o86)
+		(posEmpty p85)
 		(upTo p85 p95)
 		(downTo p85 p75)
 		(leftTo p85 p86)
 		(rightTo p85 p84)
-		(posEmpty p86)
+		(oAt o87 p86)
 		(upTo p86 p96)
 		(downTo p86 p76)
 		(leftTo p86 p87)
 		(rightTo p86 p85)
-		(oAt o88 p87)
-		(isLight o88)
-		(isMoveable o88)
-		(onGround o88)
-		(clear o88)
+		(posEmpty p87)
 		(upTo p87 p97)
 		(downTo p87 p77)
 		(leftTo p87 p88)
 		(rightTo p87 p86)
-		(posEmpty p88)
+		(oAt o89 p88)
+		(isHeavy o89)
+		(isMoveable o89)
+		(onGround o89)
+		(clear o89)
 		(upTo p88 p98)
 		(downTo p88 p78)
 		(leftTo p88 p89)
@@ -696,6 +693,6 @@
 		(rightTo p99 p98)
     )
     (:goal
-		(rAt r p28)
+		(rAt r p32)
     )
     )

@@ -32,6 +32,7 @@
 		o15 - obstacle
 		p15 - pos
 		p16 - pos
+		o17 - obstacle
 		p17 - pos
 		o18 - obstacle
 		p18 - pos
@@ -40,14 +41,13 @@
 		p20 - pos
 		o21 - obstacle
 		p21 - pos
+		o22 - obstacle
 		p22 - pos
-		o23 - obstacle
 		p23 - pos
+		o24 - obstacle
 		p24 - pos
-		o25 - obstacle
 		p25 - pos
 		p26 - pos
-		o27 - obstacle
 		p27 - pos
 		p28 - pos
 		p29 - pos
@@ -60,23 +60,24 @@
 		p33 - pos
 		p34 - pos
 		p35 - pos
+		o36 - obstacle
 		p36 - pos
+		o37 - obstacle
 		p37 - pos
+		o38 - obstacle
 		p38 - pos
+		o39 - obstacle
 		p39 - pos
 		o40 - obstacle
 		p40 - pos
 		o41 - obstacle
 		p41 - pos
-		o42 - obstacle
 		p42 - pos
 		p43 - pos
 		p44 - pos
 		o45 - obstacle
 		p45 - pos
-		o46 - obstacle
 		p46 - pos
-		o47 - obstacle
 		p47 - pos
 		p48 - pos
 		p49 - pos
@@ -84,42 +85,48 @@
 		p50 - pos
 		o51 - obstacle
 		p51 - pos
+		o52 - obstacle
 		p52 - pos
 		p53 - pos
 		o54 - obstacle
 		p54 - pos
+		o55 - obstacle
 		p55 - pos
 		p56 - pos
+		o57 - obstacle
 		p57 - pos
-		o58 - obstacle
 		p58 - pos
 		p59 - pos
 		o60 - obstacle
 		p60 - pos
 		o61 - obstacle
 		p61 - pos
-		o62 - obstacle
 		p62 - pos
+		o63 - obstacle
 		p63 - pos
+		o64 - obstacle
 		p64 - pos
 		p65 - pos
-		o66 - obstacle
 		p66 - pos
 		p67 - pos
+		o68 - obstacle
 		p68 - pos
-		o69 - obstacle
 		p69 - pos
 		o70 - obstacle
 		p70 - pos
 		o71 - obstacle
 		p71 - pos
+		o72 - obstacle
 		p72 - pos
 		o73 - obstacle
 		p73 - pos
+		o74 - obstacle
 		p74 - pos
+		o75 - obstacle
 		p75 - pos
 		o76 - obstacle
 		p76 - pos
+		o77 - obstacle
 		p77 - pos
 		p78 - pos
 		o79 - obstacle
@@ -128,8 +135,8 @@
 		p80 - pos
 		o81 - obstacle
 		p81 - pos
+		o82 - obstacle
 		p82 - pos
-		o83 - obstacle
 		p83 - pos
 		o84 - obstacle
 		p84 - pos
@@ -138,8 +145,8 @@
 		o86 - obstacle
 		p86 - pos
 		p87 - pos
+		o88 - obstacle
 		p88 - pos
-		o89 - obstacle
 		p89 - pos
 		o90 - obstacle
 		p90 - pos
@@ -164,9 +171,9 @@
 		o100 - obstacle
     )
     (:init
-		(rAt r p36)
+		(rAt r p47)
 		(handempty)
-		(dirIsDown r)
+		(dirIsRight r)
 		(oAt o1 p0)
 		(upTo p0 p10)
 		(leftTo p0 p1)
@@ -210,10 +217,6 @@
 		(downTo p10 p0)
 		(leftTo p10 p11)
 		(oAt o12 p11)
-		(isLight o12)
-		(isMoveable o12)
-		(onGround o12)
-		(clear o12)
 		(upTo p11 p21)
 		(downTo p11 p1)
 		(leftTo p11 p12)
@@ -229,6 +232,10 @@
 		(leftTo p13 p14)
 		(rightTo p13 p12)
 		(oAt o15 p14)
+		(isHeavy o15)
+		(isMoveable o15)
+		(onGround o15)
+		(clear o15)
 		(upTo p14 p24)
 		(downTo p14 p4)
 		(leftTo p14 p15)
@@ -238,16 +245,12 @@
 		(downTo p15 p5)
 		(leftTo p15 p16)
 		(rightTo p15 p14)
-		(posEmpty p16)
+		(oAt o17 p16)
 		(upTo p16 p26)
 		(downTo p16 p6)
 		(leftTo p16 p17)
 		(rightTo p16 p15)
 		(oAt o18 p17)
-		(isLight o18)
-		(isMoveable o18)
-		(onGround o18)
-		(clear o18)
 		(upTo p17 p27)
 		(downTo p17 p7)
 		(leftTo p17 p18)
@@ -265,26 +268,30 @@
 		(upTo p20 p30)
 		(downTo p20 p10)
 		(leftTo p20 p21)
-		(posEmpty p21)
+		(oAt o22 p21)
+		(isLight o22)
+		(isMoveable o22)
+		(onGround o22)
+		(clear o22)
 		(upTo p21 p31)
 		(downTo p21 p11)
 		(leftTo p21 p22)
 		(rightTo p21 p20)
-		(oAt o23 p22)
+		(posEmpty p22)
 		(upTo p22 p32)
 		(downTo p22 p12)
 		(leftTo p22 p23)
 		(rightTo p22 p21)
-		(posEmpty p23)
+		(oAt o24 p23)
+		(isLight o24)
+		(isMoveable o24)
+		(onGround o24)
+		(clear o24)
 		(upTo p23 p33)
 		(downTo p23 p13)
 		(leftTo p23 p24)
 		(rightTo p23 p22)
-		(oAt o25 p24)
-		(isLight o25)
-		(isMoveable o25)
-		(onGround o25)
-		(clear o25)
+		(posEmpty p24)
 		(upTo p24 p34)
 		(downTo p24 p14)
 		(leftTo p24 p25)
@@ -294,11 +301,7 @@
 		(downTo p25 p15)
 		(leftTo p25 p26)
 		(rightTo p25 p24)
-		(oAt o27 p26)
-		(isLight o27)
-		(isMoveable o27)
-		(onGround o27)
-		(clear o27)
+		(posEmpty p26)
 		(upTo p26 p36)
 		(downTo p26 p16)
 		(leftTo p26 p27)
@@ -322,10 +325,6 @@
 		(downTo p30 p20)
 		(leftTo p30 p31)
 		(oAt o32 p31)
-		(isLight o32)
-		(isMoveable o32)
-		(onGround o32)
-		(clear o32)
 		(upTo p31 p41)
 		(downTo p31 p21)
 		(leftTo p31 p32)
@@ -345,22 +344,30 @@
 		(downTo p34 p24)
 		(leftTo p34 p35)
 		(rightTo p34 p33)
-		(posEmpty p35)
+		(oAt o36 p35)
+		(isLight o36)
+		(isMoveable o36)
+		(onGround o36)
+		(clear o36)
 		(upTo p35 p45)
 		(downTo p35 p25)
 		(leftTo p35 p36)
 		(rightTo p35 p34)
-		(posEmpty p36)
+		(oAt o37 p36)
+		(isLight o37)
+		(isMoveable o37)
+		(onGround o37)
+		(clear o37)
 		(upTo p36 p46)
 		(downTo p36 p26)
 		(leftTo p36 p37)
 		(rightTo p36 p35)
-		(posEmpty p37)
+		(oAt o38 p37)
 		(upTo p37 p47)
 		(downTo p37 p27)
 		(leftTo p37 p38)
 		(rightTo p37 p36)
-		(posEmpty p38)
+		(oAt o39 p38)
 		(upTo p38 p48)
 		(downTo p38 p28)
 		(leftTo p38 p39)
@@ -373,7 +380,7 @@
 		(upTo p40 p50)
 		(downTo p40 p30)
 		(leftTo p40 p41)
-		(oAt o42 p41)
+		(posEmpty p41)
 		(upTo p41 p51)
 		(downTo p41 p31)
 		(leftTo p41 p42)
@@ -389,24 +396,16 @@
 		(leftTo p43 p44)
 		(rightTo p43 p42)
 		(oAt o45 p44)
-		(isLight o45)
-		(isMoveable o45)
-		(onGround o45)
-		(clear o45)
 		(upTo p44 p54)
 		(downTo p44 p34)
 		(leftTo p44 p45)
 		(rightTo p44 p43)
-		(oAt o46 p45)
+		(posEmpty p45)
 		(upTo p45 p55)
 		(downTo p45 p35)
 		(leftTo p45 p46)
 		(rightTo p45 p44)
-		(oAt o47 p46)
-		(isLight o47)
-		(isMoveable o47)
-		(onGround o47)
-		(clear o47)
+		(posEmpty p46)
 		(upTo p46 p56)
 		(downTo p46 p36)
 		(leftTo p46 p47)
@@ -429,7 +428,7 @@
 		(upTo p50 p60)
 		(downTo p50 p40)
 		(leftTo p50 p51)
-		(posEmpty p51)
+		(oAt o52 p51)
 		(upTo p51 p61)
 		(downTo p51 p41)
 		(leftTo p51 p52)
@@ -440,11 +439,15 @@
 		(leftTo p52 p53)
 		(rightTo p52 p51)
 		(oAt o54 p53)
+		(isLight o54)
+		(isMoveable o54)
+		(onGround o54)
+		(clear o54)
 		(upTo p53 p63)
 		(downTo p53 p43)
 		(leftTo p53 p54)
 		(rightTo p53 p52)
-		(posEmpty p54)
+		(oAt o55 p54)
 		(upTo p54 p64)
 		(downTo p54 p44)
 		(leftTo p54 p55)
@@ -454,16 +457,16 @@
 		(downTo p55 p45)
 		(leftTo p55 p56)
 		(rightTo p55 p54)
-		(posEmpty p56)
+		(oAt o57 p56)
+		(isHeavy o57)
+		(isMoveable o57)
+		(onGround o57)
+		(clear o57)
 		(upTo p56 p66)
 		(downTo p56 p46)
 		(leftTo p56 p57)
 		(rightTo p56 p55)
-		(oAt o58 p57)
-		(isLight o58)
-		(isMoveable o58)
-		(onGround o58)
-		(clear o58)
+		(posEmpty p57)
 		(upTo p57 p67)
 		(downTo p57 p47)
 		(leftTo p57 p58)
@@ -481,21 +484,21 @@
 		(upTo p60 p70)
 		(downTo p60 p50)
 		(leftTo p60 p61)
-		(oAt o62 p61)
-		(isLight o62)
-		(isMoveable o62)
-		(onGround o62)
-		(clear o62)
+		(posEmpty p61)
 		(upTo p61 p71)
 		(downTo p61 p51)
 		(leftTo p61 p62)
 		(rightTo p61 p60)
-		(posEmpty p62)
+		(oAt o63 p62)
+		(isLight o63)
+		(isMoveable o63)
+		(onGround o63)
+		(clear o63)
 		(upTo p62 p72)
 		(downTo p62 p52)
 		(leftTo p62 p63)
 		(rightTo p62 p61)
-		(posEmpty p63)
+		(oAt o64 p63)
 		(upTo p63 p73)
 		(downTo p63 p53)
 		(leftTo p63 p64)
@@ -505,11 +508,7 @@
 		(downTo p64 p54)
 		(leftTo p64 p65)
 		(rightTo p64 p63)
-		(oAt o66 p65)
-		(isLight o66)
-		(isMoveable o66)
-		(onGround o66)
-		(clear o66)
+		(posEmpty p65)
 		(upTo p65 p75)
 		(downTo p65 p55)
 		(leftTo p65 p66)
@@ -519,12 +518,16 @@
 		(downTo p66 p56)
 		(leftTo p66 p67)
 		(rightTo p66 p65)
-		(posEmpty p67)
+		(oAt o68 p67)
+		(isLight o68)
+		(isMoveable o68)
+		(onGround o68)
+		(clear o68)
 		(upTo p67 p77)
 		(downTo p67 p57)
 		(leftTo p67 p68)
 		(rightTo p67 p66)
-		(oAt o69 p68)
+		(posEmpty p68)
 		(upTo p68 p78)
 		(downTo p68 p58)
 		(leftTo p68 p69)
@@ -537,7 +540,11 @@
 		(upTo p70 p80)
 		(downTo p70 p60)
 		(leftTo p70 p71)
-		(posEmpty p71)
+		(oAt o72 p71)
+		(isLight o72)
+		(isMoveable o72)
+		(onGround o72)
+		(clear o72)
 		(upTo p71 p81)
 		(downTo p71 p61)
 		(leftTo p71 p72)
@@ -547,26 +554,30 @@
 		(downTo p72 p62)
 		(leftTo p72 p73)
 		(rightTo p72 p71)
-		(posEmpty p73)
+		(oAt o74 p73)
 		(upTo p73 p83)
 		(downTo p73 p63)
 		(leftTo p73 p74)
 		(rightTo p73 p72)
-		(posEmpty p74)
+		(oAt o75 p74)
+		(isHeavy o75)
+		(isMoveable o75)
+		(onGround o75)
+		(clear o75)
 		(upTo p74 p84)
 		(downTo p74 p64)
 		(leftTo p74 p75)
 		(rightTo p74 p73)
 		(oAt o76 p75)
-		(isLight o76)
-		(isMoveable o76)
-		(onGround o76)
-		(clear o76)
 		(upTo p75 p85)
 		(downTo p75 p65)
 		(leftTo p75 p76)
 		(rightTo p75 p74)
-		(posEmpty p76)
+		(oAt o77 p76)
+		(isLight o77)
+		(isMoveable o77)
+		(onGround o77)
+		(clear o77)
 		(upTo p76 p86)
 		(downTo p76 p66)
 		(leftTo p76 p77)
@@ -589,16 +600,12 @@
 		(upTo p80 p90)
 		(downTo p80 p70)
 		(leftTo p80 p81)
-		(posEmpty p81)
+		(oAt o82 p81)
 		(upTo p81 p91)
 		(downTo p81 p71)
 		(leftTo p81 p82)
 		(rightTo p81 p80)
-		(oAt o83 p82)
-		(isLight o83)
-		(isMoveable o83)
-		(onGround o83)
-		(clear o83)
+		(posEmpty p82)
 		(upTo p82 p92)
 		(downTo p82 p72)
 		(leftTo p82 p83)
@@ -609,11 +616,19 @@
 		(leftTo p83 p84)
 		(rightTo p83 p82)
 		(oAt o85 p84)
+		(isLight o85)
+		(isMoveable o85)
+		(onGround o85)
+		(clear o85)
 		(upTo p84 p94)
 		(downTo p84 p74)
 		(leftTo p84 p85)
 		(rightTo p84 p83)
 		(oAt o86 p85)
+		(isLight o86)
+		(isMoveable o86)
+		(onGround o86)
+		(clear o86)
 		(upTo p85 p95)
 		(downTo p85 p75)
 		(leftTo p85 p86)
@@ -623,16 +638,16 @@
 		(downTo p86 p76)
 		(leftTo p86 p87)
 		(rightTo p86 p85)
-		(posEmpty p87)
+		(oAt o88 p87)
+		(isLight o88)
+		(isMoveable o88)
+		(onGround o88)
+		(clear o88)
 		(upTo p87 p97)
 		(downTo p87 p77)
 		(leftTo p87 p88)
 		(rightTo p87 p86)
-		(oAt o89 p88)
-		(isLight o89)
-		(isMoveable o89)
-		(onGround o89)
-		(clear o89)
+		(posEmpty p88)
 		(upTo p88 p98)
 		(downTo p88 p78)
 		(leftTo p88 p89)
@@ -681,6 +696,6 @@
 		(rightTo p99 p98)
     )
     (:goal
-		(rAt r p71)
+		(rAt r p28)
     )
     )

@@ -29,11 +29,11 @@
 		p12 - pos
 		p13 - pos
 		p14 - pos
+		o15 - obstacle
 		p15 - pos
-		o16 - obstacle
 		p16 - pos
-		o17 - obstacle
 		p17 - pos
+		o18 - obstacle
 		p18 - pos
 		p19 - pos
 		o20 - obstacle
@@ -41,15 +41,15 @@
 		o21 - obstacle
 		p21 - pos
 		p22 - pos
+		o23 - obstacle
 		p23 - pos
-		o24 - obstacle
 		p24 - pos
+		o25 - obstacle
 		p25 - pos
-		o26 - obstacle
 		p26 - pos
+		o27 - obstacle
 		p27 - pos
 		p28 - pos
-		o29 - obstacle
 		p29 - pos
 		o30 - obstacle
 		p30 - pos
@@ -57,12 +57,9 @@
 		p31 - pos
 		o32 - obstacle
 		p32 - pos
-		o33 - obstacle
 		p33 - pos
-		o34 - obstacle
 		p34 - pos
 		p35 - pos
-		o36 - obstacle
 		p36 - pos
 		p37 - pos
 		p38 - pos
@@ -71,6 +68,7 @@
 		p40 - pos
 		o41 - obstacle
 		p41 - pos
+		o42 - obstacle
 		p42 - pos
 		p43 - pos
 		p44 - pos
@@ -86,12 +84,11 @@
 		p50 - pos
 		o51 - obstacle
 		p51 - pos
-		o52 - obstacle
 		p52 - pos
 		p53 - pos
+		o54 - obstacle
 		p54 - pos
 		p55 - pos
-		o56 - obstacle
 		p56 - pos
 		p57 - pos
 		o58 - obstacle
@@ -101,10 +98,9 @@
 		p60 - pos
 		o61 - obstacle
 		p61 - pos
+		o62 - obstacle
 		p62 - pos
-		o63 - obstacle
 		p63 - pos
-		o64 - obstacle
 		p64 - pos
 		p65 - pos
 		o66 - obstacle
@@ -117,16 +113,14 @@
 		p70 - pos
 		o71 - obstacle
 		p71 - pos
-		o72 - obstacle
 		p72 - pos
+		o73 - obstacle
 		p73 - pos
 		p74 - pos
 		p75 - pos
 		o76 - obstacle
 		p76 - pos
-		o77 - obstacle
 		p77 - pos
-		o78 - obstacle
 		p78 - pos
 		o79 - obstacle
 		p79 - pos
@@ -134,16 +128,16 @@
 		p80 - pos
 		o81 - obstacle
 		p81 - pos
-		o82 - obstacle
 		p82 - pos
+		o83 - obstacle
 		p83 - pos
 		o84 - obstacle
 		p84 - pos
 		o85 - obstacle
 		p85 - pos
+		o86 - obstacle
 		p86 - pos
 		p87 - pos
-		o88 - obstacle
 		p88 - pos
 		o89 - obstacle
 		p89 - pos
@@ -170,9 +164,9 @@
 		o100 - obstacle
     )
     (:init
-		(rAt r p67)
+		(rAt r p36)
 		(handempty)
-		(dirIsUp r)
+		(dirIsDown r)
 		(oAt o1 p0)
 		(upTo p0 p10)
 		(leftTo p0 p1)
@@ -216,6 +210,10 @@
 		(downTo p10 p0)
 		(leftTo p10 p11)
 		(oAt o12 p11)
+		(isLight o12)
+		(isMoveable o12)
+		(onGround o12)
+		(clear o12)
 		(upTo p11 p21)
 		(downTo p11 p1)
 		(leftTo p11 p12)
@@ -230,26 +228,26 @@
 		(downTo p13 p3)
 		(leftTo p13 p14)
 		(rightTo p13 p12)
-		(posEmpty p14)
+		(oAt o15 p14)
 		(upTo p14 p24)
 		(downTo p14 p4)
 		(leftTo p14 p15)
 		(rightTo p14 p13)
-		(oAt o16 p15)
+		(posEmpty p15)
 		(upTo p15 p25)
 		(downTo p15 p5)
 		(leftTo p15 p16)
 		(rightTo p15 p14)
-		(oAt o17 p16)
-		(isLight o17)
-		(isMoveable o17)
-		(onGround o17)
-		(clear o17)
+		(posEmpty p16)
 		(upTo p16 p26)
 		(downTo p16 p6)
 		(leftTo p16 p17)
 		(rightTo p16 p15)
-		(posEmpty p17)
+		(oAt o18 p17)
+		(isLight o18)
+		(isMoveable o18)
+		(onGround o18)
+		(clear o18)
 		(upTo p17 p27)
 		(downTo p17 p7)
 		(leftTo p17 p18)
@@ -272,31 +270,35 @@
 		(downTo p21 p11)
 		(leftTo p21 p22)
 		(rightTo p21 p20)
-		(posEmpty p22)
+		(oAt o23 p22)
 		(upTo p22 p32)
 		(downTo p22 p12)
 		(leftTo p22 p23)
 		(rightTo p22 p21)
-		(oAt o24 p23)
+		(posEmpty p23)
 		(upTo p23 p33)
 		(downTo p23 p13)
 		(leftTo p23 p24)
 		(rightTo p23 p22)
-		(posEmpty p24)
+		(oAt o25 p24)
+		(isLight o25)
+		(isMoveable o25)
+		(onGround o25)
+		(clear o25)
 		(upTo p24 p34)
 		(downTo p24 p14)
 		(leftTo p24 p25)
 		(rightTo p24 p23)
-		(oAt o26 p25)
-		(isHeavy o26)
-		(isMoveable o26)
-		(onGround o26)
-		(clear o26)
+		(posEmpty p25)
 		(upTo p25 p35)
 		(downTo p25 p15)
 		(leftTo p25 p26)
 		(rightTo p25 p24)
-		(posEmpty p26)
+		(oAt o27 p26)
+		(isLight o27)
+		(isMoveable o27)
+		(onGround o27)
+		(clear o27)
 		(upTo p26 p36)
 		(downTo p26 p16)
 		(leftTo p26 p27)
@@ -306,7 +308,7 @@
 		(downTo p27 p17)
 		(leftTo p27 p28)
 		(rightTo p27 p26)
-		(oAt o29 p28)
+		(posEmpty p28)
 		(upTo p28 p38)
 		(downTo p28 p18)
 		(leftTo p28 p29)
@@ -328,20 +330,12 @@
 		(downTo p31 p21)
 		(leftTo p31 p32)
 		(rightTo p31 p30)
-		(oAt o33 p32)
-		(isHeavy o33)
-		(isMoveable o33)
-		(onGround o33)
-		(clear o33)
+		(posEmpty p32)
 		(upTo p32 p42)
 		(downTo p32 p22)
 		(leftTo p32 p33)
 		(rightTo p32 p31)
-		(oAt o34 p33)
-		(isHeavy o34)
-		(isMoveable o34)
-		(onGround o34)
-		(clear o34)
+		(posEmpty p33)
 		(upTo p33 p43)
 		(downTo p33 p23)
 		(leftTo p33 p34)
@@ -351,7 +345,7 @@
 		(downTo p34 p24)
 		(leftTo p34 p35)
 		(rightTo p34 p33)
-		(oAt o36 p35)
+		(posEmpty p35)
 		(upTo p35 p45)
 		(downTo p35 p25)
 		(leftTo p35 p36)
@@ -379,7 +373,7 @@
 		(upTo p40 p50)
 		(downTo p40 p30)
 		(leftTo p40 p41)
-		(posEmpty p41)
+		(oAt o42 p41)
 		(upTo p41 p51)
 		(downTo p41 p31)
 		(leftTo p41 p42)
@@ -409,7 +403,7 @@
 		(leftTo p45 p46)
 		(rightTo p45 p44)
 		(oAt o47 p46)
-		(isHeavy o47)
+		(isLight o47)
 		(isMoveable o47)
 		(onGround o47)
 		(clear o47)
@@ -435,7 +429,7 @@
 		(upTo p50 p60)
 		(downTo p50 p40)
 		(leftTo p50 p51)
-		(oAt o52 p51)
+		(posEmpty p51)
 		(upTo p51 p61)
 		(downTo p51 p41)
 		(leftTo p51 p52)
@@ -445,7 +439,7 @@
 		(downTo p52 p42)
 		(leftTo p52 p53)
 		(rightTo p52 p51)
-		(posEmpty p53)
+		(oAt o54 p53)
 		(upTo p53 p63)
 		(downTo p53 p43)
 		(leftTo p53 p54)
@@ -455,7 +449,7 @@
 		(downTo p54 p44)
 		(leftTo p54 p55)
 		(rightTo p54 p53)
-		(oAt o56 p55)
+		(posEmpty p55)
 		(upTo p55 p65)
 		(downTo p55 p45)
 		(leftTo p55 p56)
@@ -466,6 +460,10 @@
 		(leftTo p56 p57)
 		(rightTo p56 p55)
 		(oAt o58 p57)
+		(isLight o58)
+		(isMoveable o58)
+		(onGround o58)
+		(clear o58)
 		(upTo p57 p67)
 		(downTo p57 p47)
 		(leftTo p57 p58)
@@ -483,21 +481,21 @@
 		(upTo p60 p70)
 		(downTo p60 p50)
 		(leftTo p60 p61)
-		(posEmpty p61)
+		(oAt o62 p61)
+		(isLight o62)
+		(isMoveable o62)
+		(onGround o62)
+		(clear o62)
 		(upTo p61 p71)
 		(downTo p61 p51)
 		(leftTo p61 p62)
 		(rightTo p61 p60)
-		(oAt o63 p62)
-		(isLight o63)
-		(isMoveable o63)
-		(onGround o63)
-		(clear o63)
+		(posEmpty p62)
 		(upTo p62 p72)
 		(downTo p62 p52)
 		(leftTo p62 p63)
 		(rightTo p62 p61)
-		(oAt o64 p63)
+		(posEmpty p63)
 		(upTo p63 p73)
 		(downTo p63 p53)
 		(leftTo p63 p64)
@@ -508,6 +506,10 @@
 		(leftTo p64 p65)
 		(rightTo p64 p63)
 		(oAt o66 p65)
+		(isLight o66)
+		(isMoveable o66)
+		(onGround o66)
+		(clear o66)
 		(upTo p65 p75)
 		(downTo p65 p55)
 		(leftTo p65 p66)
@@ -523,10 +525,6 @@
 		(leftTo p67 p68)
 		(rightTo p67 p66)
 		(oAt o69 p68)
-		(isHeavy o69)
-		(isMoveable o69)
-		(onGround o69)
-		(clear o69)
 		(upTo p68 p78)
 		(downTo p68 p58)
 		(leftTo p68 p69)
@@ -539,12 +537,12 @@
 		(upTo p70 p80)
 		(downTo p70 p60)
 		(leftTo p70 p71)
-		(oAt o72 p71)
+		(posEmpty p71)
 		(upTo p71 p81)
 		(downTo p71 p61)
 		(leftTo p71 p72)
 		(rightTo p71 p70)
-		(posEmpty p72)
+		(oAt o73 p72)
 		(upTo p72 p82)
 		(downTo p72 p62)
 		(leftTo p72 p73)
@@ -560,20 +558,20 @@
 		(leftTo p74 p75)
 		(rightTo p74 p73)
 		(oAt o76 p75)
+		(isLight o76)
+		(isMoveable o76)
+		(onGround o76)
+		(clear o76)
 		(upTo p75 p85)
 		(downTo p75 p65)
 		(leftTo p75 p76)
 		(rightTo p75 p74)
-		(oAt o77 p76)
-		(isLight o77)
-		(isMoveable o77)
-		(onGround o77)
-		(clear o77)
+		(posEmpty p76)
 		(upTo p76 p86)
 		(downTo p76 p66)
 		(leftTo p76 p77)
 		(rightTo p76 p75)
-		(oAt o78 p77)
+		(posEmpty p77)
 		(upTo p77 p87)
 		(downTo p77 p67)
 		(leftTo p77 p78)
@@ -591,25 +589,21 @@
 		(upTo p80 p90)
 		(downTo p80 p70)
 		(leftTo p80 p81)
-		(oAt o82 p81)
-		(isLight o82)
-		(isMoveable o82)
-		(onGround o82)
-		(clear o82)
+		(posEmpty p81)
 		(upTo p81 p91)
 		(downTo p81 p71)
 		(leftTo p81 p82)
 		(rightTo p81 p80)
-		(posEmpty p82)
+		(oAt o83 p82)
+		(isLight o83)
+		(isMoveable o83)
+		(onGround o83)
+		(clear o83)
 		(upTo p82 p92)
 		(downTo p82 p72)
 		(leftTo p82 p83)
 		(rightTo p82 p81)
 		(oAt o84 p83)
-		(isLight o84)
-		(isMoveable o84)
-		(onGround o84)
-		(clear o84)
 		(upTo p83 p93)
 		(downTo p83 p73)
 		(leftTo p83 p84)
@@ -619,7 +613,7 @@
 		(downTo p84 p74)
 		(leftTo p84 p85)
 		(rightTo p84 p83)
-		(posEmpty p85)
+		(oAt o86 p85)
 		(upTo p85 p95)
 		(downTo p85 p75)
 		(leftTo p85 p86)
@@ -629,17 +623,13 @@
 		(downTo p86 p76)
 		(leftTo p86 p87)
 		(rightTo p86 p85)
-		(oAt o88 p87)
-		(isLight o88)
-		(isMoveable o88)
-		(onGround o88)
-		(clear o88)
+		(posEmpty p87)
 		(upTo p87 p97)
 		(downTo p87 p77)
 		(leftTo p87 p88)
 		(rightTo p87 p86)
 		(oAt o89 p88)
-		(isHeavy o89)
+		(isLight o89)
 		(isMoveable o89)
 		(onGround o89)
 		(clear o89)
@@ -691,6 +681,6 @@
 		(rightTo p99 p98)
     )
     (:goal
-		(rAt r p27)
+		(rAt r p71)
     )
     )

@@ -26,44 +26,45 @@
 		o11 - obstacle
 		p11 - pos
 		p12 - pos
+		o13 - obstacle
 		p13 - pos
+		o14 - obstacle
 		p14 - pos
 		p15 - pos
+		o16 - obstacle
 		p16 - pos
 		p17 - pos
+		o18 - obstacle
 		p18 - pos
-		o19 - obstacle
 		p19 - pos
 		o20 - obstacle
 		p20 - pos
 		o21 - obstacle
 		p21 - pos
 		p22 - pos
-		o23 - obstacle
 		p23 - pos
-		o24 - obstacle
 		p24 - pos
+		o25 - obstacle
 		p25 - pos
 		o26 - obstacle
 		p26 - pos
+		o27 - obstacle
 		p27 - pos
 		p28 - pos
-		o29 - obstacle
 		p29 - pos
 		o30 - obstacle
 		p30 - pos
 		o31 - obstacle
 		p31 - pos
-		o32 - obstacle
 		p32 - pos
-		o33 - obstacle
 		p33 - pos
-		o34 - obstacle
 		p34 - pos
+		o35 - obstacle
 		p35 - pos
+		o36 - obstacle
 		p36 - pos
-		o37 - obstacle
 		p37 - pos
+		o38 - obstacle
 		p38 - pos
 		p39 - pos
 		o40 - obstacle
@@ -72,14 +73,15 @@
 		p41 - pos
 		o42 - obstacle
 		p42 - pos
+		o43 - obstacle
 		p43 - pos
 		p44 - pos
+		o45 - obstacle
 		p45 - pos
 		p46 - pos
+		o47 - obstacle
 		p47 - pos
-		o48 - obstacle
 		p48 - pos
-		o49 - obstacle
 		p49 - pos
 		o50 - obstacle
 		p50 - pos
@@ -90,10 +92,10 @@
 		o54 - obstacle
 		p54 - pos
 		p55 - pos
-		o56 - obstacle
 		p56 - pos
 		p57 - pos
 		p58 - pos
+		o59 - obstacle
 		p59 - pos
 		o60 - obstacle
 		p60 - pos
@@ -101,12 +103,11 @@
 		p61 - pos
 		p62 - pos
 		p63 - pos
-		o64 - obstacle
 		p64 - pos
+		o65 - obstacle
 		p65 - pos
 		o66 - obstacle
 		p66 - pos
-		o67 - obstacle
 		p67 - pos
 		p68 - pos
 		p69 - pos
@@ -116,7 +117,6 @@
 		p71 - pos
 		o72 - obstacle
 		p72 - pos
-		o73 - obstacle
 		p73 - pos
 		p74 - pos
 		p75 - pos
@@ -136,8 +136,8 @@
 		o84 - obstacle
 		p84 - pos
 		p85 - pos
+		o86 - obstacle
 		p86 - pos
-		o87 - obstacle
 		p87 - pos
 		p88 - pos
 		o89 - obstacle
@@ -165,9 +165,9 @@
 		o100 - obstacle
     )
     (:init
-		(rAt r p21)
+		(rAt r p47)
 		(handempty)
-		(dirIsRight r)
+		(dirIsUp r)
 		(oAt o1 p0)
 		(upTo p0 p10)
 		(leftTo p0 p1)
@@ -215,12 +215,16 @@
 		(downTo p11 p1)
 		(leftTo p11 p12)
 		(rightTo p11 p10)
-		(posEmpty p12)
+		(oAt o13 p12)
 		(upTo p12 p22)
 		(downTo p12 p2)
 		(leftTo p12 p13)
 		(rightTo p12 p11)
-		(posEmpty p13)
+		(oAt o14 p13)
+		(isHeavy o14)
+		(isMoveable o14)
+		(onGround o14)
+		(clear o14)
 		(upTo p13 p23)
 		(downTo p13 p3)
 		(leftTo p13 p14)
@@ -230,7 +234,7 @@
 		(downTo p14 p4)
 		(leftTo p14 p15)
 		(rightTo p14 p13)
-		(posEmpty p15)
+		(oAt o16 p15)
 		(upTo p15 p25)
 		(downTo p15 p5)
 		(leftTo p15 p16)
@@ -240,16 +244,16 @@
 		(downTo p16 p6)
 		(leftTo p16 p17)
 		(rightTo p16 p15)
-		(posEmpty p17)
+		(oAt o18 p17)
+		(isLight o18)
+		(isMoveable o18)
+		(onGround o18)
+		(clear o18)
 		(upTo p17 p27)
 		(downTo p17 p7)
 		(leftTo p17 p18)
 		(rightTo p17 p16)
-		(oAt o19 p18)
-		(isHeavy o19)
-		(isMoveable o19)
-		(onGround o19)
-		(clear o19)
+		(posEmpty p18)
 		(upTo p18 p28)
 		(downTo p18 p8)
 		(leftTo p18 p19)
@@ -267,35 +271,35 @@
 		(downTo p21 p11)
 		(leftTo p21 p22)
 		(rightTo p21 p20)
-		(oAt o23 p22)
-		(isHeavy o23)
-		(isMoveable o23)
-		(onGround o23)
-		(clear o23)
+		(posEmpty p22)
 		(upTo p22 p32)
 		(downTo p22 p12)
 		(leftTo p22 p23)
 		(rightTo p22 p21)
-		(oAt o24 p23)
-		(isLight o24)
-		(isMoveable o24)
-		(onGround o24)
-		(clear o24)
+		(posEmpty p23)
 		(upTo p23 p33)
 		(downTo p23 p13)
 		(leftTo p23 p24)
 		(rightTo p23 p22)
-		(posEmpty p24)
+		(oAt o25 p24)
+		(isLight o25)
+		(isMoveable o25)
+		(onGround o25)
+		(clear o25)
 		(upTo p24 p34)
 		(downTo p24 p14)
 		(leftTo p24 p25)
 		(rightTo p24 p23)
 		(oAt o26 p25)
+		(isLight o26)
+		(isMoveable o26)
+		(onGround o26)
+		(clear o26)
 		(upTo p25 p35)
 		(downTo p25 p15)
 		(leftTo p25 p26)
 		(rightTo p25 p24)
-		(posEmpty p26)
+		(oAt o27 p26)
 		(upTo p26 p36)
 		(downTo p26 p16)
 		(leftTo p26 p27)
@@ -305,7 +309,7 @@
 		(downTo p27 p17)
 		(leftTo p27 p28)
 		(rightTo p27 p26)
-		(oAt o29 p28)
+		(posEmpty p28)
 		(upTo p28 p38)
 		(downTo p28 p18)
 		(leftTo p28 p29)
@@ -318,45 +322,37 @@
 		(upTo p30 p40)
 		(downTo p30 p20)
 		(leftTo p30 p31)
-		(oAt o32 p31)
+		(posEmpty p31)
 		(upTo p31 p41)
 		(downTo p31 p21)
 		(leftTo p31 p32)
 		(rightTo p31 p30)
-		(oAt o33 p32)
-		(isHeavy o33)
-		(isMoveable o33)
-		(onGround o33)
-		(clear o33)
+		(posEmpty p32)
 		(upTo p32 p42)
 		(downTo p32 p22)
 		(leftTo p32 p33)
 		(rightTo p32 p31)
-		(oAt o34 p33)
-		(isLight o34)
-		(isMoveable o34)
-		(onGround o34)
-		(clear o34)
+		(posEmpty p33)
 		(upTo p33 p43)
 		(downTo p33 p23)
 		(leftTo p33 p34)
 		(rightTo p33 p32)
-		(posEmpty p34)
+		(oAt o35 p34)
 		(upTo p34 p44)
 		(downTo p34 p24)
 		(leftTo p34 p35)
 		(rightTo p34 p33)
-		(posEmpty p35)
+		(oAt o36 p35)
 		(upTo p35 p45)
 		(downTo p35 p25)
 		(leftTo p35 p36)
 		(rightTo p35 p34)
-		(oAt o37 p36)
+		(posEmpty p36)
 		(upTo p36 p46)
 		(downTo p36 p26)
 		(leftTo p36 p37)
 		(rightTo p36 p35)
-		(posEmpty p37)
+		(oAt o38 p37)
 		(upTo p37 p47)
 		(downTo p37 p27)
 		(leftTo p37 p38)
@@ -375,11 +371,19 @@
 		(downTo p40 p30)
 		(leftTo p40 p41)
 		(oAt o42 p41)
+		(isHeavy o42)
+		(isMoveable o42)
+		(onGround o42)
+		(clear o42)
 		(upTo p41 p51)
 		(downTo p41 p31)
 		(leftTo p41 p42)
 		(rightTo p41 p40)
-		(posEmpty p42)
+		(oAt o43 p42)
+		(isLight o43)
+		(isMoveable o43)
+		(onGround o43)
+		(clear o43)
 		(upTo p42 p52)
 		(downTo p42 p32)
 		(leftTo p42 p43)
@@ -389,7 +393,11 @@
 		(downTo p43 p33)
 		(leftTo p43 p44)
 		(rightTo p43 p42)
-		(posEmpty p44)
+		(oAt o45 p44)
+		(isLight o45)
+		(isMoveable o45)
+		(onGround o45)
+		(clear o45)
 		(upTo p44 p54)
 		(downTo p44 p34)
 		(leftTo p44 p45)
@@ -399,17 +407,21 @@
 		(downTo p45 p35)
 		(leftTo p45 p46)
 		(rightTo p45 p44)
-		(posEmpty p46)
+		(oAt o47 p46)
+		(isHeavy o47)
+		(isMoveable o47)
+		(onGround o47)
+		(clear o47)
 		(upTo p46 p56)
 		(downTo p46 p36)
 		(leftTo p46 p47)
 		(rightTo p46 p45)
-		(oAt o48 p47)
+		(posEmpty p47)
 		(upTo p47 p57)
 		(downTo p47 p37)
 		(leftTo p47 p48)
 		(rightTo p47 p46)
-		(oAt o49 p48)
+		(posEmpty p48)
 		(upTo p48 p58)
 		(downTo p48 p38)
 		(leftTo p48 p49)
@@ -433,6 +445,10 @@
 		(leftTo p52 p53)
 		(rightTo p52 p51)
 		(oAt o54 p53)
+		(isLight o54)
+		(isMoveable o54)
+		(onGround o54)
+		(clear o54)
 		(upTo p53 p63)
 		(downTo p53 p43)
 		(leftTo p53 p54)
@@ -442,11 +458,7 @@
 		(downTo p54 p44)
 		(leftTo p54 p55)
 		(rightTo p54 p53)
-		(oAt o56 p55)
-		(isLight o56)
-		(isMoveable o56)
-		(onGround o56)
-		(clear o56)
+		(posEmpty p55)
 		(upTo p55 p65)
 		(downTo p55 p45)
 		(leftTo p55 p56)
@@ -461,7 +473,11 @@
 		(downTo p57 p47)
 		(leftTo p57 p58)
 		(rightTo p57 p56)
-		(posEmpty p58)
+		(oAt o59 p58)
+		(isHeavy o59)
+		(isMoveable o59)
+		(onGround o59)
+		(clear o59)
 		(upTo p58 p68)
 		(downTo p58 p48)
 		(leftTo p58 p59)
@@ -484,22 +500,18 @@
 		(downTo p62 p52)
 		(leftTo p62 p63)
 		(rightTo p62 p61)
-		(oAt o64 p63)
-		(isLight o64)
-		(isMoveable o64)
-		(onGround o64)
-		(clear o64)
+		(posEmpty p63)
 		(upTo p63 p73)
 		(downTo p63 p53)
 		(leftTo p63 p64)
 		(rightTo p63 p62)
-		(posEmpty p64)
+		(oAt o65 p64)
 		(upTo p64 p74)
 		(downTo p64 p54)
 		(leftTo p64 p65)
 		(rightTo p64 p63)
 		(oAt o66 p65)
-		(isLight o66)
+		(isHeavy o66)
 		(isMoveable o66)
 		(onGround o66)
 		(clear o66)
@@ -507,11 +519,7 @@
 		(downTo p65 p55)
 		(leftTo p65 p66)
 		(rightTo p65 p64)
-		(oAt o67 p66)
-		(isHeavy o67)
-		(isMoveable o67)
-		(onGround o67)
-		(clear o67)
+		(posEmpty p66)
 		(upTo p66 p76)
 		(downTo p66 p56)
 		(leftTo p66 p67)
@@ -543,7 +551,7 @@
 		(downTo p71 p61)
 		(leftTo p71 p72)
 		(rightTo p71 p70)
-		(oAt o73 p72)
+		(posEmpty p72)
 		(upTo p72 p82)
 		(downTo p72 p62)
 		(leftTo p72 p73)
@@ -559,6 +567,10 @@
 		(leftTo p74 p75)
 		(rightTo p74 p73)
 		(oAt o76 p75)
+		(isLight o76)
+		(isMoveable o76)
+		(onGround o76)
+		(clear o76)
 		(upTo p75 p85)
 		(downTo p75 p65)
 		(leftTo p75 p76)
@@ -569,15 +581,15 @@
 		(leftTo p76 p77)
 		(rightTo p76 p75)
 		(oAt o78 p77)
+		(isLight o78)
+		(isMoveable o78)
+		(onGround o78)
+		(clear o78)
 		(upTo p77 p87)
 		(downTo p77 p67)
 		(leftTo p77 p78)
 		(rightTo p77 p76)
 		(oAt o79 p78)
-		(isHeavy o79)
-		(isMoveable o79)
-		(onGround o79)
-		(clear o79)
 		(upTo p78 p88)
 		(downTo p78 p68)
 		(leftTo p78 p79)
@@ -601,10 +613,6 @@
 		(leftTo p82 p83)
 		(rightTo p82 p81)
 		(oAt o84 p83)
-		(isLight o84)
-		(isMoveable o84)
-		(onGround o84)
-		(clear o84)
 		(upTo p83 p93)
 		(downTo p83 p73)
 		(leftTo p83 p84)
@@ -614,16 +622,16 @@
 		(downTo p84 p74)
 		(leftTo p84 p85)
 		(rightTo p84 p83)
-		(posEmpty p85)
+		(oAt o86 p85)
+		(isLight o86)
+		(isMoveable o86)
+		(onGround o86)
+		(clear o86)
 		(upTo p85 p95)
 		(downTo p85 p75)
 		(leftTo p85 p86)
 		(rightTo p85 p84)
-		(oAt o87 p86)
-		(isHeavy o87)
-		(isMoveable o87)
-		(onGround o87)
-		(clear o87)
+		(posEmpty p86)
 		(upTo p86 p96)
 		(downTo p86 p76)
 		(leftTo p86 p87)
@@ -634,10 +642,6 @@
 		(leftTo p87 p88)
 		(rightTo p87 p86)
 		(oAt o89 p88)
-		(isHeavy o89)
-		(isMoveable o89)
-		(onGround o89)
-		(clear o89)
 		(upTo p88 p98)
 		(downTo p88 p78)
 		(leftTo p88 p89)
@@ -686,6 +690,6 @@
 		(rightTo p99 p98)
     )
     (:goal
-		(rAt r p51)
+		(rAt r p16)
     )
     )

@@ -25,33 +25,28 @@
 		p10 - pos
 		o11 - obstacle
 		p11 - pos
-		o12 - obstacle
 		p12 - pos
 		p13 - pos
 		p14 - pos
-		o15 - obstacle
 		p15 - pos
 		p16 - pos
-		o17 - obstacle
 		p17 - pos
-		o18 - obstacle
 		p18 - pos
+		o19 - obstacle
 		p19 - pos
 		o20 - obstacle
 		p20 - pos
 		o21 - obstacle
 		p21 - pos
-		o22 - obstacle
 		p22 - pos
 		o23 - obstacle
 		p23 - pos
+		o24 - obstacle
 		p24 - pos
-		o25 - obstacle
 		p25 - pos
 		o26 - obstacle
 		p26 - pos
 		p27 - pos
-		o28 - obstacle
 		p28 - pos
 		o29 - obstacle
 		p29 - pos
@@ -61,10 +56,13 @@
 		p31 - pos
 		o32 - obstacle
 		p32 - pos
+		o33 - obstacle
 		p33 - pos
+		o34 - obstacle
 		p34 - pos
 		p35 - pos
 		p36 - pos
+		o37 - obstacle
 		p37 - pos
 		p38 - pos
 		p39 - pos
@@ -74,29 +72,26 @@
 		p41 - pos
 		o42 - obstacle
 		p42 - pos
-		o43 - obstacle
 		p43 - pos
-		o44 - obstacle
 		p44 - pos
-		o45 - obstacle
 		p45 - pos
 		p46 - pos
 		p47 - pos
+		o48 - obstacle
 		p48 - pos
+		o49 - obstacle
 		p49 - pos
 		o50 - obstacle
 		p50 - pos
 		o51 - obstacle
 		p51 - pos
-		o52 - obstacle
 		p52 - pos
-		o53 - obstacle
 		p53 - pos
 		o54 - obstacle
 		p54 - pos
 		p55 - pos
+		o56 - obstacle
 		p56 - pos
-		o57 - obstacle
 		p57 - pos
 		p58 - pos
 		p59 - pos
@@ -104,25 +99,25 @@
 		p60 - pos
 		o61 - obstacle
 		p61 - pos
-		o62 - obstacle
 		p62 - pos
 		p63 - pos
+		o64 - obstacle
 		p64 - pos
 		p65 - pos
 		o66 - obstacle
 		p66 - pos
+		o67 - obstacle
 		p67 - pos
 		p68 - pos
-		o69 - obstacle
 		p69 - pos
 		o70 - obstacle
 		p70 - pos
 		o71 - obstacle
 		p71 - pos
+		o72 - obstacle
 		p72 - pos
 		o73 - obstacle
 		p73 - pos
-		o74 - obstacle
 		p74 - pos
 		p75 - pos
 		o76 - obstacle
@@ -140,11 +135,10 @@
 		p83 - pos
 		o84 - obstacle
 		p84 - pos
-		o85 - obstacle
 		p85 - pos
 		p86 - pos
+		o87 - obstacle
 		p87 - pos
-		o88 - obstacle
 		p88 - pos
 		o89 - obstacle
 		p89 - pos
@@ -171,9 +165,9 @@
 		o100 - obstacle
     )
     (:init
-		(rAt r p26)
+		(rAt r p21)
 		(handempty)
-		(dirIsLeft r)
+		(dirIsRight r)
 		(oAt o1 p0)
 		(upTo p0 p10)
 		(leftTo p0 p1)
@@ -216,7 +210,7 @@
 		(upTo p10 p20)
 		(downTo p10 p0)
 		(leftTo p10 p11)
-		(oAt o12 p11)
+		(posEmpty p11)
 		(upTo p11 p21)
 		(downTo p11 p1)
 		(leftTo p11 p12)
@@ -231,11 +225,7 @@
 		(downTo p13 p3)
 		(leftTo p13 p14)
 		(rightTo p13 p12)
-		(oAt o15 p14)
-		(isHeavy o15)
-		(isMoveable o15)
-		(onGround o15)
-		(clear o15)
+		(posEmpty p14)
 		(upTo p14 p24)
 		(downTo p14 p4)
 		(leftTo p14 p15)
@@ -245,21 +235,21 @@
 		(downTo p15 p5)
 		(leftTo p15 p16)
 		(rightTo p15 p14)
-		(oAt o17 p16)
-		(isLight o17)
-		(isMoveable o17)
-		(onGround o17)
-		(clear o17)
+		(posEmpty p16)
 		(upTo p16 p26)
 		(downTo p16 p6)
 		(leftTo p16 p17)
 		(rightTo p16 p15)
-		(oAt o18 p17)
+		(posEmpty p17)
 		(upTo p17 p27)
 		(downTo p17 p7)
 		(leftTo p17 p18)
 		(rightTo p17 p16)
-		(posEmpty p18)
+		(oAt o19 p18)
+		(isHeavy o19)
+		(isMoveable o19)
+		(onGround o19)
+		(clear o19)
 		(upTo p18 p28)
 		(downTo p18 p8)
 		(leftTo p18 p19)
@@ -272,39 +262,35 @@
 		(upTo p20 p30)
 		(downTo p20 p10)
 		(leftTo p20 p21)
-		(oAt o22 p21)
-		(isLight o22)
-		(isMoveable o22)
-		(onGround o22)
-		(clear o22)
+		(posEmpty p21)
 		(upTo p21 p31)
 		(downTo p21 p11)
 		(leftTo p21 p22)
 		(rightTo p21 p20)
 		(oAt o23 p22)
+		(isHeavy o23)
+		(isMoveable o23)
+		(onGround o23)
+		(clear o23)
 		(upTo p22 p32)
 		(downTo p22 p12)
 		(leftTo p22 p23)
 		(rightTo p22 p21)
-		(posEmpty p23)
+		(oAt o24 p23)
+		(isLight o24)
+		(isMoveable o24)
+		(onGround o24)
+		(clear o24)
 		(upTo p23 p33)
 		(downTo p23 p13)
 		(leftTo p23 p24)
 		(rightTo p23 p22)
-		(oAt o25 p24)
-		(isLight o25)
-		(isMoveable o25)
-		(onGround o25)
-		(clear o25)
+		(posEmpty p24)
 		(upTo p24 p34)
 		(downTo p24 p14)
 		(leftTo p24 p25)
 		(rightTo p24 p23)
 		(oAt o26 p25)
-		(isHeavy o26)
-		(isMoveable o26)
-		(onGround o26)
-		(clear o26)
 		(upTo p25 p35)
 		(downTo p25 p15)
 		(leftTo p25 p26)
@@ -314,11 +300,7 @@
 		(downTo p26 p16)
 		(leftTo p26 p27)
 		(rightTo p26 p25)
-		(oAt o28 p27)
-		(isHeavy o28)
-		(isMoveable o28)
-		(onGround o28)
-		(clear o28)
+		(posEmpty p27)
 		(upTo p27 p37)
 		(downTo p27 p17)
 		(leftTo p27 p28)
@@ -341,12 +323,20 @@
 		(downTo p31 p21)
 		(leftTo p31 p32)
 		(rightTo p31 p30)
-		(posEmpty p32)
+		(oAt o33 p32)
+		(isHeavy o33)
+		(isMoveable o33)
+		(onGround o33)
+		(clear o33)
 		(upTo p32 p42)
 		(downTo p32 p22)
 		(leftTo p32 p33)
 		(rightTo p32 p31)
-		(posEmpty p33)
+		(oAt o34 p33)
+		(isLight o34)
+		(isMoveable o34)
+		(onGround o34)
+		(clear o34)
 		(upTo p33 p43)
 		(downTo p33 p23)
 		(leftTo p33 p34)
@@ -361,7 +351,7 @@
 		(downTo p35 p25)
 		(leftTo p35 p36)
 		(rightTo p35 p34)
-		(posEmpty p36)
+		(oAt o37 p36)
 		(upTo p36 p46)
 		(downTo p36 p26)
 		(leftTo p36 p37)
@@ -389,21 +379,17 @@
 		(downTo p41 p31)
 		(leftTo p41 p42)
 		(rightTo p41 p40)
-		(oAt o43 p42)
-		(isLight o43)
-		(isMoveable o43)
-		(onGround o43)
-		(clear o43)
+		(posEmpty p42)
 		(upTo p42 p52)
 		(downTo p42 p32)
 		(leftTo p42 p43)
 		(rightTo p42 p41)
-		(oAt o44 p43)
+		(posEmpty p43)
 		(upTo p43 p53)
 		(downTo p43 p33)
 		(leftTo p43 p44)
 		(rightTo p43 p42)
-		(oAt o45 p44)
+		(posEmpty p44)
 		(upTo p44 p54)
 		(downTo p44 p34)
 		(leftTo p44 p45)
@@ -418,12 +404,12 @@
 		(downTo p46 p36)
 		(leftTo p46 p47)
 		(rightTo p46 p45)
-		(posEmpty p47)
+		(oAt o48 p47)
 		(upTo p47 p57)
 		(downTo p47 p37)
 		(leftTo p47 p48)
 		(rightTo p47 p46)
-		(posEmpty p48)
+		(oAt o49 p48)
 		(upTo p48 p58)
 		(downTo p48 p38)
 		(leftTo p48 p49)
@@ -436,29 +422,17 @@
 		(upTo p50 p60)
 		(downTo p50 p40)
 		(leftTo p50 p51)
-		(oAt o52 p51)
-		(isLight o52)
-		(isMoveable o52)
-		(onGround o52)
-		(clear o52)
+		(posEmpty p51)
 		(upTo p51 p61)
 		(downTo p51 p41)
 		(leftTo p51 p52)
 		(rightTo p51 p50)
-		(oAt o53 p52)
-		(isHeavy o53)
-		(isMoveable o53)
-		(onGround o53)
-		(clear o53)
+		(posEmpty p52)
 		(upTo p52 p62)
 		(downTo p52 p42)
 		(leftTo p52 p53)
 		(rightTo p52 p51)
 		(oAt o54 p53)
-		(isHeavy o54)
-		(isMoveable o54)
-		(onGround o54)
-		(clear o54)
 		(upTo p53 p63)
 		(downTo p53 p43)
 		(leftTo p53 p54)
@@ -468,12 +442,16 @@
 		(downTo p54 p44)
 		(leftTo p54 p55)
 		(rightTo p54 p53)
-		(posEmpty p55)
+		(oAt o56 p55)
+		(isLight o56)
+		(isMoveable o56)
+		(onGround o56)
+		(clear o56)
 		(upTo p55 p65)
 		(downTo p55 p45)
 		(leftTo p55 p56)
 		(rightTo p55 p54)
-		(oAt o57 p56)
+		(posEmpty p56)
 		(upTo p56 p66)
 		(downTo p56 p46)
 		(leftTo p56 p57)
@@ -496,11 +474,7 @@
 		(upTo p60 p70)
 		(downTo p60 p50)
 		(leftTo p60 p61)
-		(oAt o62 p61)
-		(isLight o62)
-		(isMoveable o62)
-		(onGround o62)
-		(clear o62)
+		(posEmpty p61)
 		(upTo p61 p71)
 		(downTo p61 p51)
 		(leftTo p61 p62)
@@ -510,7 +484,11 @@
 		(downTo p62 p52)
 		(leftTo p62 p63)
 		(rightTo p62 p61)
-		(posEmpty p63)
+		(oAt o64 p63)
+		(isLight o64)
+		(isMoveable o64)
+		(onGround o64)
+		(clear o64)
 		(upTo p63 p73)
 		(downTo p63 p53)
 		(leftTo p63 p64)
@@ -521,11 +499,19 @@
 		(leftTo p64 p65)
 		(rightTo p64 p63)
 		(oAt o66 p65)
+		(isLight o66)
+		(isMoveable o66)
+		(onGround o66)
+		(clear o66)
 		(upTo p65 p75)
 		(downTo p65 p55)
 		(leftTo p65 p66)
 		(rightTo p65 p64)
-		(posEmpty p66)
+		(oAt o67 p66)
+		(isHeavy o67)
+		(isMoveable o67)
+		(onGround o67)
+		(clear o67)
 		(upTo p66 p76)
 		(downTo p66 p56)
 		(leftTo p66 p67)
@@ -535,7 +521,7 @@
 		(downTo p67 p57)
 		(leftTo p67 p68)
 		(rightTo p67 p66)
-		(oAt o69 p68)
+		(posEmpty p68)
 		(upTo p68 p78)
 		(downTo p68 p58)
 		(leftTo p68 p69)
@@ -548,25 +534,21 @@
 		(upTo p70 p80)
 		(downTo p70 p60)
 		(leftTo p70 p71)
-		(posEmpty p71)
+		(oAt o72 p71)
+		(isLight o72)
+		(isMoveable o72)
+		(onGround o72)
+		(clear o72)
 		(upTo p71 p81)
 		(downTo p71 p61)
 		(leftTo p71 p72)
 		(rightTo p71 p70)
 		(oAt o73 p72)
-		(isHeavy o73)
-		(isMoveable o73)
-		(onGround o73)
-		(clear o73)
 		(upTo p72 p82)
 		(downTo p72 p62)
 		(leftTo p72 p73)
 		(rightTo p72 p71)
-		(oAt o74 p73)
-		(isLight o74)
-		(isMoveable o74)
-		(onGround o74)
-		(clear o74)
+		(posEmpty p73)
 		(upTo p73 p83)
 		(downTo p73 p63)
 		(leftTo p73 p74)
@@ -592,6 +574,10 @@
 		(leftTo p77 p78)
 		(rightTo p77 p76)
 		(oAt o79 p78)
+		(isHeavy o79)
+		(isMoveable o79)
+		(onGround o79)
+		(clear o79)
 		(upTo p78 p88)
 		(downTo p78 p68)
 		(leftTo p78 p79)
@@ -615,7 +601,7 @@
 		(leftTo p82 p83)
 		(rightTo p82 p81)
 		(oAt o84 p83)
-		(isHeavy o84)
+		(isLight o84)
 		(isMoveable o84)
 		(onGround o84)
 		(clear o84)
@@ -623,7 +609,7 @@
 		(downTo p83 p73)
 		(leftTo p83 p84)
 		(rightTo p83 p82)
-		(oAt o85 p84)
+		(posEmpty p84)
 		(upTo p84 p94)
 		(downTo p84 p74)
 		(leftTo p84 p85)
@@ -633,18 +619,22 @@
 		(downTo p85 p75)
 		(leftTo p85 p86)
 		(rightTo p85 p84)
-		(posEmpty p86)
+		(oAt o87 p86)
+		(isHeavy o87)
+		(isMoveable o87)
+		(onGround o87)
+		(clear o87)
 		(upTo p86 p96)
 		(downTo p86 p76)
 		(leftTo p86 p87)
 		(rightTo p86 p85)
-		(oAt o88 p87)
+		(posEmpty p87)
 		(upTo p87 p97)
 		(downTo p87 p77)
 		(leftTo p87 p88)
 		(rightTo p87 p86)
 		(oAt o89 p88)
-		(isLight o89)
+		(isHeavy o89)
 		(isMoveable o89)
 		(onGround o89)
 		(clear o89)
@@ -696,6 +686,6 @@
 		(rightTo p99 p98)
     )
     (:goal
-		(rAt r p76)
+		(rAt r p51)
     )
     )

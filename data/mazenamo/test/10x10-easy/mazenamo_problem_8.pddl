@@ -28,28 +28,30 @@
 		o12 - obstacle
 		p12 - pos
 		p13 - pos
-		o14 - obstacle
 		p14 - pos
 		o15 - obstacle
 		p15 - pos
 		p16 - pos
+		o17 - obstacle
 		p17 - pos
+		o18 - obstacle
 		p18 - pos
-		o19 - obstacle
 		p19 - pos
 		o20 - obstacle
 		p20 - pos
 		o21 - obstacle
 		p21 - pos
+		o22 - obstacle
 		p22 - pos
 		o23 - obstacle
 		p23 - pos
-		o24 - obstacle
 		p24 - pos
+		o25 - obstacle
 		p25 - pos
 		o26 - obstacle
 		p26 - pos
 		p27 - pos
+		o28 - obstacle
 		p28 - pos
 		o29 - obstacle
 		p29 - pos
@@ -57,16 +59,14 @@
 		p30 - pos
 		o31 - obstacle
 		p31 - pos
+		o32 - obstacle
 		p32 - pos
 		p33 - pos
 		p34 - pos
 		p35 - pos
 		p36 - pos
-		o37 - obstacle
 		p37 - pos
-		o38 - obstacle
 		p38 - pos
-		o39 - obstacle
 		p39 - pos
 		o40 - obstacle
 		p40 - pos
@@ -78,12 +78,11 @@
 		p43 - pos
 		o44 - obstacle
 		p44 - pos
+		o45 - obstacle
 		p45 - pos
-		o46 - obstacle
 		p46 - pos
 		p47 - pos
 		p48 - pos
-		o49 - obstacle
 		p49 - pos
 		o50 - obstacle
 		p50 - pos
@@ -93,13 +92,12 @@
 		p52 - pos
 		o53 - obstacle
 		p53 - pos
+		o54 - obstacle
 		p54 - pos
-		o55 - obstacle
 		p55 - pos
-		o56 - obstacle
 		p56 - pos
+		o57 - obstacle
 		p57 - pos
-		o58 - obstacle
 		p58 - pos
 		p59 - pos
 		o60 - obstacle
@@ -111,25 +109,24 @@
 		p63 - pos
 		p64 - pos
 		p65 - pos
+		o66 - obstacle
 		p66 - pos
-		o67 - obstacle
 		p67 - pos
 		p68 - pos
+		o69 - obstacle
 		p69 - pos
 		o70 - obstacle
 		p70 - pos
 		o71 - obstacle
 		p71 - pos
-		o72 - obstacle
 		p72 - pos
 		o73 - obstacle
 		p73 - pos
 		o74 - obstacle
 		p74 - pos
-		o75 - obstacle
 		p75 - pos
+		o76 - obstacle
 		p76 - pos
-		o77 - obstacle
 		p77 - pos
 		o78 - obstacle
 		p78 - pos
@@ -143,13 +140,13 @@
 		p83 - pos
 		o84 - obstacle
 		p84 - pos
+		o85 - obstacle
 		p85 - pos
-		o86 - obstacle
 		p86 - pos
-		o87 - obstacle
 		p87 - pos
 		o88 - obstacle
 		p88 - pos
+		o89 - obstacle
 		p89 - pos
 		o90 - obstacle
 		p90 - pos
@@ -174,9 +171,9 @@
 		o100 - obstacle
     )
     (:init
-		(rAt r p35)
+		(rAt r p26)
 		(handempty)
-		(dirIsRight r)
+		(dirIsLeft r)
 		(oAt o1 p0)
 		(upTo p0 p10)
 		(leftTo p0 p1)
@@ -220,10 +217,6 @@
 		(downTo p10 p0)
 		(leftTo p10 p11)
 		(oAt o12 p11)
-		(isHeavy o12)
-		(isMoveable o12)
-		(onGround o12)
-		(clear o12)
 		(upTo p11 p21)
 		(downTo p11 p1)
 		(leftTo p11 p12)
@@ -233,12 +226,16 @@
 		(downTo p12 p2)
 		(leftTo p12 p13)
 		(rightTo p12 p11)
-		(oAt o14 p13)
+		(posEmpty p13)
 		(upTo p13 p23)
 		(downTo p13 p3)
 		(leftTo p13 p14)
 		(rightTo p13 p12)
 		(oAt o15 p14)
+		(isHeavy o15)
+		(isMoveable o15)
+		(onGround o15)
+		(clear o15)
 		(upTo p14 p24)
 		(downTo p14 p4)
 		(leftTo p14 p15)
@@ -248,17 +245,21 @@
 		(downTo p15 p5)
 		(leftTo p15 p16)
 		(rightTo p15 p14)
-		(posEmpty p16)
+		(oAt o17 p16)
+		(isLight o17)
+		(isMoveable o17)
+		(onGround o17)
+		(clear o17)
 		(upTo p16 p26)
 		(downTo p16 p6)
 		(leftTo p16 p17)
 		(rightTo p16 p15)
-		(posEmpty p17)
+		(oAt o18 p17)
 		(upTo p17 p27)
 		(downTo p17 p7)
 		(leftTo p17 p18)
 		(rightTo p17 p16)
-		(oAt o19 p18)
+		(posEmpty p18)
 		(upTo p18 p28)
 		(downTo p18 p8)
 		(leftTo p18 p19)
@@ -271,7 +272,11 @@
 		(upTo p20 p30)
 		(downTo p20 p10)
 		(leftTo p20 p21)
-		(posEmpty p21)
+		(oAt o22 p21)
+		(isLight o22)
+		(isMoveable o22)
+		(onGround o22)
+		(clear o22)
 		(upTo p21 p31)
 		(downTo p21 p11)
 		(leftTo p21 p22)
@@ -281,12 +286,16 @@
 		(downTo p22 p12)
 		(leftTo p22 p23)
 		(rightTo p22 p21)
-		(oAt o24 p23)
+		(posEmpty p23)
 		(upTo p23 p33)
 		(downTo p23 p13)
 		(leftTo p23 p24)
 		(rightTo p23 p22)
-		(posEmpty p24)
+		(oAt o25 p24)
+		(isLight o25)
+		(isMoveable o25)
+		(onGround o25)
+		(clear o25)
 		(upTo p24 p34)
 		(downTo p24 p14)
 		(leftTo p24 p25)
@@ -305,16 +314,16 @@
 		(downTo p26 p16)
 		(leftTo p26 p27)
 		(rightTo p26 p25)
-		(posEmpty p27)
+		(oAt o28 p27)
+		(isHeavy o28)
+		(isMoveable o28)
+		(onGround o28)
+		(clear o28)
 		(upTo p27 p37)
 		(downTo p27 p17)
 		(leftTo p27 p28)
 		(rightTo p27 p26)
 		(oAt o29 p28)
-		(isLight o29)
-		(isMoveable o29)
-		(onGround o29)
-		(clear o29)
 		(upTo p28 p38)
 		(downTo p28 p18)
 		(leftTo p28 p29)
@@ -327,7 +336,7 @@
 		(upTo p30 p40)
 		(downTo p30 p20)
 		(leftTo p30 p31)
-		(posEmpty p31)
+		(oAt o32 p31)
 		(upTo p31 p41)
 		(downTo p31 p21)
 		(leftTo p31 p32)
@@ -352,21 +361,17 @@
 		(downTo p35 p25)
 		(leftTo p35 p36)
 		(rightTo p35 p34)
-		(oAt o37 p36)
-		(isHeavy o37)
-		(isMoveable o37)
-		(onGround o37)
-		(clear o37)
+		(posEmpty p36)
 		(upTo p36 p46)
 		(downTo p36 p26)
 		(leftTo p36 p37)
 		(rightTo p36 p35)
-		(oAt o38 p37)
+		(posEmpty p37)
 		(upTo p37 p47)
 		(downTo p37 p27)
 		(leftTo p37 p38)
 		(rightTo p37 p36)
-		(oAt o39 p38)
+		(posEmpty p38)
 		(upTo p38 p48)
 		(downTo p38 p28)
 		(leftTo p38 p39)
@@ -380,10 +385,6 @@
 		(downTo p40 p30)
 		(leftTo p40 p41)
 		(oAt o42 p41)
-		(isLight o42)
-		(isMoveable o42)
-		(onGround o42)
-		(clear o42)
 		(upTo p41 p51)
 		(downTo p41 p31)
 		(leftTo p41 p42)
@@ -398,20 +399,16 @@
 		(leftTo p42 p43)
 		(rightTo p42 p41)
 		(oAt o44 p43)
-		(isHeavy o44)
-		(isMoveable o44)
-		(onGround o44)
-		(clear o44)
 		(upTo p43 p53)
 		(downTo p43 p33)
 		(leftTo p43 p44)
 		(rightTo p43 p42)
-		(posEmpty p44)
+		(oAt o45 p44)
 		(upTo p44 p54)
 		(downTo p44 p34)
 		(leftTo p44 p45)
 		(rightTo p44 p43)
-		(oAt o46 p45)
+		(posEmpty p45)
 		(upTo p45 p55)
 		(downTo p45 p35)
 		(leftTo p45 p46)
@@ -426,11 +423,7 @@
 		(downTo p47 p37)
 		(leftTo p47 p48)
 		(rightTo p47 p46)
-		(oAt o49 p48)
-		(isHeavy o49)
-		(isMoveable o49)
-		(onGround o49)
-		(clear o49)
+		(posEmpty p48)
 		(upTo p48 p58)
 		(downTo p48 p38)
 		(leftTo p48 p49)
@@ -444,12 +437,16 @@
 		(downTo p50 p40)
 		(leftTo p50 p51)
 		(oAt o52 p51)
+		(isLight o52)
+		(isMoveable o52)
+		(onGround o52)
+		(clear o52)
 		(upTo p51 p61)
 		(downTo p51 p41)
 		(leftTo p51 p52)
 		(rightTo p51 p50)
 		(oAt o53 p52)
-		(isLight o53)
+		(isHeavy o53)
 		(isMoveable o53)
 		(onGround o53)
 		(clear o53)
@@ -457,27 +454,31 @@
 		(downTo p52 p42)
 		(leftTo p52 p53)
 		(rightTo p52 p51)
-		(posEmpty p53)
+		(oAt o54 p53)
+		(isHeavy o54)
+		(isMoveable o54)
+		(onGround o54)
+		(clear o54)
 		(upTo p53 p63)
 		(downTo p53 p43)
 		(leftTo p53 p54)
 		(rightTo p53 p52)
-		(oAt o55 p54)
+		(posEmpty p54)
 		(upTo p54 p64)
 		(downTo p54 p44)
 		(leftTo p54 p55)
 		(rightTo p54 p53)
-		(oAt o56 p55)
+		(posEmpty p55)
 		(upTo p55 p65)
 		(downTo p55 p45)
 		(leftTo p55 p56)
 		(rightTo p55 p54)
-		(posEmpty p56)
+		(oAt o57 p56)
 		(upTo p56 p66)
 		(downTo p56 p46)
 		(leftTo p56 p57)
 		(rightTo p56 p55)
-		(oAt o58 p57)
+		(posEmpty p57)
 		(upTo p57 p67)
 		(downTo p57 p47)
 		(leftTo p57 p58)
@@ -519,12 +520,12 @@
 		(downTo p64 p54)
 		(leftTo p64 p65)
 		(rightTo p64 p63)
-		(posEmpty p65)
+		(oAt o66 p65)
 		(upTo p65 p75)
 		(downTo p65 p55)
 		(leftTo p65 p66)
 		(rightTo p65 p64)
-		(oAt o67 p66)
+		(posEmpty p66)
 		(upTo p66 p76)
 		(downTo p66 p56)
 		(leftTo p66 p67)
@@ -534,7 +535,7 @@
 		(downTo p67 p57)
 		(leftTo p67 p68)
 		(rightTo p67 p66)
-		(posEmpty p68)
+		(oAt o69 p68)
 		(upTo p68 p78)
 		(downTo p68 p58)
 		(leftTo p68 p69)
@@ -547,12 +548,16 @@
 		(upTo p70 p80)
 		(downTo p70 p60)
 		(leftTo p70 p71)
-		(oAt o72 p71)
+		(posEmpty p71)
 		(upTo p71 p81)
 		(downTo p71 p61)
 		(leftTo p71 p72)
 		(rightTo p71 p70)
 		(oAt o73 p72)
+		(isHeavy o73)
+		(isMoveable o73)
+		(onGround o73)
+		(clear o73)
 		(upTo p72 p82)
 		(downTo p72 p62)
 		(leftTo p72 p73)
@@ -566,25 +571,17 @@
 		(downTo p73 p63)
 		(leftTo p73 p74)
 		(rightTo p73 p72)
-		(oAt o75 p74)
-		(isHeavy o75)
-		(isMoveable o75)
-		(onGround o75)
-		(clear o75)
+		(posEmpty p74)
 		(upTo p74 p84)
 		(downTo p74 p64)
 		(leftTo p74 p75)
 		(rightTo p74 p73)
-		(posEmpty p75)
+		(oAt o76 p75)
 		(upTo p75 p85)
 		(downTo p75 p65)
 		(leftTo p75 p76)
 		(rightTo p75 p74)
-		(oAt o77 p76)
-		(isHeavy o77)
-		(isMoveable o77)
-		(onGround o77)
-		(clear o77)
+		(posEmpty p76)
 		(upTo p76 p86)
 		(downTo p76 p66)
 		(leftTo p76 p77)
@@ -595,10 +592,6 @@
 		(leftTo p77 p78)
 		(rightTo p77 p76)
 		(oAt o79 p78)
-		(isLight o79)
-		(isMoveable o79)
-		(onGround o79)
-		(clear o79)
 		(upTo p78 p88)
 		(downTo p78 p68)
 		(leftTo p78 p79)
@@ -622,7 +615,7 @@
 		(leftTo p82 p83)
 		(rightTo p82 p81)
 		(oAt o84 p83)
-		(isLight o84)
+		(isHeavy o84)
 		(isMoveable o84)
 		(onGround o84)
 		(clear o84)
@@ -630,21 +623,17 @@
 		(downTo p83 p73)
 		(leftTo p83 p84)
 		(rightTo p83 p82)
-		(posEmpty p84)
+		(oAt o85 p84)
 		(upTo p84 p94)
 		(downTo p84 p74)
 		(leftTo p84 p85)
 		(rightTo p84 p83)
-		(oAt o86 p85)
+		(posEmpty p85)
 		(upTo p85 p95)
 		(downTo p85 p75)
 		(leftTo p85 p86)
 		(rightTo p85 p84)
-		(oAt o87 p86)
-		(isHeavy o87)
-		(isMoveable o87)
-		(onGround o87)
-		(clear o87)
+		(posEmpty p86)
 		(upTo p86 p96)
 		(downTo p86 p76)
 		(leftTo p86 p87)
@@ -654,7 +643,11 @@
 		(downTo p87 p77)
 		(leftTo p87 p88)
 		(rightTo p87 p86)
-		(posEmpty p88)
+		(oAt o89 p88)
+		(isLight o89)
+		(isMoveable o89)
+		(onGround o89)
+		(clear o89)
 		(upTo p88 p98)
 		(downTo p88 p78)
 		(leftTo p88 p89)
@@ -703,6 +696,6 @@
 		(rightTo p99 p98)
     )
     (:goal
-		(rAt r p63)
+		(rAt r p76)
     )
     )

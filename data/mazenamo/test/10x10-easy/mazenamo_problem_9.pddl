@@ -25,27 +25,30 @@
 		p10 - pos
 		o11 - obstacle
 		p11 - pos
+		o12 - obstacle
 		p12 - pos
 		p13 - pos
 		o14 - obstacle
 		p14 - pos
 		o15 - obstacle
 		p15 - pos
-		o16 - obstacle
 		p16 - pos
 		p17 - pos
 		p18 - pos
+		o19 - obstacle
 		p19 - pos
 		o20 - obstacle
 		p20 - pos
 		o21 - obstacle
 		p21 - pos
 		p22 - pos
+		o23 - obstacle
 		p23 - pos
+		o24 - obstacle
 		p24 - pos
 		p25 - pos
+		o26 - obstacle
 		p26 - pos
-		o27 - obstacle
 		p27 - pos
 		p28 - pos
 		o29 - obstacle
@@ -54,15 +57,14 @@
 		p30 - pos
 		o31 - obstacle
 		p31 - pos
-		o32 - obstacle
 		p32 - pos
-		o33 - obstacle
 		p33 - pos
 		p34 - pos
-		o35 - obstacle
 		p35 - pos
 		p36 - pos
+		o37 - obstacle
 		p37 - pos
+		o38 - obstacle
 		p38 - pos
 		o39 - obstacle
 		p39 - pos
@@ -72,14 +74,16 @@
 		p41 - pos
 		o42 - obstacle
 		p42 - pos
+		o43 - obstacle
 		p43 - pos
+		o44 - obstacle
 		p44 - pos
 		p45 - pos
 		o46 - obstacle
 		p46 - pos
 		p47 - pos
-		o48 - obstacle
 		p48 - pos
+		o49 - obstacle
 		p49 - pos
 		o50 - obstacle
 		p50 - pos
@@ -87,45 +91,49 @@
 		p51 - pos
 		o52 - obstacle
 		p52 - pos
+		o53 - obstacle
 		p53 - pos
-		o54 - obstacle
 		p54 - pos
 		o55 - obstacle
 		p55 - pos
+		o56 - obstacle
 		p56 - pos
 		p57 - pos
+		o58 - obstacle
 		p58 - pos
 		p59 - pos
 		o60 - obstacle
 		p60 - pos
 		o61 - obstacle
 		p61 - pos
+		o62 - obstacle
 		p62 - pos
-		o63 - obstacle
 		p63 - pos
-		o64 - obstacle
 		p64 - pos
 		p65 - pos
-		o66 - obstacle
 		p66 - pos
+		o67 - obstacle
 		p67 - pos
 		p68 - pos
-		o69 - obstacle
 		p69 - pos
 		o70 - obstacle
 		p70 - pos
 		o71 - obstacle
 		p71 - pos
+		o72 - obstacle
 		p72 - pos
 		o73 - obstacle
 		p73 - pos
 		o74 - obstacle
 		p74 - pos
+		o75 - obstacle
 		p75 - pos
 		p76 - pos
 		o77 - obstacle
 		p77 - pos
+		o78 - obstacle
 		p78 - pos
+		o79 - obstacle
 		p79 - pos
 		o80 - obstacle
 		p80 - pos
@@ -133,12 +141,14 @@
 		p81 - pos
 		p82 - pos
 		p83 - pos
+		o84 - obstacle
 		p84 - pos
-		o85 - obstacle
 		p85 - pos
 		o86 - obstacle
 		p86 - pos
+		o87 - obstacle
 		p87 - pos
+		o88 - obstacle
 		p88 - pos
 		p89 - pos
 		o90 - obstacle
@@ -164,9 +174,9 @@
 		o100 - obstacle
     )
     (:init
-		(rAt r p18)
+		(rAt r p35)
 		(handempty)
-		(dirIsUp r)
+		(dirIsRight r)
 		(oAt o1 p0)
 		(upTo p0 p10)
 		(leftTo p0 p1)
@@ -209,7 +219,11 @@
 		(upTo p10 p20)
 		(downTo p10 p0)
 		(leftTo p10 p11)
-		(posEmpty p11)
+		(oAt o12 p11)
+		(isHeavy o12)
+		(isMoveable o12)
+		(onGround o12)
+		(clear o12)
 		(upTo p11 p21)
 		(downTo p11 p1)
 		(leftTo p11 p12)
@@ -225,15 +239,11 @@
 		(leftTo p13 p14)
 		(rightTo p13 p12)
 		(oAt o15 p14)
-		(isHeavy o15)
-		(isMoveable o15)
-		(onGround o15)
-		(clear o15)
 		(upTo p14 p24)
 		(downTo p14 p4)
 		(leftTo p14 p15)
 		(rightTo p14 p13)
-		(oAt o16 p15)
+		(posEmpty p15)
 		(upTo p15 p25)
 		(downTo p15 p5)
 		(leftTo p15 p16)
@@ -248,7 +258,7 @@
 		(downTo p17 p7)
 		(leftTo p17 p18)
 		(rightTo p17 p16)
-		(posEmpty p18)
+		(oAt o19 p18)
 		(upTo p18 p28)
 		(downTo p18 p8)
 		(leftTo p18 p19)
@@ -266,12 +276,12 @@
 		(downTo p21 p11)
 		(leftTo p21 p22)
 		(rightTo p21 p20)
-		(posEmpty p22)
+		(oAt o23 p22)
 		(upTo p22 p32)
 		(downTo p22 p12)
 		(leftTo p22 p23)
 		(rightTo p22 p21)
-		(posEmpty p23)
+		(oAt o24 p23)
 		(upTo p23 p33)
 		(downTo p23 p13)
 		(leftTo p23 p24)
@@ -281,12 +291,16 @@
 		(downTo p24 p14)
 		(leftTo p24 p25)
 		(rightTo p24 p23)
-		(posEmpty p25)
+		(oAt o26 p25)
+		(isHeavy o26)
+		(isMoveable o26)
+		(onGround o26)
+		(clear o26)
 		(upTo p25 p35)
 		(downTo p25 p15)
 		(leftTo p25 p26)
 		(rightTo p25 p24)
-		(oAt o27 p26)
+		(posEmpty p26)
 		(upTo p26 p36)
 		(downTo p26 p16)
 		(leftTo p26 p27)
@@ -313,16 +327,12 @@
 		(upTo p30 p40)
 		(downTo p30 p20)
 		(leftTo p30 p31)
-		(oAt o32 p31)
-		(isLight o32)
-		(isMoveable o32)
-		(onGround o32)
-		(clear o32)
+		(posEmpty p31)
 		(upTo p31 p41)
 		(downTo p31 p21)
 		(leftTo p31 p32)
 		(rightTo p31 p30)
-		(oAt o33 p32)
+		(posEmpty p32)
 		(upTo p32 p42)
 		(downTo p32 p22)
 		(leftTo p32 p33)
@@ -332,7 +342,7 @@
 		(downTo p33 p23)
 		(leftTo p33 p34)
 		(rightTo p33 p32)
-		(oAt o35 p34)
+		(posEmpty p34)
 		(upTo p34 p44)
 		(downTo p34 p24)
 		(leftTo p34 p35)
@@ -342,12 +352,16 @@
 		(downTo p35 p25)
 		(leftTo p35 p36)
 		(rightTo p35 p34)
-		(posEmpty p36)
+		(oAt o37 p36)
+		(isHeavy o37)
+		(isMoveable o37)
+		(onGround o37)
+		(clear o37)
 		(upTo p36 p46)
 		(downTo p36 p26)
 		(leftTo p36 p37)
 		(rightTo p36 p35)
-		(posEmpty p37)
+		(oAt o38 p37)
 		(upTo p37 p47)
 		(downTo p37 p27)
 		(leftTo p37 p38)
@@ -366,7 +380,7 @@
 		(downTo p40 p30)
 		(leftTo p40 p41)
 		(oAt o42 p41)
-		(isHeavy o42)
+		(isLight o42)
 		(isMoveable o42)
 		(onGround o42)
 		(clear o42)
@@ -374,12 +388,20 @@
 		(downTo p41 p31)
 		(leftTo p41 p42)
 		(rightTo p41 p40)
-		(posEmpty p42)
+		(oAt o43 p42)
+		(isLight o43)
+		(isMoveable o43)
+		(onGround o43)
+		(clear o43)
 		(upTo p42 p52)
 		(downTo p42 p32)
 		(leftTo p42 p43)
 		(rightTo p42 p41)
-		(posEmpty p43)
+		(oAt o44 p43)
+		(isHeavy o44)
+		(isMoveable o44)
+		(onGround o44)
+		(clear o44)
 		(upTo p43 p53)
 		(downTo p43 p33)
 		(leftTo p43 p44)
@@ -390,10 +412,6 @@
 		(leftTo p44 p45)
 		(rightTo p44 p43)
 		(oAt o46 p45)
-		(isLight o46)
-		(isMoveable o46)
-		(onGround o46)
-		(clear o46)
 		(upTo p45 p55)
 		(downTo p45 p35)
 		(leftTo p45 p46)
@@ -403,16 +421,16 @@
 		(downTo p46 p36)
 		(leftTo p46 p47)
 		(rightTo p46 p45)
-		(oAt o48 p47)
-		(isHeavy o48)
-		(isMoveable o48)
-		(onGround o48)
-		(clear o48)
+		(posEmpty p47)
 		(upTo p47 p57)
 		(downTo p47 p37)
 		(leftTo p47 p48)
 		(rightTo p47 p46)
-		(posEmpty p48)
+		(oAt o49 p48)
+		(isHeavy o49)
+		(isMoveable o49)
+		(onGround o49)
+		(clear o49)
 		(upTo p48 p58)
 		(downTo p48 p38)
 		(leftTo p48 p49)
@@ -426,34 +444,30 @@
 		(downTo p50 p40)
 		(leftTo p50 p51)
 		(oAt o52 p51)
-		(isLight o52)
-		(isMoveable o52)
-		(onGround o52)
-		(clear o52)
 		(upTo p51 p61)
 		(downTo p51 p41)
 		(leftTo p51 p52)
 		(rightTo p51 p50)
-		(posEmpty p52)
+		(oAt o53 p52)
+		(isLight o53)
+		(isMoveable o53)
+		(onGround o53)
+		(clear o53)
 		(upTo p52 p62)
 		(downTo p52 p42)
 		(leftTo p52 p53)
 		(rightTo p52 p51)
-		(oAt o54 p53)
+		(posEmpty p53)
 		(upTo p53 p63)
 		(downTo p53 p43)
 		(leftTo p53 p54)
 		(rightTo p53 p52)
 		(oAt o55 p54)
-		(isHeavy o55)
-		(isMoveable o55)
-		(onGround o55)
-		(clear o55)
 		(upTo p54 p64)
 		(downTo p54 p44)
 		(leftTo p54 p55)
 		(rightTo p54 p53)
-		(posEmpty p55)
+		(oAt o56 p55)
 		(upTo p55 p65)
 		(downTo p55 p45)
 		(leftTo p55 p56)
@@ -463,7 +477,7 @@
 		(downTo p56 p46)
 		(leftTo p56 p57)
 		(rightTo p56 p55)
-		(posEmpty p57)
+		(oAt o58 p57)
 		(upTo p57 p67)
 		(downTo p57 p47)
 		(leftTo p57 p58)
@@ -481,25 +495,21 @@
 		(upTo p60 p70)
 		(downTo p60 p50)
 		(leftTo p60 p61)
-		(posEmpty p61)
+		(oAt o62 p61)
+		(isLight o62)
+		(isMoveable o62)
+		(onGround o62)
+		(clear o62)
 		(upTo p61 p71)
 		(downTo p61 p51)
 		(leftTo p61 p62)
 		(rightTo p61 p60)
-		(oAt o63 p62)
-		(isHeavy o63)
-		(isMoveable o63)
-		(onGround o63)
-		(clear o63)
+		(posEmpty p62)
 		(upTo p62 p72)
 		(downTo p62 p52)
 		(leftTo p62 p63)
 		(rightTo p62 p61)
-		(oAt o64 p63)
-		(isHeavy o64)
-		(isMoveable o64)
-		(onGround o64)
-		(clear o64)
+		(posEmpty p63)
 		(upTo p63 p73)
 		(downTo p63 p53)
 		(leftTo p63 p64)
@@ -509,12 +519,12 @@
 		(downTo p64 p54)
 		(leftTo p64 p65)
 		(rightTo p64 p63)
-		(oAt o66 p65)
+		(posEmpty p65)
 		(upTo p65 p75)
 		(downTo p65 p55)
 		(leftTo p65 p66)
 		(rightTo p65 p64)
-		(posEmpty p66)
+		(oAt o67 p66)
 		(upTo p66 p76)
 		(downTo p66 p56)
 		(leftTo p66 p67)
@@ -524,7 +534,7 @@
 		(downTo p67 p57)
 		(leftTo p67 p68)
 		(rightTo p67 p66)
-		(oAt o69 p68)
+		(posEmpty p68)
 		(upTo p68 p78)
 		(downTo p68 p58)
 		(leftTo p68 p69)
@@ -537,7 +547,7 @@
 		(upTo p70 p80)
 		(downTo p70 p60)
 		(leftTo p70 p71)
-		(posEmpty p71)
+		(oAt o72 p71)
 		(upTo p71 p81)
 		(downTo p71 p61)
 		(leftTo p71 p72)
@@ -548,11 +558,19 @@
 		(leftTo p72 p73)
 		(rightTo p72 p71)
 		(oAt o74 p73)
+		(isLight o74)
+		(isMoveable o74)
+		(onGround o74)
+		(clear o74)
 		(upTo p73 p83)
 		(downTo p73 p63)
 		(leftTo p73 p74)
 		(rightTo p73 p72)
-		(posEmpty p74)
+		(oAt o75 p74)
+		(isHeavy o75)
+		(isMoveable o75)
+		(onGround o75)
+		(clear o75)
 		(upTo p74 p84)
 		(downTo p74 p64)
 		(leftTo p74 p75)
@@ -563,16 +581,24 @@
 		(leftTo p75 p76)
 		(rightTo p75 p74)
 		(oAt o77 p76)
+		(isHeavy o77)
+		(isMoveable o77)
+		(onGround o77)
+		(clear o77)
 		(upTo p76 p86)
 		(downTo p76 p66)
 		(leftTo p76 p77)
 		(rightTo p76 p75)
-		(posEmpty p77)
+		(oAt o78 p77)
 		(upTo p77 p87)
 		(downTo p77 p67)
 		(leftTo p77 p78)
 		(rightTo p77 p76)
-		(posEmpty p78)
+		(oAt o79 p78)
+		(isLight o79)
+		(isMoveable o79)
+		(onGround o79)
+		(clear o79)
 		(upTo p78 p88)
 		(downTo p78 p68)
 		(leftTo p78 p79)
@@ -595,31 +621,35 @@
 		(downTo p82 p72)
 		(leftTo p82 p83)
 		(rightTo p82 p81)
-		(posEmpty p83)
+		(oAt o84 p83)
+		(isLight o84)
+		(isMoveable o84)
+		(onGround o84)
+		(clear o84)
 		(upTo p83 p93)
 		(downTo p83 p73)
 		(leftTo p83 p84)
 		(rightTo p83 p82)
-		(oAt o85 p84)
+		(posEmpty p84)
 		(upTo p84 p94)
 		(downTo p84 p74)
 		(leftTo p84 p85)
 		(rightTo p84 p83)
 		(oAt o86 p85)
-		(isHeavy o86)
-		(isMoveable o86)
-		(onGround o86)
-		(clear o86)
 		(upTo p85 p95)
 		(downTo p85 p75)
 		(leftTo p85 p86)
 		(rightTo p85 p84)
-		(posEmpty p86)
+		(oAt o87 p86)
+		(isHeavy o87)
+		(isMoveable o87)
+		(onGround o87)
+		(clear o87)
 		(upTo p86 p96)
 		(downTo p86 p76)
 		(leftTo p86 p87)
 		(rightTo p86 p85)
-		(posEmpty p87)
+		(oAt o88 p87)
 		(upTo p87 p97)
 		(downTo p87 p77)
 		(leftTo p87 p88)
@@ -673,6 +703,6 @@
 		(rightTo p99 p98)
     )
     (:goal
-		(rAt r p11)
+		(rAt r p63)
     )
     )

@@ -25,9 +25,9 @@
 		p10 - pos
 		o11 - obstacle
 		p11 - pos
-		o12 - obstacle
 		p12 - pos
 		p13 - pos
+		o14 - obstacle
 		p14 - pos
 		p15 - pos
 		p16 - pos
@@ -41,9 +41,12 @@
 		p20 - pos
 		o21 - obstacle
 		p21 - pos
+		o22 - obstacle
 		p22 - pos
 		p23 - pos
+		o24 - obstacle
 		p24 - pos
+		o25 - obstacle
 		p25 - pos
 		o26 - obstacle
 		p26 - pos
@@ -54,60 +57,60 @@
 		p30 - pos
 		o31 - obstacle
 		p31 - pos
-		o32 - obstacle
 		p32 - pos
 		p33 - pos
 		p34 - pos
 		o35 - obstacle
 		p35 - pos
+		o36 - obstacle
 		p36 - pos
 		p37 - pos
-		o38 - obstacle
 		p38 - pos
+		o39 - obstacle
 		p39 - pos
 		o40 - obstacle
 		p40 - pos
 		o41 - obstacle
 		p41 - pos
+		o42 - obstacle
 		p42 - pos
 		o43 - obstacle
 		p43 - pos
-		o44 - obstacle
 		p44 - pos
-		o45 - obstacle
 		p45 - pos
 		p46 - pos
+		o47 - obstacle
 		p47 - pos
-		o48 - obstacle
 		p48 - pos
 		p49 - pos
 		o50 - obstacle
 		p50 - pos
 		o51 - obstacle
 		p51 - pos
+		o52 - obstacle
 		p52 - pos
+		o53 - obstacle
 		p53 - pos
+		o54 - obstacle
 		p54 - pos
 		o55 - obstacle
 		p55 - pos
 		p56 - pos
+		o57 - obstacle
 		p57 - pos
-		o58 - obstacle
 		p58 - pos
 		p59 - pos
 		o60 - obstacle
 		p60 - pos
 		o61 - obstacle
 		p61 - pos
-		o62 - obstacle
 		p62 - pos
+		o63 - obstacle
 		p63 - pos
+		o64 - obstacle
 		p64 - pos
-		o65 - obstacle
 		p65 - pos
-		o66 - obstacle
 		p66 - pos
-		o67 - obstacle
 		p67 - pos
 		p68 - pos
 		o69 - obstacle
@@ -118,14 +121,12 @@
 		p71 - pos
 		o72 - obstacle
 		p72 - pos
-		o73 - obstacle
 		p73 - pos
-		o74 - obstacle
 		p74 - pos
-		o75 - obstacle
 		p75 - pos
 		o76 - obstacle
 		p76 - pos
+		o77 - obstacle
 		p77 - pos
 		o78 - obstacle
 		p78 - pos
@@ -136,16 +137,12 @@
 		p81 - pos
 		p82 - pos
 		p83 - pos
-		o84 - obstacle
 		p84 - pos
-		o85 - obstacle
 		p85 - pos
-		o86 - obstacle
 		p86 - pos
 		p87 - pos
 		o88 - obstacle
 		p88 - pos
-		o89 - obstacle
 		p89 - pos
 		o90 - obstacle
 		p90 - pos
@@ -170,7 +167,7 @@
 		o100 - obstacle
     )
     (:init
-		(rAt r p28)
+		(rAt r p26)
 		(handempty)
 		(dirIsDown r)
 		(oAt o1 p0)
@@ -215,7 +212,7 @@
 		(upTo p10 p20)
 		(downTo p10 p0)
 		(leftTo p10 p11)
-		(oAt o12 p11)
+		(posEmpty p11)
 		(upTo p11 p21)
 		(downTo p11 p1)
 		(leftTo p11 p12)
@@ -225,7 +222,11 @@
 		(downTo p12 p2)
 		(leftTo p12 p13)
 		(rightTo p12 p11)
-		(posEmpty p13)
+		(oAt o14 p13)
+		(isHeavy o14)
+		(isMoveable o14)
+		(onGround o14)
+		(clear o14)
 		(upTo p13 p23)
 		(downTo p13 p3)
 		(leftTo p13 p14)
@@ -241,7 +242,7 @@
 		(leftTo p15 p16)
 		(rightTo p15 p14)
 		(oAt o17 p16)
-		(isLight o17)
+		(isHeavy o17)
 		(isMoveable o17)
 		(onGround o17)
 		(clear o17)
@@ -259,10 +260,6 @@
 		(leftTo p17 p18)
 		(rightTo p17 p16)
 		(oAt o19 p18)
-		(isLight o19)
-		(isMoveable o19)
-		(onGround o19)
-		(clear o19)
 		(upTo p18 p28)
 		(downTo p18 p8)
 		(leftTo p18 p19)
@@ -275,7 +272,11 @@
 		(upTo p20 p30)
 		(downTo p20 p10)
 		(leftTo p20 p21)
-		(posEmpty p21)
+		(oAt o22 p21)
+		(isLight o22)
+		(isMoveable o22)
+		(onGround o22)
+		(clear o22)
 		(upTo p21 p31)
 		(downTo p21 p11)
 		(leftTo p21 p22)
@@ -285,17 +286,29 @@
 		(downTo p22 p12)
 		(leftTo p22 p23)
 		(rightTo p22 p21)
-		(posEmpty p23)
+		(oAt o24 p23)
+		(isLight o24)
+		(isMoveable o24)
+		(onGround o24)
+		(clear o24)
 		(upTo p23 p33)
 		(downTo p23 p13)
 		(leftTo p23 p24)
 		(rightTo p23 p22)
-		(posEmpty p24)
+		(oAt o25 p24)
+		(isLight o25)
+		(isMoveable o25)
+		(onGround o25)
+		(clear o25)
 		(upTo p24 p34)
 		(downTo p24 p14)
 		(leftTo p24 p25)
 		(rightTo p24 p23)
 		(oAt o26 p25)
+		(isHeavy o26)
+		(isMoveable o26)
+		(onGround o26)
+		(clear o26)
 		(upTo p25 p35)
 		(downTo p25 p15)
 		(leftTo p25 p26)
@@ -323,11 +336,7 @@
 		(upTo p30 p40)
 		(downTo p30 p20)
 		(leftTo p30 p31)
-		(oAt o32 p31)
-		(isHeavy o32)
-		(isMoveable o32)
-		(onGround o32)
-		(clear o32)
+		(posEmpty p31)
 		(upTo p31 p41)
 		(downTo p31 p21)
 		(leftTo p31 p32)
@@ -343,7 +352,7 @@
 		(leftTo p33 p34)
 		(rightTo p33 p32)
 		(oAt o35 p34)
-		(isHeavy o35)
+		(isLight o35)
 		(isMoveable o35)
 		(onGround o35)
 		(clear o35)
@@ -351,7 +360,7 @@
 		(downTo p34 p24)
 		(leftTo p34 p35)
 		(rightTo p34 p33)
-		(posEmpty p35)
+		(oAt o36 p35)
 		(upTo p35 p45)
 		(downTo p35 p25)
 		(leftTo p35 p36)
@@ -361,12 +370,12 @@
 		(downTo p36 p26)
 		(leftTo p36 p37)
 		(rightTo p36 p35)
-		(oAt o38 p37)
+		(posEmpty p37)
 		(upTo p37 p47)
 		(downTo p37 p27)
 		(leftTo p37 p38)
 		(rightTo p37 p36)
-		(posEmpty p38)
+		(oAt o39 p38)
 		(upTo p38 p48)
 		(downTo p38 p28)
 		(leftTo p38 p39)
@@ -379,13 +388,13 @@
 		(upTo p40 p50)
 		(downTo p40 p30)
 		(leftTo p40 p41)
-		(posEmpty p41)
+		(oAt o42 p41)
 		(upTo p41 p51)
 		(downTo p41 p31)
 		(leftTo p41 p42)
 		(rightTo p41 p40)
 		(oAt o43 p42)
-		(isHeavy o43)
+		(isLight o43)
 		(isMoveable o43)
 		(onGround o43)
 		(clear o43)
@@ -393,20 +402,12 @@
 		(downTo p42 p32)
 		(leftTo p42 p43)
 		(rightTo p42 p41)
-		(oAt o44 p43)
-		(isHeavy o44)
-		(isMoveable o44)
-		(onGround o44)
-		(clear o44)
+		(posEmpty p43)
 		(upTo p43 p53)
 		(downTo p43 p33)
 		(leftTo p43 p44)
 		(rightTo p43 p42)
-		(oAt o45 p44)
-		(isLight o45)
-		(isMoveable o45)
-		(onGround o45)
-		(clear o45)
+		(posEmpty p44)
 		(upTo p44 p54)
 		(downTo p44 p34)
 		(leftTo p44 p45)
@@ -416,12 +417,12 @@
 		(downTo p45 p35)
 		(leftTo p45 p46)
 		(rightTo p45 p44)
-		(posEmpty p46)
+		(oAt o47 p46)
 		(upTo p46 p56)
 		(downTo p46 p36)
 		(leftTo p46 p47)
 		(rightTo p46 p45)
-		(oAt o48 p47)
+		(posEmpty p47)
 		(upTo p47 p57)
 		(downTo p47 p37)
 		(leftTo p47 p48)
@@ -439,17 +440,29 @@
 		(upTo p50 p60)
 		(downTo p50 p40)
 		(leftTo p50 p51)
-		(posEmpty p51)
+		(oAt o52 p51)
+		(isLight o52)
+		(isMoveable o52)
+		(onGround o52)
+		(clear o52)
 		(upTo p51 p61)
 		(downTo p51 p41)
 		(leftTo p51 p52)
 		(rightTo p51 p50)
-		(posEmpty p52)
+		(oAt o53 p52)
+		(isLight o53)
+		(isMoveable o53)
+		(onGround o53)
+		(clear o53)
 		(upTo p52 p62)
 		(downTo p52 p42)
 		(leftTo p52 p53)
 		(rightTo p52 p51)
-		(posEmpty p53)
+		(oAt o54 p53)
+		(isLight o54)
+		(isMoveable o54)
+		(onGround o54)
+		(clear o54)
 		(upTo p53 p63)
 		(downTo p53 p43)
 		(leftTo p53 p54)
@@ -464,16 +477,16 @@
 		(downTo p55 p45)
 		(leftTo p55 p56)
 		(rightTo p55 p54)
-		(posEmpty p56)
+		(oAt o57 p56)
+		(isHeavy o57)
+		(isMoveable o57)
+		(onGround o57)
+		(clear o57)
 		(upTo p56 p66)
 		(downTo p56 p46)
 		(leftTo p56 p57)
 		(rightTo p56 p55)
-		(oAt o58 p57)
-		(isLight o58)
-		(isMoveable o58)
-		(onGround o58)
-		(clear o58)
+		(posEmpty p57)
 		(upTo p57 p67)
 		(downTo p57 p47)
 		(leftTo p57 p58)
@@ -491,44 +504,32 @@
 		(upTo p60 p70)
 		(downTo p60 p50)
 		(leftTo p60 p61)
-		(oAt o62 p61)
-		(isLight o62)
-		(isMoveable o62)
-		(onGround o62)
-		(clear o62)
+		(posEmpty p61)
 		(upTo p61 p71)
 		(downTo p61 p51)
 		(leftTo p61 p62)
 		(rightTo p61 p60)
-		(posEmpty p62)
+		(oAt o63 p62)
 		(upTo p62 p72)
 		(downTo p62 p52)
 		(leftTo p62 p63)
 		(rightTo p62 p61)
-		(posEmpty p63)
+		(oAt o64 p63)
 		(upTo p63 p73)
 		(downTo p63 p53)
 		(leftTo p63 p64)
 		(rightTo p63 p62)
-		(oAt o65 p64)
-		(isLight o65)
-		(isMoveable o65)
-		(onGround o65)
-		(clear o65)
+		(posEmpty p64)
 		(upTo p64 p74)
 		(downTo p64 p54)
 		(leftTo p64 p65)
 		(rightTo p64 p63)
-		(oAt o66 p65)
+		(posEmpty p65)
 		(upTo p65 p75)
 		(downTo p65 p55)
 		(leftTo p65 p66)
 		(rightTo p65 p64)
-		(oAt o67 p66)
-		(isHeavy o67)
-		(isMoveable o67)
-		(onGround o67)
-		(clear o67)
+		(posEmpty p66)
 		(upTo p66 p76)
 		(downTo p66 p56)
 		(leftTo p66 p67)
@@ -539,10 +540,6 @@
 		(leftTo p67 p68)
 		(rightTo p67 p66)
 		(oAt o69 p68)
-		(isLight o69)
-		(isMoveable o69)
-		(onGround o69)
-		(clear o69)
 		(upTo p68 p78)
 		(downTo p68 p58)
 		(leftTo p68 p69)
@@ -556,52 +553,44 @@
 		(downTo p70 p60)
 		(leftTo p70 p71)
 		(oAt o72 p71)
-		(isHeavy o72)
-		(isMoveable o72)
-		(onGround o72)
-		(clear o72)
 		(upTo p71 p81)
 		(downTo p71 p61)
 		(leftTo p71 p72)
 		(rightTo p71 p70)
-		(oAt o73 p72)
-		(isHeavy o73)
-		(isMoveable o73)
-		(onGround o73)
-		(clear o73)
+		(posEmpty p72)
 		(upTo p72 p82)
 		(downTo p72 p62)
 		(leftTo p72 p73)
 		(rightTo p72 p71)
-		(oAt o74 p73)
+		(posEmpty p73)
 		(upTo p73 p83)
 		(downTo p73 p63)
 		(leftTo p73 p74)
 		(rightTo p73 p72)
-		(oAt o75 p74)
-		(isLight o75)
-		(isMoveable o75)
-		(onGround o75)
-		(clear o75)
+		(posEmpty p74)
 		(upTo p74 p84)
 		(downTo p74 p64)
 		(leftTo p74 p75)
 		(rightTo p74 p73)
 		(oAt o76 p75)
-		(isHeavy o76)
-		(isMoveable o76)
-		(onGround o76)
-		(clear o76)
 		(upTo p75 p85)
 		(downTo p75 p65)
 		(leftTo p75 p76)
 		(rightTo p75 p74)
-		(posEmpty p76)
+		(oAt o77 p76)
+		(isHeavy o77)
+		(isMoveable o77)
+		(onGround o77)
+		(clear o77)
 		(upTo p76 p86)
 		(downTo p76 p66)
 		(leftTo p76 p77)
 		(rightTo p76 p75)
 		(oAt o78 p77)
+		(isHeavy o78)
+		(isMoveable o78)
+		(onGround o78)
+		(clear o78)
 		(upTo p77 p87)
 		(downTo p77 p67)
 		(leftTo p77 p78)
@@ -629,21 +618,17 @@
 		(downTo p82 p72)
 		(leftTo p82 p83)
 		(rightTo p82 p81)
-		(oAt o84 p83)
+		(posEmpty p83)
 		(upTo p83 p93)
 		(downTo p83 p73)
 		(leftTo p83 p84)
 		(rightTo p83 p82)
-		(oAt o85 p84)
-		(isHeavy o85)
-		(isMoveable o85)
-		(onGround o85)
-		(clear o85)
+		(posEmpty p84)
 		(upTo p84 p94)
 		(downTo p84 p74)
 		(leftTo p84 p85)
 		(rightTo p84 p83)
-		(oAt o86 p85)
+		(posEmpty p85)
 		(upTo p85 p95)
 		(downTo p85 p75)
 		(leftTo p85 p86)
@@ -654,15 +639,15 @@
 		(leftTo p86 p87)
 		(rightTo p86 p85)
 		(oAt o88 p87)
+		(isLight o88)
+		(isMoveable o88)
+		(onGround o88)
+		(clear o88)
 		(upTo p87 p97)
 		(downTo p87 p77)
 		(leftTo p87 p88)
 		(rightTo p87 p86)
-		(oAt o89 p88)
-		(isLight o89)
-		(isMoveable o89)
-		(onGround o89)
-		(clear o89)
+		(posEmpty p88)
 		(upTo p88 p98)
 		(downTo p88 p78)
 		(leftTo p88 p89)
@@ -711,6 +696,6 @@
 		(rightTo p99 p98)
     )
     (:goal
-		(rAt r p23)
+		(rAt r p85)
     )
     )

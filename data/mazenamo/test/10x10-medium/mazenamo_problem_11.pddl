@@ -26,29 +26,28 @@
 		o11 - obstacle
 		p11 - pos
 		p12 - pos
+		o13 - obstacle
 		p13 - pos
 		o14 - obstacle
 		p14 - pos
+		o15 - obstacle
 		p15 - pos
+		o16 - obstacle
 		p16 - pos
 		o17 - obstacle
 		p17 - pos
-		o18 - obstacle
 		p18 - pos
-		o19 - obstacle
 		p19 - pos
 		o20 - obstacle
 		p20 - pos
 		o21 - obstacle
 		p21 - pos
-		o22 - obstacle
 		p22 - pos
+		o23 - obstacle
 		p23 - pos
 		o24 - obstacle
 		p24 - pos
-		o25 - obstacle
 		p25 - pos
-		o26 - obstacle
 		p26 - pos
 		p27 - pos
 		p28 - pos
@@ -60,76 +59,76 @@
 		p32 - pos
 		p33 - pos
 		p34 - pos
-		o35 - obstacle
 		p35 - pos
 		o36 - obstacle
 		p36 - pos
 		p37 - pos
+		o38 - obstacle
 		p38 - pos
-		o39 - obstacle
 		p39 - pos
 		o40 - obstacle
 		p40 - pos
 		o41 - obstacle
 		p41 - pos
-		o42 - obstacle
 		p42 - pos
-		o43 - obstacle
 		p43 - pos
+		o44 - obstacle
 		p44 - pos
 		p45 - pos
 		p46 - pos
 		o47 - obstacle
 		p47 - pos
+		o48 - obstacle
 		p48 - pos
+		o49 - obstacle
 		p49 - pos
 		o50 - obstacle
 		p50 - pos
 		o51 - obstacle
 		p51 - pos
-		o52 - obstacle
 		p52 - pos
-		o53 - obstacle
 		p53 - pos
 		o54 - obstacle
 		p54 - pos
-		o55 - obstacle
 		p55 - pos
 		p56 - pos
 		o57 - obstacle
 		p57 - pos
+		o58 - obstacle
 		p58 - pos
+		o59 - obstacle
 		p59 - pos
 		o60 - obstacle
 		p60 - pos
 		o61 - obstacle
 		p61 - pos
+		o62 - obstacle
 		p62 - pos
-		o63 - obstacle
 		p63 - pos
 		o64 - obstacle
 		p64 - pos
 		p65 - pos
+		o66 - obstacle
 		p66 - pos
+		o67 - obstacle
 		p67 - pos
 		p68 - pos
-		o69 - obstacle
 		p69 - pos
 		o70 - obstacle
 		p70 - pos
 		o71 - obstacle
 		p71 - pos
-		o72 - obstacle
 		p72 - pos
 		p73 - pos
 		p74 - pos
+		o75 - obstacle
 		p75 - pos
 		o76 - obstacle
 		p76 - pos
 		o77 - obstacle
 		p77 - pos
-		o78 - obstacle
 		p78 - pos
+		o79 - obstacle
 		p79 - pos
 		o80 - obstacle
 		p80 - pos
@@ -139,7 +138,9 @@
 		p83 - pos
 		p84 - pos
 		p85 - pos
+		o86 - obstacle
 		p86 - pos
+		o87 - obstacle
 		p87 - pos
 		o88 - obstacle
 		p88 - pos
@@ -167,7 +168,7 @@
 		o100 - obstacle
     )
     (:init
-		(rAt r p26)
+		(rAt r p64)
 		(handempty)
 		(dirIsDown r)
 		(oAt o1 p0)
@@ -217,32 +218,40 @@
 		(downTo p11 p1)
 		(leftTo p11 p12)
 		(rightTo p11 p10)
-		(posEmpty p12)
+		(oAt o13 p12)
+		(isLight o13)
+		(isMoveable o13)
+		(onGround o13)
+		(clear o13)
 		(upTo p12 p22)
 		(downTo p12 p2)
 		(leftTo p12 p13)
 		(rightTo p12 p11)
 		(oAt o14 p13)
-		(isHeavy o14)
-		(isMoveable o14)
-		(onGround o14)
-		(clear o14)
 		(upTo p13 p23)
 		(downTo p13 p3)
 		(leftTo p13 p14)
 		(rightTo p13 p12)
-		(posEmpty p14)
+		(oAt o15 p14)
+		(isHeavy o15)
+		(isMoveable o15)
+		(onGround o15)
+		(clear o15)
 		(upTo p14 p24)
 		(downTo p14 p4)
 		(leftTo p14 p15)
 		(rightTo p14 p13)
-		(posEmpty p15)
+		(oAt o16 p15)
+		(isLight o16)
+		(isMoveable o16)
+		(onGround o16)
+		(clear o16)
 		(upTo p15 p25)
 		(downTo p15 p5)
 		(leftTo p15 p16)
 		(rightTo p15 p14)
 		(oAt o17 p16)
-		(isHeavy o17)
+		(isLight o17)
 		(isMoveable o17)
 		(onGround o17)
 		(clear o17)
@@ -250,16 +259,12 @@
 		(downTo p16 p6)
 		(leftTo p16 p17)
 		(rightTo p16 p15)
-		(oAt o18 p17)
-		(isLight o18)
-		(isMoveable o18)
-		(onGround o18)
-		(clear o18)
+		(posEmpty p17)
 		(upTo p17 p27)
 		(downTo p17 p7)
 		(leftTo p17 p18)
 		(rightTo p17 p16)
-		(oAt o19 p18)
+		(posEmpty p18)
 		(upTo p18 p28)
 		(downTo p18 p8)
 		(leftTo p18 p19)
@@ -272,43 +277,31 @@
 		(upTo p20 p30)
 		(downTo p20 p10)
 		(leftTo p20 p21)
-		(oAt o22 p21)
-		(isLight o22)
-		(isMoveable o22)
-		(onGround o22)
-		(clear o22)
+		(posEmpty p21)
 		(upTo p21 p31)
 		(downTo p21 p11)
 		(leftTo p21 p22)
 		(rightTo p21 p20)
-		(posEmpty p22)
+		(oAt o23 p22)
+		(isHeavy o23)
+		(isMoveable o23)
+		(onGround o23)
+		(clear o23)
 		(upTo p22 p32)
 		(downTo p22 p12)
 		(leftTo p22 p23)
 		(rightTo p22 p21)
 		(oAt o24 p23)
-		(isLight o24)
-		(isMoveable o24)
-		(onGround o24)
-		(clear o24)
 		(upTo p23 p33)
 		(downTo p23 p13)
 		(leftTo p23 p24)
 		(rightTo p23 p22)
-		(oAt o25 p24)
-		(isLight o25)
-		(isMoveable o25)
-		(onGround o25)
-		(clear o25)
+		(posEmpty p24)
 		(upTo p24 p34)
 		(downTo p24 p14)
 		(leftTo p24 p25)
 		(rightTo p24 p23)
-		(oAt o26 p25)
-		(isHeavy o26)
-		(isMoveable o26)
-		(onGround o26)
-		(clear o26)
+		(posEmpty p25)
 		(upTo p25 p35)
 		(downTo p25 p15)
 		(leftTo p25 p26)
@@ -351,16 +344,16 @@
 		(downTo p33 p23)
 		(leftTo p33 p34)
 		(rightTo p33 p32)
-		(oAt o35 p34)
-		(isLight o35)
-		(isMoveable o35)
-		(onGround o35)
-		(clear o35)
+		(posEmpty p34)
 		(upTo p34 p44)
 		(downTo p34 p24)
 		(leftTo p34 p35)
 		(rightTo p34 p33)
 		(oAt o36 p35)
+		(isLight o36)
+		(isMoveable o36)
+		(onGround o36)
+		(clear o36)
 		(upTo p35 p45)
 		(downTo p35 p25)
 		(leftTo p35 p36)
@@ -370,12 +363,16 @@
 		(downTo p36 p26)
 		(leftTo p36 p37)
 		(rightTo p36 p35)
-		(posEmpty p37)
+		(oAt o38 p37)
+		(isLight o38)
+		(isMoveable o38)
+		(onGround o38)
+		(clear o38)
 		(upTo p37 p47)
 		(downTo p37 p27)
 		(leftTo p37 p38)
 		(rightTo p37 p36)
-		(oAt o39 p38)
+		(posEmpty p38)
 		(upTo p38 p48)
 		(downTo p38 p28)
 		(leftTo p38 p39)
@@ -388,21 +385,17 @@
 		(upTo p40 p50)
 		(downTo p40 p30)
 		(leftTo p40 p41)
-		(oAt o42 p41)
+		(posEmpty p41)
 		(upTo p41 p51)
 		(downTo p41 p31)
 		(leftTo p41 p42)
 		(rightTo p41 p40)
-		(oAt o43 p42)
-		(isLight o43)
-		(isMoveable o43)
-		(onGround o43)
-		(clear o43)
+		(posEmpty p42)
 		(upTo p42 p52)
 		(downTo p42 p32)
 		(leftTo p42 p43)
 		(rightTo p42 p41)
-		(posEmpty p43)
+		(oAt o44 p43)
 		(upTo p43 p53)
 		(downTo p43 p33)
 		(leftTo p43 p44)
@@ -418,16 +411,24 @@
 		(leftTo p45 p46)
 		(rightTo p45 p44)
 		(oAt o47 p46)
+		(isLight o47)
+		(isMoveable o47)
+		(onGround o47)
+		(clear o47)
 		(upTo p46 p56)
 		(downTo p46 p36)
 		(leftTo p46 p47)
 		(rightTo p46 p45)
-		(posEmpty p47)
+		(oAt o48 p47)
+		(isLight o48)
+		(isMoveable o48)
+		(onGround o48)
+		(clear o48)
 		(upTo p47 p57)
 		(downTo p47 p37)
 		(leftTo p47 p48)
 		(rightTo p47 p46)
-		(posEmpty p48)
+		(oAt o49 p48)
 		(upTo p48 p58)
 		(downTo p48 p38)
 		(leftTo p48 p49)
@@ -440,34 +441,22 @@
 		(upTo p50 p60)
 		(downTo p50 p40)
 		(leftTo p50 p51)
-		(oAt o52 p51)
-		(isLight o52)
-		(isMoveable o52)
-		(onGround o52)
-		(clear o52)
+		(posEmpty p51)
 		(upTo p51 p61)
 		(downTo p51 p41)
 		(leftTo p51 p52)
 		(rightTo p51 p50)
-		(oAt o53 p52)
-		(isLight o53)
-		(isMoveable o53)
-		(onGround o53)
-		(clear o53)
+		(posEmpty p52)
 		(upTo p52 p62)
 		(downTo p52 p42)
 		(leftTo p52 p53)
 		(rightTo p52 p51)
 		(oAt o54 p53)
-		(isLight o54)
-		(isMoveable o54)
-		(onGround o54)
-		(clear o54)
 		(upTo p53 p63)
 		(downTo p53 p43)
 		(leftTo p53 p54)
 		(rightTo p53 p52)
-		(oAt o55 p54)
+		(posEmpty p54)
 		(upTo p54 p64)
 		(downTo p54 p44)
 		(leftTo p54 p55)
@@ -486,12 +475,16 @@
 		(downTo p56 p46)
 		(leftTo p56 p57)
 		(rightTo p56 p55)
-		(posEmpty p57)
+		(oAt o58 p57)
+		(isHeavy o58)
+		(isMoveable o58)
+		(onGround o58)
+		(clear o58)
 		(upTo p57 p67)
 		(downTo p57 p47)
 		(leftTo p57 p58)
 		(rightTo p57 p56)
-		(posEmpty p58)
+		(oAt o59 p58)
 		(upTo p58 p68)
 		(downTo p58 p48)
 		(leftTo p58 p59)
@@ -504,12 +497,16 @@
 		(upTo p60 p70)
 		(downTo p60 p50)
 		(leftTo p60 p61)
-		(posEmpty p61)
+		(oAt o62 p61)
+		(isHeavy o62)
+		(isMoveable o62)
+		(onGround o62)
+		(clear o62)
 		(upTo p61 p71)
 		(downTo p61 p51)
 		(leftTo p61 p62)
 		(rightTo p61 p60)
-		(oAt o63 p62)
+		(posEmpty p62)
 		(upTo p62 p72)
 		(downTo p62 p52)
 		(leftTo p62 p63)
@@ -524,12 +521,16 @@
 		(downTo p64 p54)
 		(leftTo p64 p65)
 		(rightTo p64 p63)
-		(posEmpty p65)
+		(oAt o66 p65)
 		(upTo p65 p75)
 		(downTo p65 p55)
 		(leftTo p65 p66)
 		(rightTo p65 p64)
-		(posEmpty p66)
+		(oAt o67 p66)
+		(isLight o67)
+		(isMoveable o67)
+		(onGround o67)
+		(clear o67)
 		(upTo p66 p76)
 		(downTo p66 p56)
 		(leftTo p66 p67)
@@ -539,7 +540,7 @@
 		(downTo p67 p57)
 		(leftTo p67 p68)
 		(rightTo p67 p66)
-		(oAt o69 p68)
+		(posEmpty p68)
 		(upTo p68 p78)
 		(downTo p68 p58)
 		(leftTo p68 p69)
@@ -552,7 +553,7 @@
 		(upTo p70 p80)
 		(downTo p70 p60)
 		(leftTo p70 p71)
-		(oAt o72 p71)
+		(posEmpty p71)
 		(upTo p71 p81)
 		(downTo p71 p61)
 		(leftTo p71 p72)
@@ -567,7 +568,11 @@
 		(downTo p73 p63)
 		(leftTo p73 p74)
 		(rightTo p73 p72)
-		(posEmpty p74)
+		(oAt o75 p74)
+		(isLight o75)
+		(isMoveable o75)
+		(onGround o75)
+		(clear o75)
 		(upTo p74 p84)
 		(downTo p74 p64)
 		(leftTo p74 p75)
@@ -586,16 +591,12 @@
 		(downTo p76 p66)
 		(leftTo p76 p77)
 		(rightTo p76 p75)
-		(oAt o78 p77)
-		(isHeavy o78)
-		(isMoveable o78)
-		(onGround o78)
-		(clear o78)
+		(posEmpty p77)
 		(upTo p77 p87)
 		(downTo p77 p67)
 		(leftTo p77 p78)
 		(rightTo p77 p76)
-		(posEmpty p78)
+		(oAt o79 p78)
 		(upTo p78 p88)
 		(downTo p78 p68)
 		(leftTo p78 p79)
@@ -628,21 +629,17 @@
 		(downTo p84 p74)
 		(leftTo p84 p85)
 		(rightTo p84 p83)
-		(posEmpty p85)
+		(oAt o86 p85)
 		(upTo p85 p95)
 		(downTo p85 p75)
 		(leftTo p85 p86)
 		(rightTo p85 p84)
-		(posEmpty p86)
+		(oAt o87 p86)
 		(upTo p86 p96)
 		(downTo p86 p76)
 		(leftTo p86 p87)
 		(rightTo p86 p85)
 		(oAt o88 p87)
-		(isLight o88)
-		(isMoveable o88)
-		(onGround o88)
-		(clear o88)
 		(upTo p87 p97)
 		(downTo p87 p77)
 		(leftTo p87 p88)
@@ -696,6 +693,6 @@
 		(rightTo p99 p98)
     )
     (:goal
-		(rAt r p85)
+		(rAt r p27)
     )
     )

@@ -30,9 +30,7 @@
 		p13 - pos
 		o14 - obstacle
 		p14 - pos
-		o15 - obstacle
 		p15 - pos
-		o16 - obstacle
 		p16 - pos
 		o17 - obstacle
 		p17 - pos
@@ -42,43 +40,52 @@
 		p20 - pos
 		o21 - obstacle
 		p21 - pos
+		o22 - obstacle
 		p22 - pos
 		o23 - obstacle
 		p23 - pos
 		o24 - obstacle
 		p24 - pos
+		o25 - obstacle
 		p25 - pos
+		o26 - obstacle
 		p26 - pos
 		p27 - pos
+		o28 - obstacle
 		p28 - pos
+		o29 - obstacle
 		p29 - pos
 		o30 - obstacle
 		p30 - pos
 		o31 - obstacle
 		p31 - pos
 		p32 - pos
+		o33 - obstacle
 		p33 - pos
+		o34 - obstacle
 		p34 - pos
+		o35 - obstacle
 		p35 - pos
-		o36 - obstacle
 		p36 - pos
+		o37 - obstacle
 		p37 - pos
 		o38 - obstacle
 		p38 - pos
+		o39 - obstacle
 		p39 - pos
 		o40 - obstacle
 		p40 - pos
 		o41 - obstacle
 		p41 - pos
+		o42 - obstacle
 		p42 - pos
+		o43 - obstacle
 		p43 - pos
-		o44 - obstacle
 		p44 - pos
 		p45 - pos
+		o46 - obstacle
 		p46 - pos
-		o47 - obstacle
 		p47 - pos
-		o48 - obstacle
 		p48 - pos
 		o49 - obstacle
 		p49 - pos
@@ -87,16 +94,17 @@
 		o51 - obstacle
 		p51 - pos
 		p52 - pos
+		o53 - obstacle
 		p53 - pos
 		o54 - obstacle
 		p54 - pos
+		o55 - obstacle
 		p55 - pos
 		p56 - pos
 		o57 - obstacle
 		p57 - pos
 		o58 - obstacle
 		p58 - pos
-		o59 - obstacle
 		p59 - pos
 		o60 - obstacle
 		p60 - pos
@@ -105,14 +113,13 @@
 		o62 - obstacle
 		p62 - pos
 		p63 - pos
-		o64 - obstacle
 		p64 - pos
 		p65 - pos
 		o66 - obstacle
 		p66 - pos
-		o67 - obstacle
 		p67 - pos
 		p68 - pos
+		o69 - obstacle
 		p69 - pos
 		o70 - obstacle
 		p70 - pos
@@ -121,12 +128,10 @@
 		p72 - pos
 		p73 - pos
 		p74 - pos
-		o75 - obstacle
 		p75 - pos
-		o76 - obstacle
 		p76 - pos
-		o77 - obstacle
 		p77 - pos
+		o78 - obstacle
 		p78 - pos
 		o79 - obstacle
 		p79 - pos
@@ -134,16 +139,18 @@
 		p80 - pos
 		o81 - obstacle
 		p81 - pos
+		o82 - obstacle
 		p82 - pos
+		o83 - obstacle
 		p83 - pos
+		o84 - obstacle
 		p84 - pos
 		p85 - pos
 		o86 - obstacle
 		p86 - pos
-		o87 - obstacle
 		p87 - pos
-		o88 - obstacle
 		p88 - pos
+		o89 - obstacle
 		p89 - pos
 		o90 - obstacle
 		p90 - pos
@@ -168,9 +175,9 @@
 		o100 - obstacle
     )
     (:init
-		(rAt r p64)
+		(rAt r p31)
 		(handempty)
-		(dirIsDown r)
+		(dirIsUp r)
 		(oAt o1 p0)
 		(upTo p0 p10)
 		(leftTo p0 p1)
@@ -228,33 +235,25 @@
 		(leftTo p12 p13)
 		(rightTo p12 p11)
 		(oAt o14 p13)
+		(isLight o14)
+		(isMoveable o14)
+		(onGround o14)
+		(clear o14)
 		(upTo p13 p23)
 		(downTo p13 p3)
 		(leftTo p13 p14)
 		(rightTo p13 p12)
-		(oAt o15 p14)
-		(isHeavy o15)
-		(isMoveable o15)
-		(onGround o15)
-		(clear o15)
+		(posEmpty p14)
 		(upTo p14 p24)
 		(downTo p14 p4)
 		(leftTo p14 p15)
 		(rightTo p14 p13)
-		(oAt o16 p15)
-		(isLight o16)
-		(isMoveable o16)
-		(onGround o16)
-		(clear o16)
+		(posEmpty p15)
 		(upTo p15 p25)
 		(downTo p15 p5)
 		(leftTo p15 p16)
 		(rightTo p15 p14)
 		(oAt o17 p16)
-		(isLight o17)
-		(isMoveable o17)
-		(onGround o17)
-		(clear o17)
 		(upTo p16 p26)
 		(downTo p16 p6)
 		(leftTo p16 p17)
@@ -277,7 +276,11 @@
 		(upTo p20 p30)
 		(downTo p20 p10)
 		(leftTo p20 p21)
-		(posEmpty p21)
+		(oAt o22 p21)
+		(isLight o22)
+		(isMoveable o22)
+		(onGround o22)
+		(clear o22)
 		(upTo p21 p31)
 		(downTo p21 p11)
 		(leftTo p21 p22)
@@ -292,16 +295,28 @@
 		(leftTo p22 p23)
 		(rightTo p22 p21)
 		(oAt o24 p23)
+		(isHeavy o24)
+		(isMoveable o24)
+		(onGround o24)
+		(clear o24)
 		(upTo p23 p33)
 		(downTo p23 p13)
 		(leftTo p23 p24)
 		(rightTo p23 p22)
-		(posEmpty p24)
+		(oAt o25 p24)
+		(isLight o25)
+		(isMoveable o25)
+		(onGround o25)
+		(clear o25)
 		(upTo p24 p34)
 		(downTo p24 p14)
 		(leftTo p24 p25)
 		(rightTo p24 p23)
-		(posEmpty p25)
+		(oAt o26 p25)
+		(isLight o26)
+		(isMoveable o26)
+		(onGround o26)
+		(clear o26)
 		(upTo p25 p35)
 		(downTo p25 p15)
 		(leftTo p25 p26)
@@ -311,12 +326,16 @@
 		(downTo p26 p16)
 		(leftTo p26 p27)
 		(rightTo p26 p25)
-		(posEmpty p27)
+		(oAt o28 p27)
 		(upTo p27 p37)
 		(downTo p27 p17)
 		(leftTo p27 p28)
 		(rightTo p27 p26)
-		(posEmpty p28)
+		(oAt o29 p28)
+		(isLight o29)
+		(isMoveable o29)
+		(onGround o29)
+		(clear o29)
 		(upTo p28 p38)
 		(downTo p28 p18)
 		(leftTo p28 p29)
@@ -334,45 +353,41 @@
 		(downTo p31 p21)
 		(leftTo p31 p32)
 		(rightTo p31 p30)
-		(posEmpty p32)
+		(oAt o33 p32)
 		(upTo p32 p42)
 		(downTo p32 p22)
 		(leftTo p32 p33)
 		(rightTo p32 p31)
-		(posEmpty p33)
+		(oAt o34 p33)
+		(isHeavy o34)
+		(isMoveable o34)
+		(onGround o34)
+		(clear o34)
 		(upTo p33 p43)
 		(downTo p33 p23)
 		(leftTo p33 p34)
 		(rightTo p33 p32)
-		(posEmpty p34)
+		(oAt o35 p34)
 		(upTo p34 p44)
 		(downTo p34 p24)
 		(leftTo p34 p35)
 		(rightTo p34 p33)
-		(oAt o36 p35)
-		(isLight o36)
-		(isMoveable o36)
-		(onGround o36)
-		(clear o36)
+		(posEmpty p35)
 		(upTo p35 p45)
 		(downTo p35 p25)
 		(leftTo p35 p36)
 		(rightTo p35 p34)
-		(posEmpty p36)
+		(oAt o37 p36)
 		(upTo p36 p46)
 		(downTo p36 p26)
 		(leftTo p36 p37)
 		(rightTo p36 p35)
 		(oAt o38 p37)
-		(isLight o38)
-		(isMoveable o38)
-		(onGround o38)
-		(clear o38)
 		(upTo p37 p47)
 		(downTo p37 p27)
 		(leftTo p37 p38)
 		(rightTo p37 p36)
-		(posEmpty p38)
+		(oAt o39 p38)
 		(upTo p38 p48)
 		(downTo p38 p28)
 		(leftTo p38 p39)
@@ -385,17 +400,21 @@
 		(upTo p40 p50)
 		(downTo p40 p30)
 		(leftTo p40 p41)
-		(posEmpty p41)
+		(oAt o42 p41)
+		(isLight o42)
+		(isMoveable o42)
+		(onGround o42)
+		(clear o42)
 		(upTo p41 p51)
 		(downTo p41 p31)
 		(leftTo p41 p42)
 		(rightTo p41 p40)
-		(posEmpty p42)
+		(oAt o43 p42)
 		(upTo p42 p52)
 		(downTo p42 p32)
 		(leftTo p42 p43)
 		(rightTo p42 p41)
-		(oAt o44 p43)
+		(posEmpty p43)
 		(upTo p43 p53)
 		(downTo p43 p33)
 		(leftTo p43 p44)
@@ -405,25 +424,21 @@
 		(downTo p44 p34)
 		(leftTo p44 p45)
 		(rightTo p44 p43)
-		(posEmpty p45)
+		(oAt o46 p45)
+		(isLight o46)
+		(isMoveable o46)
+		(onGround o46)
+		(clear o46)
 		(upTo p45 p55)
 		(downTo p45 p35)
 		(leftTo p45 p46)
 		(rightTo p45 p44)
-		(oAt o47 p46)
-		(isLight o47)
-		(isMoveable o47)
-		(onGround o47)
-		(clear o47)
+		(posEmpty p46)
 		(upTo p46 p56)
 		(downTo p46 p36)
 		(leftTo p46 p47)
 		(rightTo p46 p45)
-		(oAt o48 p47)
-		(isLight o48)
-		(isMoveable o48)
-		(onGround o48)
-		(clear o48)
+		(posEmpty p47)
 		(upTo p47 p57)
 		(downTo p47 p37)
 		(leftTo p47 p48)
@@ -446,7 +461,11 @@
 		(downTo p51 p41)
 		(leftTo p51 p52)
 		(rightTo p51 p50)
-		(posEmpty p52)
+		(oAt o53 p52)
+		(isLight o53)
+		(isMoveable o53)
+		(onGround o53)
+		(clear o53)
 		(upTo p52 p62)
 		(downTo p52 p42)
 		(leftTo p52 p53)
@@ -456,7 +475,11 @@
 		(downTo p53 p43)
 		(leftTo p53 p54)
 		(rightTo p53 p52)
-		(posEmpty p54)
+		(oAt o55 p54)
+		(isHeavy o55)
+		(isMoveable o55)
+		(onGround o55)
+		(clear o55)
 		(upTo p54 p64)
 		(downTo p54 p44)
 		(leftTo p54 p55)
@@ -476,7 +499,7 @@
 		(leftTo p56 p57)
 		(rightTo p56 p55)
 		(oAt o58 p57)
-		(isHeavy o58)
+		(isLight o58)
 		(isMoveable o58)
 		(onGround o58)
 		(clear o58)
@@ -484,7 +507,7 @@
 		(downTo p57 p47)
 		(leftTo p57 p58)
 		(rightTo p57 p56)
-		(oAt o59 p58)
+		(posEmpty p58)
 		(upTo p58 p68)
 		(downTo p58 p48)
 		(leftTo p58 p59)
@@ -498,7 +521,7 @@
 		(downTo p60 p50)
 		(leftTo p60 p61)
 		(oAt o62 p61)
-		(isHeavy o62)
+		(isLight o62)
 		(isMoveable o62)
 		(onGround o62)
 		(clear o62)
@@ -511,7 +534,7 @@
 		(downTo p62 p52)
 		(leftTo p62 p63)
 		(rightTo p62 p61)
-		(oAt o64 p63)
+		(posEmpty p63)
 		(upTo p63 p73)
 		(downTo p63 p53)
 		(leftTo p63 p64)
@@ -522,15 +545,15 @@
 		(leftTo p64 p65)
 		(rightTo p64 p63)
 		(oAt o66 p65)
+		(isLight o66)
+		(isMoveable o66)
+		(onGround o66)
+		(clear o66)
 		(upTo p65 p75)
 		(downTo p65 p55)
 		(leftTo p65 p66)
 		(rightTo p65 p64)
-		(oAt o67 p66)
-		(isLight o67)
-		(isMoveable o67)
-		(onGround o67)
-		(clear o67)
+		(posEmpty p66)
 		(upTo p66 p76)
 		(downTo p66 p56)
 		(leftTo p66 p67)
@@ -540,7 +563,11 @@
 		(downTo p67 p57)
 		(leftTo p67 p68)
 		(rightTo p67 p66)
-		(posEmpty p68)
+		(oAt o69 p68)
+		(isLight o69)
+		(isMoveable o69)
+		(onGround o69)
+		(clear o69)
 		(upTo p68 p78)
 		(downTo p68 p58)
 		(leftTo p68 p69)
@@ -568,30 +595,22 @@
 		(downTo p73 p63)
 		(leftTo p73 p74)
 		(rightTo p73 p72)
-		(oAt o75 p74)
-		(isLight o75)
-		(isMoveable o75)
-		(onGround o75)
-		(clear o75)
+		(posEmpty p74)
 		(upTo p74 p84)
 		(downTo p74 p64)
 		(leftTo p74 p75)
 		(rightTo p74 p73)
-		(oAt o76 p75)
+		(posEmpty p75)
 		(upTo p75 p85)
 		(downTo p75 p65)
 		(leftTo p75 p76)
 		(rightTo p75 p74)
-		(oAt o77 p76)
-		(isHeavy o77)
-		(isMoveable o77)
-		(onGround o77)
-		(clear o77)
+		(posEmpty p76)
 		(upTo p76 p86)
 		(downTo p76 p66)
 		(leftTo p76 p77)
 		(rightTo p76 p75)
-		(posEmpty p77)
+		(oAt o78 p77)
 		(upTo p77 p87)
 		(downTo p77 p67)
 		(leftTo p77 p78)
@@ -609,17 +628,21 @@
 		(upTo p80 p90)
 		(downTo p80 p70)
 		(leftTo p80 p81)
-		(posEmpty p81)
+		(oAt o82 p81)
+		(isLight o82)
+		(isMoveable o82)
+		(onGround o82)
+		(clear o82)
 		(upTo p81 p91)
 		(downTo p81 p71)
 		(leftTo p81 p82)
 		(rightTo p81 p80)
-		(posEmpty p82)
+		(oAt o83 p82)
 		(upTo p82 p92)
 		(downTo p82 p72)
 		(leftTo p82 p83)
 		(rightTo p82 p81)
-		(posEmpty p83)
+		(oAt o84 p83)
 		(upTo p83 p93)
 		(downTo p83 p73)
 		(leftTo p83 p84)
@@ -634,17 +657,21 @@
 		(downTo p85 p75)
 		(leftTo p85 p86)
 		(rightTo p85 p84)
-		(oAt o87 p86)
+		(posEmpty p86)
 		(upTo p86 p96)
 		(downTo p86 p76)
 		(leftTo p86 p87)
 		(rightTo p86 p85)
-		(oAt o88 p87)
+		(posEmpty p87)
 		(upTo p87 p97)
 		(downTo p87 p77)
 		(leftTo p87 p88)
 		(rightTo p87 p86)
-		(posEmpty p88)
+		(oAt o89 p88)
+		(isLight o89)
+		(isMoveable o89)
+		(onGround o89)
+		(clear o89)
 		(upTo p88 p98)
 		(downTo p88 p78)
 		(leftTo p88 p89)
@@ -693,6 +720,6 @@
 		(rightTo p99 p98)
     )
     (:goal
-		(rAt r p27)
+		(rAt r p15)
     )
     )

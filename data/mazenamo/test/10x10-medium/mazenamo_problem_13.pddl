@@ -26,29 +26,24 @@
 		o11 - obstacle
 		p11 - pos
 		p12 - pos
-		o13 - obstacle
 		p13 - pos
-		o14 - obstacle
 		p14 - pos
 		p15 - pos
 		p16 - pos
-		o17 - obstacle
 		p17 - pos
+		o18 - obstacle
 		p18 - pos
 		p19 - pos
 		o20 - obstacle
 		p20 - pos
 		o21 - obstacle
 		p21 - pos
-		o22 - obstacle
 		p22 - pos
 		o23 - obstacle
 		p23 - pos
-		o24 - obstacle
 		p24 - pos
 		o25 - obstacle
 		p25 - pos
-		o26 - obstacle
 		p26 - pos
 		p27 - pos
 		o28 - obstacle
@@ -59,49 +54,42 @@
 		p30 - pos
 		o31 - obstacle
 		p31 - pos
+		o32 - obstacle
 		p32 - pos
-		o33 - obstacle
 		p33 - pos
 		o34 - obstacle
 		p34 - pos
-		o35 - obstacle
 		p35 - pos
 		p36 - pos
-		o37 - obstacle
 		p37 - pos
 		o38 - obstacle
 		p38 - pos
-		o39 - obstacle
 		p39 - pos
 		o40 - obstacle
 		p40 - pos
 		o41 - obstacle
 		p41 - pos
-		o42 - obstacle
 		p42 - pos
-		o43 - obstacle
 		p43 - pos
 		p44 - pos
 		p45 - pos
-		o46 - obstacle
 		p46 - pos
+		o47 - obstacle
 		p47 - pos
 		p48 - pos
-		o49 - obstacle
 		p49 - pos
 		o50 - obstacle
 		p50 - pos
 		o51 - obstacle
 		p51 - pos
 		p52 - pos
-		o53 - obstacle
 		p53 - pos
 		o54 - obstacle
 		p54 - pos
 		o55 - obstacle
 		p55 - pos
+		o56 - obstacle
 		p56 - pos
-		o57 - obstacle
 		p57 - pos
 		o58 - obstacle
 		p58 - pos
@@ -110,28 +98,31 @@
 		p60 - pos
 		o61 - obstacle
 		p61 - pos
-		o62 - obstacle
 		p62 - pos
 		p63 - pos
 		p64 - pos
 		p65 - pos
-		o66 - obstacle
 		p66 - pos
+		o67 - obstacle
 		p67 - pos
+		o68 - obstacle
 		p68 - pos
-		o69 - obstacle
 		p69 - pos
 		o70 - obstacle
 		p70 - pos
 		o71 - obstacle
 		p71 - pos
+		o72 - obstacle
 		p72 - pos
+		o73 - obstacle
 		p73 - pos
+		o74 - obstacle
 		p74 - pos
+		o75 - obstacle
 		p75 - pos
+		o76 - obstacle
 		p76 - pos
 		p77 - pos
-		o78 - obstacle
 		p78 - pos
 		o79 - obstacle
 		p79 - pos
@@ -139,15 +130,13 @@
 		p80 - pos
 		o81 - obstacle
 		p81 - pos
-		o82 - obstacle
 		p82 - pos
-		o83 - obstacle
 		p83 - pos
-		o84 - obstacle
 		p84 - pos
 		p85 - pos
 		o86 - obstacle
 		p86 - pos
+		o87 - obstacle
 		p87 - pos
 		p88 - pos
 		o89 - obstacle
@@ -175,9 +164,9 @@
 		o100 - obstacle
     )
     (:init
-		(rAt r p31)
+		(rAt r p14)
 		(handempty)
-		(dirIsUp r)
+		(dirIsLeft r)
 		(oAt o1 p0)
 		(upTo p0 p10)
 		(leftTo p0 p1)
@@ -225,20 +214,12 @@
 		(downTo p11 p1)
 		(leftTo p11 p12)
 		(rightTo p11 p10)
-		(oAt o13 p12)
-		(isLight o13)
-		(isMoveable o13)
-		(onGround o13)
-		(clear o13)
+		(posEmpty p12)
 		(upTo p12 p22)
 		(downTo p12 p2)
 		(leftTo p12 p13)
 		(rightTo p12 p11)
-		(oAt o14 p13)
-		(isLight o14)
-		(isMoveable o14)
-		(onGround o14)
-		(clear o14)
+		(posEmpty p13)
 		(upTo p13 p23)
 		(downTo p13 p3)
 		(leftTo p13 p14)
@@ -253,12 +234,16 @@
 		(downTo p15 p5)
 		(leftTo p15 p16)
 		(rightTo p15 p14)
-		(oAt o17 p16)
+		(posEmpty p16)
 		(upTo p16 p26)
 		(downTo p16 p6)
 		(leftTo p16 p17)
 		(rightTo p16 p15)
-		(posEmpty p17)
+		(oAt o18 p17)
+		(isLight o18)
+		(isMoveable o18)
+		(onGround o18)
+		(clear o18)
 		(upTo p17 p27)
 		(downTo p17 p7)
 		(leftTo p17 p18)
@@ -276,35 +261,23 @@
 		(upTo p20 p30)
 		(downTo p20 p10)
 		(leftTo p20 p21)
-		(oAt o22 p21)
-		(isLight o22)
-		(isMoveable o22)
-		(onGround o22)
-		(clear o22)
+		(posEmpty p21)
 		(upTo p21 p31)
 		(downTo p21 p11)
 		(leftTo p21 p22)
 		(rightTo p21 p20)
 		(oAt o23 p22)
-		(isHeavy o23)
-		(isMoveable o23)
-		(onGround o23)
-		(clear o23)
 		(upTo p22 p32)
 		(downTo p22 p12)
 		(leftTo p22 p23)
 		(rightTo p22 p21)
-		(oAt o24 p23)
-		(isHeavy o24)
-		(isMoveable o24)
-		(onGround o24)
-		(clear o24)
+		(posEmpty p23)
 		(upTo p23 p33)
 		(downTo p23 p13)
 		(leftTo p23 p24)
 		(rightTo p23 p22)
 		(oAt o25 p24)
-		(isLight o25)
+		(isHeavy o25)
 		(isMoveable o25)
 		(onGround o25)
 		(clear o25)
@@ -312,11 +285,7 @@
 		(downTo p24 p14)
 		(leftTo p24 p25)
 		(rightTo p24 p23)
-		(oAt o26 p25)
-		(isLight o26)
-		(isMoveable o26)
-		(onGround o26)
-		(clear o26)
+		(posEmpty p25)
 		(upTo p25 p35)
 		(downTo p25 p15)
 		(leftTo p25 p26)
@@ -327,6 +296,10 @@
 		(leftTo p26 p27)
 		(rightTo p26 p25)
 		(oAt o28 p27)
+		(isHeavy o28)
+		(isMoveable o28)
+		(onGround o28)
+		(clear o28)
 		(upTo p27 p37)
 		(downTo p27 p17)
 		(leftTo p27 p28)
@@ -348,18 +321,22 @@
 		(upTo p30 p40)
 		(downTo p30 p20)
 		(leftTo p30 p31)
-		(posEmpty p31)
+		(oAt o32 p31)
+		(isLight o32)
+		(isMoveable o32)
+		(onGround o32)
+		(clear o32)
 		(upTo p31 p41)
 		(downTo p31 p21)
 		(leftTo p31 p32)
 		(rightTo p31 p30)
-		(oAt o33 p32)
+		(posEmpty p32)
 		(upTo p32 p42)
 		(downTo p32 p22)
 		(leftTo p32 p33)
 		(rightTo p32 p31)
 		(oAt o34 p33)
-		(isHeavy o34)
+		(isLight o34)
 		(isMoveable o34)
 		(onGround o34)
 		(clear o34)
@@ -367,7 +344,7 @@
 		(downTo p33 p23)
 		(leftTo p33 p34)
 		(rightTo p33 p32)
-		(oAt o35 p34)
+		(posEmpty p34)
 		(upTo p34 p44)
 		(downTo p34 p24)
 		(leftTo p34 p35)
@@ -377,17 +354,21 @@
 		(downTo p35 p25)
 		(leftTo p35 p36)
 		(rightTo p35 p34)
-		(oAt o37 p36)
+		(posEmpty p36)
 		(upTo p36 p46)
 		(downTo p36 p26)
 		(leftTo p36 p37)
 		(rightTo p36 p35)
 		(oAt o38 p37)
+		(isLight o38)
+		(isMoveable o38)
+		(onGround o38)
+		(clear o38)
 		(upTo p37 p47)
 		(downTo p37 p27)
 		(leftTo p37 p38)
 		(rightTo p37 p36)
-		(oAt o39 p38)
+		(posEmpty p38)
 		(upTo p38 p48)
 		(downTo p38 p28)
 		(leftTo p38 p39)
@@ -400,16 +381,12 @@
 		(upTo p40 p50)
 		(downTo p40 p30)
 		(leftTo p40 p41)
-		(oAt o42 p41)
-		(isLight o42)
-		(isMoveable o42)
-		(onGround o42)
-		(clear o42)
+		(posEmpty p41)
 		(upTo p41 p51)
 		(downTo p41 p31)
 		(leftTo p41 p42)
 		(rightTo p41 p40)
-		(oAt o43 p42)
+		(posEmpty p42)
 		(upTo p42 p52)
 		(downTo p42 p32)
 		(leftTo p42 p43)
@@ -424,16 +401,16 @@
 		(downTo p44 p34)
 		(leftTo p44 p45)
 		(rightTo p44 p43)
-		(oAt o46 p45)
-		(isLight o46)
-		(isMoveable o46)
-		(onGround o46)
-		(clear o46)
+		(posEmpty p45)
 		(upTo p45 p55)
 		(downTo p45 p35)
 		(leftTo p45 p46)
 		(rightTo p45 p44)
-		(posEmpty p46)
+		(oAt o47 p46)
+		(isLight o47)
+		(isMoveable o47)
+		(onGround o47)
+		(clear o47)
 		(upTo p46 p56)
 		(downTo p46 p36)
 		(leftTo p46 p47)
@@ -443,7 +420,7 @@
 		(downTo p47 p37)
 		(leftTo p47 p48)
 		(rightTo p47 p46)
-		(oAt o49 p48)
+		(posEmpty p48)
 		(upTo p48 p58)
 		(downTo p48 p38)
 		(leftTo p48 p49)
@@ -461,11 +438,7 @@
 		(downTo p51 p41)
 		(leftTo p51 p52)
 		(rightTo p51 p50)
-		(oAt o53 p52)
-		(isLight o53)
-		(isMoveable o53)
-		(onGround o53)
-		(clear o53)
+		(posEmpty p52)
 		(upTo p52 p62)
 		(downTo p52 p42)
 		(leftTo p52 p53)
@@ -476,7 +449,7 @@
 		(leftTo p53 p54)
 		(rightTo p53 p52)
 		(oAt o55 p54)
-		(isHeavy o55)
+		(isLight o55)
 		(isMoveable o55)
 		(onGround o55)
 		(clear o55)
@@ -484,22 +457,22 @@
 		(downTo p54 p44)
 		(leftTo p54 p55)
 		(rightTo p54 p53)
-		(posEmpty p55)
+		(oAt o56 p55)
+		(isLight o56)
+		(isMoveable o56)
+		(onGround o56)
+		(clear o56)
 		(upTo p55 p65)
 		(downTo p55 p45)
 		(leftTo p55 p56)
 		(rightTo p55 p54)
-		(oAt o57 p56)
-		(isHeavy o57)
-		(isMoveable o57)
-		(onGround o57)
-		(clear o57)
+		(posEmpty p56)
 		(upTo p56 p66)
 		(downTo p56 p46)
 		(leftTo p56 p57)
 		(rightTo p56 p55)
 		(oAt o58 p57)
-		(isLight o58)
+		(isHeavy o58)
 		(isMoveable o58)
 		(onGround o58)
 		(clear o58)
@@ -520,11 +493,7 @@
 		(upTo p60 p70)
 		(downTo p60 p50)
 		(leftTo p60 p61)
-		(oAt o62 p61)
-		(isLight o62)
-		(isMoveable o62)
-		(onGround o62)
-		(clear o62)
+		(posEmpty p61)
 		(upTo p61 p71)
 		(downTo p61 p51)
 		(leftTo p61 p62)
@@ -544,30 +513,26 @@
 		(downTo p64 p54)
 		(leftTo p64 p65)
 		(rightTo p64 p63)
-		(oAt o66 p65)
-		(isLight o66)
-		(isMoveable o66)
-		(onGround o66)
-		(clear o66)
+		(posEmpty p65)
 		(upTo p65 p75)
 		(downTo p65 p55)
 		(leftTo p65 p66)
 		(rightTo p65 p64)
-		(posEmpty p66)
+		(oAt o67 p66)
 		(upTo p66 p76)
 		(downTo p66 p56)
 		(leftTo p66 p67)
 		(rightTo p66 p65)
-		(posEmpty p67)
+		(oAt o68 p67)
+		(isLight o68)
+		(isMoveable o68)
+		(onGround o68)
+		(clear o68)
 		(upTo p67 p77)
 		(downTo p67 p57)
 		(leftTo p67 p68)
 		(rightTo p67 p66)
-		(oAt o69 p68)
-		(isLight o69)
-		(isMoveable o69)
-		(onGround o69)
-		(clear o69)
+		(posEmpty p68)
 		(upTo p68 p78)
 		(downTo p68 p58)
 		(leftTo p68 p69)
@@ -580,27 +545,39 @@
 		(upTo p70 p80)
 		(downTo p70 p60)
 		(leftTo p70 p71)
-		(posEmpty p71)
+		(oAt o72 p71)
 		(upTo p71 p81)
 		(downTo p71 p61)
 		(leftTo p71 p72)
 		(rightTo p71 p70)
-		(posEmpty p72)
+		(oAt o73 p72)
+		(isLight o73)
+		(isMoveable o73)
+		(onGround o73)
+		(clear o73)
 		(upTo p72 p82)
 		(downTo p72 p62)
 		(leftTo p72 p73)
 		(rightTo p72 p71)
-		(posEmpty p73)
+		(oAt o74 p73)
 		(upTo p73 p83)
 		(downTo p73 p63)
 		(leftTo p73 p74)
 		(rightTo p73 p72)
-		(posEmpty p74)
+		(oAt o75 p74)
+		(isHeavy o75)
+		(isMoveable o75)
+		(onGround o75)
+		(clear o75)
 		(upTo p74 p84)
 		(downTo p74 p64)
 		(leftTo p74 p75)
 		(rightTo p74 p73)
-		(posEmpty p75)
+		(oAt o76 p75)
+		(isLight o76)
+		(isMoveable o76)
+		(onGround o76)
+		(clear o76)
 		(upTo p75 p85)
 		(downTo p75 p65)
 		(leftTo p75 p76)
@@ -610,7 +587,7 @@
 		(downTo p76 p66)
 		(leftTo p76 p77)
 		(rightTo p76 p75)
-		(oAt o78 p77)
+		(posEmpty p77)
 		(upTo p77 p87)
 		(downTo p77 p67)
 		(leftTo p77 p78)
@@ -628,21 +605,17 @@
 		(upTo p80 p90)
 		(downTo p80 p70)
 		(leftTo p80 p81)
-		(oAt o82 p81)
-		(isLight o82)
-		(isMoveable o82)
-		(onGround o82)
-		(clear o82)
+		(posEmpty p81)
 		(upTo p81 p91)
 		(downTo p81 p71)
 		(leftTo p81 p82)
 		(rightTo p81 p80)
-		(oAt o83 p82)
+		(posEmpty p82)
 		(upTo p82 p92)
 		(downTo p82 p72)
 		(leftTo p82 p83)
 		(rightTo p82 p81)
-		(oAt o84 p83)
+		(posEmpty p83)
 		(upTo p83 p93)
 		(downTo p83 p73)
 		(leftTo p83 p84)
@@ -657,7 +630,7 @@
 		(downTo p85 p75)
 		(leftTo p85 p86)
 		(rightTo p85 p84)
-		(posEmpty p86)
+		(oAt o87 p86)
 		(upTo p86 p96)
 		(downTo p86 p76)
 		(leftTo p86 p87)
@@ -668,10 +641,6 @@
 		(leftTo p87 p88)
 		(rightTo p87 p86)
 		(oAt o89 p88)
-		(isLight o89)
-		(isMoveable o89)
-		(onGround o89)
-		(clear o89)
 		(upTo p88 p98)
 		(downTo p88 p78)
 		(leftTo p88 p89)
@@ -720,6 +689,6 @@
 		(rightTo p99 p98)
     )
     (:goal
-		(rAt r p15)
+		(rAt r p48)
     )
     )

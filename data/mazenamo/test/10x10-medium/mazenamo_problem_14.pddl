@@ -25,13 +25,14 @@
 		p10 - pos
 		o11 - obstacle
 		p11 - pos
+		o12 - obstacle
 		p12 - pos
 		p13 - pos
+		o14 - obstacle
 		p14 - pos
 		p15 - pos
 		p16 - pos
 		p17 - pos
-		o18 - obstacle
 		p18 - pos
 		p19 - pos
 		o20 - obstacle
@@ -42,13 +43,11 @@
 		o23 - obstacle
 		p23 - pos
 		p24 - pos
-		o25 - obstacle
 		p25 - pos
 		p26 - pos
 		p27 - pos
 		o28 - obstacle
 		p28 - pos
-		o29 - obstacle
 		p29 - pos
 		o30 - obstacle
 		p30 - pos
@@ -56,13 +55,14 @@
 		p31 - pos
 		o32 - obstacle
 		p32 - pos
+		o33 - obstacle
 		p33 - pos
 		o34 - obstacle
 		p34 - pos
 		p35 - pos
+		o36 - obstacle
 		p36 - pos
 		p37 - pos
-		o38 - obstacle
 		p38 - pos
 		p39 - pos
 		o40 - obstacle
@@ -70,12 +70,15 @@
 		o41 - obstacle
 		p41 - pos
 		p42 - pos
+		o43 - obstacle
 		p43 - pos
+		o44 - obstacle
 		p44 - pos
 		p45 - pos
+		o46 - obstacle
 		p46 - pos
-		o47 - obstacle
 		p47 - pos
+		o48 - obstacle
 		p48 - pos
 		p49 - pos
 		o50 - obstacle
@@ -91,21 +94,22 @@
 		o56 - obstacle
 		p56 - pos
 		p57 - pos
-		o58 - obstacle
 		p58 - pos
+		o59 - obstacle
 		p59 - pos
 		o60 - obstacle
 		p60 - pos
 		o61 - obstacle
 		p61 - pos
+		o62 - obstacle
 		p62 - pos
 		p63 - pos
+		o64 - obstacle
 		p64 - pos
+		o65 - obstacle
 		p65 - pos
 		p66 - pos
-		o67 - obstacle
 		p67 - pos
-		o68 - obstacle
 		p68 - pos
 		p69 - pos
 		o70 - obstacle
@@ -114,14 +118,12 @@
 		p71 - pos
 		o72 - obstacle
 		p72 - pos
-		o73 - obstacle
 		p73 - pos
-		o74 - obstacle
 		p74 - pos
 		o75 - obstacle
 		p75 - pos
-		o76 - obstacle
 		p76 - pos
+		o77 - obstacle
 		p77 - pos
 		p78 - pos
 		o79 - obstacle
@@ -130,13 +132,14 @@
 		p80 - pos
 		o81 - obstacle
 		p81 - pos
+		o82 - obstacle
 		p82 - pos
 		p83 - pos
+		o84 - obstacle
 		p84 - pos
 		p85 - pos
 		o86 - obstacle
 		p86 - pos
-		o87 - obstacle
 		p87 - pos
 		p88 - pos
 		o89 - obstacle
@@ -164,9 +167,9 @@
 		o100 - obstacle
     )
     (:init
-		(rAt r p14)
+		(rAt r p51)
 		(handempty)
-		(dirIsLeft r)
+		(dirIsUp r)
 		(oAt o1 p0)
 		(upTo p0 p10)
 		(leftTo p0 p1)
@@ -209,7 +212,11 @@
 		(upTo p10 p20)
 		(downTo p10 p0)
 		(leftTo p10 p11)
-		(posEmpty p11)
+		(oAt o12 p11)
+		(isHeavy o12)
+		(isMoveable o12)
+		(onGround o12)
+		(clear o12)
 		(upTo p11 p21)
 		(downTo p11 p1)
 		(leftTo p11 p12)
@@ -219,7 +226,11 @@
 		(downTo p12 p2)
 		(leftTo p12 p13)
 		(rightTo p12 p11)
-		(posEmpty p13)
+		(oAt o14 p13)
+		(isLight o14)
+		(isMoveable o14)
+		(onGround o14)
+		(clear o14)
 		(upTo p13 p23)
 		(downTo p13 p3)
 		(leftTo p13 p14)
@@ -239,11 +250,7 @@
 		(downTo p16 p6)
 		(leftTo p16 p17)
 		(rightTo p16 p15)
-		(oAt o18 p17)
-		(isLight o18)
-		(isMoveable o18)
-		(onGround o18)
-		(clear o18)
+		(posEmpty p17)
 		(upTo p17 p27)
 		(downTo p17 p7)
 		(leftTo p17 p18)
@@ -276,11 +283,7 @@
 		(downTo p23 p13)
 		(leftTo p23 p24)
 		(rightTo p23 p22)
-		(oAt o25 p24)
-		(isHeavy o25)
-		(isMoveable o25)
-		(onGround o25)
-		(clear o25)
+		(posEmpty p24)
 		(upTo p24 p34)
 		(downTo p24 p14)
 		(leftTo p24 p25)
@@ -296,7 +299,7 @@
 		(leftTo p26 p27)
 		(rightTo p26 p25)
 		(oAt o28 p27)
-		(isHeavy o28)
+		(isLight o28)
 		(isMoveable o28)
 		(onGround o28)
 		(clear o28)
@@ -304,11 +307,7 @@
 		(downTo p27 p17)
 		(leftTo p27 p28)
 		(rightTo p27 p26)
-		(oAt o29 p28)
-		(isLight o29)
-		(isMoveable o29)
-		(onGround o29)
-		(clear o29)
+		(posEmpty p28)
 		(upTo p28 p38)
 		(downTo p28 p18)
 		(leftTo p28 p29)
@@ -330,16 +329,16 @@
 		(downTo p31 p21)
 		(leftTo p31 p32)
 		(rightTo p31 p30)
-		(posEmpty p32)
+		(oAt o33 p32)
+		(isHeavy o33)
+		(isMoveable o33)
+		(onGround o33)
+		(clear o33)
 		(upTo p32 p42)
 		(downTo p32 p22)
 		(leftTo p32 p33)
 		(rightTo p32 p31)
 		(oAt o34 p33)
-		(isLight o34)
-		(isMoveable o34)
-		(onGround o34)
-		(clear o34)
 		(upTo p33 p43)
 		(downTo p33 p23)
 		(leftTo p33 p34)
@@ -349,7 +348,11 @@
 		(downTo p34 p24)
 		(leftTo p34 p35)
 		(rightTo p34 p33)
-		(posEmpty p35)
+		(oAt o36 p35)
+		(isLight o36)
+		(isMoveable o36)
+		(onGround o36)
+		(clear o36)
 		(upTo p35 p45)
 		(downTo p35 p25)
 		(leftTo p35 p36)
@@ -359,11 +362,7 @@
 		(downTo p36 p26)
 		(leftTo p36 p37)
 		(rightTo p36 p35)
-		(oAt o38 p37)
-		(isLight o38)
-		(isMoveable o38)
-		(onGround o38)
-		(clear o38)
+		(posEmpty p37)
 		(upTo p37 p47)
 		(downTo p37 p27)
 		(leftTo p37 p38)
@@ -386,12 +385,12 @@
 		(downTo p41 p31)
 		(leftTo p41 p42)
 		(rightTo p41 p40)
-		(posEmpty p42)
+		(oAt o43 p42)
 		(upTo p42 p52)
 		(downTo p42 p32)
 		(leftTo p42 p43)
 		(rightTo p42 p41)
-		(posEmpty p43)
+		(oAt o44 p43)
 		(upTo p43 p53)
 		(downTo p43 p33)
 		(leftTo p43 p44)
@@ -401,21 +400,25 @@
 		(downTo p44 p34)
 		(leftTo p44 p45)
 		(rightTo p44 p43)
-		(posEmpty p45)
+		(oAt o46 p45)
+		(isHeavy o46)
+		(isMoveable o46)
+		(onGround o46)
+		(clear o46)
 		(upTo p45 p55)
 		(downTo p45 p35)
 		(leftTo p45 p46)
 		(rightTo p45 p44)
-		(oAt o47 p46)
-		(isLight o47)
-		(isMoveable o47)
-		(onGround o47)
-		(clear o47)
+		(posEmpty p46)
 		(upTo p46 p56)
 		(downTo p46 p36)
 		(leftTo p46 p47)
 		(rightTo p46 p45)
-		(posEmpty p47)
+		(oAt o48 p47)
+		(isHeavy o48)
+		(isMoveable o48)
+		(onGround o48)
+		(clear o48)
 		(upTo p47 p57)
 		(downTo p47 p37)
 		(leftTo p47 p48)
@@ -444,6 +447,10 @@
 		(leftTo p52 p53)
 		(rightTo p52 p51)
 		(oAt o54 p53)
+		(isLight o54)
+		(isMoveable o54)
+		(onGround o54)
+		(clear o54)
 		(upTo p53 p63)
 		(downTo p53 p43)
 		(leftTo p53 p54)
@@ -458,10 +465,6 @@
 		(leftTo p54 p55)
 		(rightTo p54 p53)
 		(oAt o56 p55)
-		(isLight o56)
-		(isMoveable o56)
-		(onGround o56)
-		(clear o56)
 		(upTo p55 p65)
 		(downTo p55 p45)
 		(leftTo p55 p56)
@@ -471,16 +474,12 @@
 		(downTo p56 p46)
 		(leftTo p56 p57)
 		(rightTo p56 p55)
-		(oAt o58 p57)
-		(isHeavy o58)
-		(isMoveable o58)
-		(onGround o58)
-		(clear o58)
+		(posEmpty p57)
 		(upTo p57 p67)
 		(downTo p57 p47)
 		(leftTo p57 p58)
 		(rightTo p57 p56)
-		(posEmpty p58)
+		(oAt o59 p58)
 		(upTo p58 p68)
 		(downTo p58 p48)
 		(leftTo p58 p59)
@@ -493,7 +492,11 @@
 		(upTo p60 p70)
 		(downTo p60 p50)
 		(leftTo p60 p61)
-		(posEmpty p61)
+		(oAt o62 p61)
+		(isLight o62)
+		(isMoveable o62)
+		(onGround o62)
+		(clear o62)
 		(upTo p61 p71)
 		(downTo p61 p51)
 		(leftTo p61 p62)
@@ -503,12 +506,16 @@
 		(downTo p62 p52)
 		(leftTo p62 p63)
 		(rightTo p62 p61)
-		(posEmpty p63)
+		(oAt o64 p63)
+		(isLight o64)
+		(isMoveable o64)
+		(onGround o64)
+		(clear o64)
 		(upTo p63 p73)
 		(downTo p63 p53)
 		(leftTo p63 p64)
 		(rightTo p63 p62)
-		(posEmpty p64)
+		(oAt o65 p64)
 		(upTo p64 p74)
 		(downTo p64 p54)
 		(leftTo p64 p65)
@@ -518,16 +525,12 @@
 		(downTo p65 p55)
 		(leftTo p65 p66)
 		(rightTo p65 p64)
-		(oAt o67 p66)
+		(posEmpty p66)
 		(upTo p66 p76)
 		(downTo p66 p56)
 		(leftTo p66 p67)
 		(rightTo p66 p65)
-		(oAt o68 p67)
-		(isLight o68)
-		(isMoveable o68)
-		(onGround o68)
-		(clear o68)
+		(posEmpty p67)
 		(upTo p67 p77)
 		(downTo p67 p57)
 		(leftTo p67 p68)
@@ -546,26 +549,26 @@
 		(downTo p70 p60)
 		(leftTo p70 p71)
 		(oAt o72 p71)
+		(isLight o72)
+		(isMoveable o72)
+		(onGround o72)
+		(clear o72)
 		(upTo p71 p81)
 		(downTo p71 p61)
 		(leftTo p71 p72)
 		(rightTo p71 p70)
-		(oAt o73 p72)
-		(isLight o73)
-		(isMoveable o73)
-		(onGround o73)
-		(clear o73)
+		(posEmpty p72)
 		(upTo p72 p82)
 		(downTo p72 p62)
 		(leftTo p72 p73)
 		(rightTo p72 p71)
-		(oAt o74 p73)
+		(posEmpty p73)
 		(upTo p73 p83)
 		(downTo p73 p63)
 		(leftTo p73 p74)
 		(rightTo p73 p72)
 		(oAt o75 p74)
-		(isHeavy o75)
+		(isLight o75)
 		(isMoveable o75)
 		(onGround o75)
 		(clear o75)
@@ -573,16 +576,16 @@
 		(downTo p74 p64)
 		(leftTo p74 p75)
 		(rightTo p74 p73)
-		(oAt o76 p75)
-		(isLight o76)
-		(isMoveable o76)
-		(onGround o76)
-		(clear o76)
+		(posEmpty p75)
 		(upTo p75 p85)
 		(downTo p75 p65)
 		(leftTo p75 p76)
 		(rightTo p75 p74)
-		(posEmpty p76)
+		(oAt o77 p76)
+		(isHeavy o77)
+		(isMoveable o77)
+		(onGround o77)
+		(clear o77)
 		(upTo p76 p86)
 		(downTo p76 p66)
 		(leftTo p76 p77)
@@ -593,6 +596,10 @@
 		(leftTo p77 p78)
 		(rightTo p77 p76)
 		(oAt o79 p78)
+		(isLight o79)
+		(isMoveable o79)
+		(onGround o79)
+		(clear o79)
 		(upTo p78 p88)
 		(downTo p78 p68)
 		(leftTo p78 p79)
@@ -605,7 +612,11 @@
 		(upTo p80 p90)
 		(downTo p80 p70)
 		(leftTo p80 p81)
-		(posEmpty p81)
+		(oAt o82 p81)
+		(isHeavy o82)
+		(isMoveable o82)
+		(onGround o82)
+		(clear o82)
 		(upTo p81 p91)
 		(downTo p81 p71)
 		(leftTo p81 p82)
@@ -615,7 +626,7 @@
 		(downTo p82 p72)
 		(leftTo p82 p83)
 		(rightTo p82 p81)
-		(posEmpty p83)
+		(oAt o84 p83)
 		(upTo p83 p93)
 		(downTo p83 p73)
 		(leftTo p83 p84)
@@ -626,11 +637,15 @@
 		(leftTo p84 p85)
 		(rightTo p84 p83)
 		(oAt o86 p85)
+		(isHeavy o86)
+		(isMoveable o86)
+		(onGround o86)
+		(clear o86)
 		(upTo p85 p95)
 		(downTo p85 p75)
 		(leftTo p85 p86)
 		(rightTo p85 p84)
-		(oAt o87 p86)
+		(posEmpty p86)
 		(upTo p86 p96)
 		(downTo p86 p76)
 		(leftTo p86 p87)
@@ -689,6 +704,6 @@
 		(rightTo p99 p98)
     )
     (:goal
-		(rAt r p48)
+		(rAt r p44)
     )
     )

@@ -27,22 +27,24 @@
 		p11 - pos
 		o12 - obstacle
 		p12 - pos
+		o13 - obstacle
 		p13 - pos
-		o14 - obstacle
 		p14 - pos
+		o15 - obstacle
 		p15 - pos
 		p16 - pos
 		p17 - pos
 		p18 - pos
+		o19 - obstacle
 		p19 - pos
 		o20 - obstacle
 		p20 - pos
 		o21 - obstacle
 		p21 - pos
 		p22 - pos
-		o23 - obstacle
 		p23 - pos
 		p24 - pos
+		o25 - obstacle
 		p25 - pos
 		p26 - pos
 		p27 - pos
@@ -53,41 +55,43 @@
 		p30 - pos
 		o31 - obstacle
 		p31 - pos
-		o32 - obstacle
 		p32 - pos
 		o33 - obstacle
 		p33 - pos
-		o34 - obstacle
 		p34 - pos
+		o35 - obstacle
 		p35 - pos
-		o36 - obstacle
 		p36 - pos
+		o37 - obstacle
 		p37 - pos
 		p38 - pos
+		o39 - obstacle
 		p39 - pos
 		o40 - obstacle
 		p40 - pos
 		o41 - obstacle
 		p41 - pos
+		o42 - obstacle
 		p42 - pos
-		o43 - obstacle
 		p43 - pos
-		o44 - obstacle
 		p44 - pos
+		o45 - obstacle
 		p45 - pos
 		o46 - obstacle
 		p46 - pos
+		o47 - obstacle
 		p47 - pos
-		o48 - obstacle
 		p48 - pos
+		o49 - obstacle
 		p49 - pos
 		o50 - obstacle
 		p50 - pos
 		o51 - obstacle
 		p51 - pos
+		o52 - obstacle
 		p52 - pos
+		o53 - obstacle
 		p53 - pos
-		o54 - obstacle
 		p54 - pos
 		o55 - obstacle
 		p55 - pos
@@ -95,7 +99,6 @@
 		p56 - pos
 		p57 - pos
 		p58 - pos
-		o59 - obstacle
 		p59 - pos
 		o60 - obstacle
 		p60 - pos
@@ -106,11 +109,12 @@
 		p63 - pos
 		o64 - obstacle
 		p64 - pos
-		o65 - obstacle
 		p65 - pos
 		p66 - pos
+		o67 - obstacle
 		p67 - pos
 		p68 - pos
+		o69 - obstacle
 		p69 - pos
 		o70 - obstacle
 		p70 - pos
@@ -118,12 +122,14 @@
 		p71 - pos
 		o72 - obstacle
 		p72 - pos
+		o73 - obstacle
 		p73 - pos
+		o74 - obstacle
 		p74 - pos
 		o75 - obstacle
 		p75 - pos
+		o76 - obstacle
 		p76 - pos
-		o77 - obstacle
 		p77 - pos
 		p78 - pos
 		o79 - obstacle
@@ -137,12 +143,12 @@
 		p83 - pos
 		o84 - obstacle
 		p84 - pos
+		o85 - obstacle
 		p85 - pos
 		o86 - obstacle
 		p86 - pos
 		p87 - pos
 		p88 - pos
-		o89 - obstacle
 		p89 - pos
 		o90 - obstacle
 		p90 - pos
@@ -167,9 +173,9 @@
 		o100 - obstacle
     )
     (:init
-		(rAt r p51)
+		(rAt r p17)
 		(handempty)
-		(dirIsUp r)
+		(dirIsLeft r)
 		(oAt o1 p0)
 		(upTo p0 p10)
 		(leftTo p0 p1)
@@ -213,29 +219,29 @@
 		(downTo p10 p0)
 		(leftTo p10 p11)
 		(oAt o12 p11)
-		(isHeavy o12)
-		(isMoveable o12)
-		(onGround o12)
-		(clear o12)
 		(upTo p11 p21)
 		(downTo p11 p1)
 		(leftTo p11 p12)
 		(rightTo p11 p10)
-		(posEmpty p12)
+		(oAt o13 p12)
+		(isLight o13)
+		(isMoveable o13)
+		(onGround o13)
+		(clear o13)
 		(upTo p12 p22)
 		(downTo p12 p2)
 		(leftTo p12 p13)
 		(rightTo p12 p11)
-		(oAt o14 p13)
-		(isLight o14)
-		(isMoveable o14)
-		(onGround o14)
-		(clear o14)
+		(posEmpty p13)
 		(upTo p13 p23)
 		(downTo p13 p3)
 		(leftTo p13 p14)
 		(rightTo p13 p12)
-		(posEmpty p14)
+		(oAt o15 p14)
+		(isHeavy o15)
+		(isMoveable o15)
+		(onGround o15)
+		(clear o15)
 		(upTo p14 p24)
 		(downTo p14 p4)
 		(leftTo p14 p15)
@@ -255,7 +261,11 @@
 		(downTo p17 p7)
 		(leftTo p17 p18)
 		(rightTo p17 p16)
-		(posEmpty p18)
+		(oAt o19 p18)
+		(isHeavy o19)
+		(isMoveable o19)
+		(onGround o19)
+		(clear o19)
 		(upTo p18 p28)
 		(downTo p18 p8)
 		(leftTo p18 p19)
@@ -273,7 +283,7 @@
 		(downTo p21 p11)
 		(leftTo p21 p22)
 		(rightTo p21 p20)
-		(oAt o23 p22)
+		(posEmpty p22)
 		(upTo p22 p32)
 		(downTo p22 p12)
 		(leftTo p22 p23)
@@ -283,7 +293,11 @@
 		(downTo p23 p13)
 		(leftTo p23 p24)
 		(rightTo p23 p22)
-		(posEmpty p24)
+		(oAt o25 p24)
+		(isLight o25)
+		(isMoveable o25)
+		(onGround o25)
+		(clear o25)
 		(upTo p24 p34)
 		(downTo p24 p14)
 		(leftTo p24 p25)
@@ -299,10 +313,6 @@
 		(leftTo p26 p27)
 		(rightTo p26 p25)
 		(oAt o28 p27)
-		(isLight o28)
-		(isMoveable o28)
-		(onGround o28)
-		(clear o28)
 		(upTo p27 p37)
 		(downTo p27 p17)
 		(leftTo p27 p28)
@@ -320,11 +330,7 @@
 		(upTo p30 p40)
 		(downTo p30 p20)
 		(leftTo p30 p31)
-		(oAt o32 p31)
-		(isLight o32)
-		(isMoveable o32)
-		(onGround o32)
-		(clear o32)
+		(posEmpty p31)
 		(upTo p31 p41)
 		(downTo p31 p21)
 		(leftTo p31 p32)
@@ -338,26 +344,22 @@
 		(downTo p32 p22)
 		(leftTo p32 p33)
 		(rightTo p32 p31)
-		(oAt o34 p33)
+		(posEmpty p33)
 		(upTo p33 p43)
 		(downTo p33 p23)
 		(leftTo p33 p34)
 		(rightTo p33 p32)
-		(posEmpty p34)
+		(oAt o35 p34)
 		(upTo p34 p44)
 		(downTo p34 p24)
 		(leftTo p34 p35)
 		(rightTo p34 p33)
-		(oAt o36 p35)
-		(isLight o36)
-		(isMoveable o36)
-		(onGround o36)
-		(clear o36)
+		(posEmpty p35)
 		(upTo p35 p45)
 		(downTo p35 p25)
 		(leftTo p35 p36)
 		(rightTo p35 p34)
-		(posEmpty p36)
+		(oAt o37 p36)
 		(upTo p36 p46)
 		(downTo p36 p26)
 		(leftTo p36 p37)
@@ -367,7 +369,7 @@
 		(downTo p37 p27)
 		(leftTo p37 p38)
 		(rightTo p37 p36)
-		(posEmpty p38)
+		(oAt o39 p38)
 		(upTo p38 p48)
 		(downTo p38 p28)
 		(leftTo p38 p39)
@@ -380,50 +382,58 @@
 		(upTo p40 p50)
 		(downTo p40 p30)
 		(leftTo p40 p41)
-		(posEmpty p41)
+		(oAt o42 p41)
+		(isLight o42)
+		(isMoveable o42)
+		(onGround o42)
+		(clear o42)
 		(upTo p41 p51)
 		(downTo p41 p31)
 		(leftTo p41 p42)
 		(rightTo p41 p40)
-		(oAt o43 p42)
+		(posEmpty p42)
 		(upTo p42 p52)
 		(downTo p42 p32)
 		(leftTo p42 p43)
 		(rightTo p42 p41)
-		(oAt o44 p43)
+		(posEmpty p43)
 		(upTo p43 p53)
 		(downTo p43 p33)
 		(leftTo p43 p44)
 		(rightTo p43 p42)
-		(posEmpty p44)
+		(oAt o45 p44)
+		(isHeavy o45)
+		(isMoveable o45)
+		(onGround o45)
+		(clear o45)
 		(upTo p44 p54)
 		(downTo p44 p34)
 		(leftTo p44 p45)
 		(rightTo p44 p43)
 		(oAt o46 p45)
-		(isHeavy o46)
-		(isMoveable o46)
-		(onGround o46)
-		(clear o46)
 		(upTo p45 p55)
 		(downTo p45 p35)
 		(leftTo p45 p46)
 		(rightTo p45 p44)
-		(posEmpty p46)
+		(oAt o47 p46)
+		(isHeavy o47)
+		(isMoveable o47)
+		(onGround o47)
+		(clear o47)
 		(upTo p46 p56)
 		(downTo p46 p36)
 		(leftTo p46 p47)
 		(rightTo p46 p45)
-		(oAt o48 p47)
-		(isHeavy o48)
-		(isMoveable o48)
-		(onGround o48)
-		(clear o48)
+		(posEmpty p47)
 		(upTo p47 p57)
 		(downTo p47 p37)
 		(leftTo p47 p48)
 		(rightTo p47 p46)
-		(posEmpty p48)
+		(oAt o49 p48)
+		(isLight o49)
+		(isMoveable o49)
+		(onGround o49)
+		(clear o49)
 		(upTo p48 p58)
 		(downTo p48 p38)
 		(leftTo p48 p49)
@@ -436,27 +446,27 @@
 		(upTo p50 p60)
 		(downTo p50 p40)
 		(leftTo p50 p51)
-		(posEmpty p51)
+		(oAt o52 p51)
 		(upTo p51 p61)
 		(downTo p51 p41)
 		(leftTo p51 p52)
 		(rightTo p51 p50)
-		(posEmpty p52)
+		(oAt o53 p52)
+		(isLight o53)
+		(isMoveable o53)
+		(onGround o53)
+		(clear o53)
 		(upTo p52 p62)
 		(downTo p52 p42)
 		(leftTo p52 p53)
 		(rightTo p52 p51)
-		(oAt o54 p53)
-		(isLight o54)
-		(isMoveable o54)
-		(onGround o54)
-		(clear o54)
+		(posEmpty p53)
 		(upTo p53 p63)
 		(downTo p53 p43)
 		(leftTo p53 p54)
 		(rightTo p53 p52)
 		(oAt o55 p54)
-		(isLight o55)
+		(isHeavy o55)
 		(isMoveable o55)
 		(onGround o55)
 		(clear o55)
@@ -479,7 +489,7 @@
 		(downTo p57 p47)
 		(leftTo p57 p58)
 		(rightTo p57 p56)
-		(oAt o59 p58)
+		(posEmpty p58)
 		(upTo p58 p68)
 		(downTo p58 p48)
 		(leftTo p58 p59)
@@ -515,7 +525,7 @@
 		(downTo p63 p53)
 		(leftTo p63 p64)
 		(rightTo p63 p62)
-		(oAt o65 p64)
+		(posEmpty p64)
 		(upTo p64 p74)
 		(downTo p64 p54)
 		(leftTo p64 p65)
@@ -525,7 +535,7 @@
 		(downTo p65 p55)
 		(leftTo p65 p66)
 		(rightTo p65 p64)
-		(posEmpty p66)
+		(oAt o67 p66)
 		(upTo p66 p76)
 		(downTo p66 p56)
 		(leftTo p66 p67)
@@ -535,7 +545,7 @@
 		(downTo p67 p57)
 		(leftTo p67 p68)
 		(rightTo p67 p66)
-		(posEmpty p68)
+		(oAt o69 p68)
 		(upTo p68 p78)
 		(downTo p68 p58)
 		(leftTo p68 p69)
@@ -557,18 +567,26 @@
 		(downTo p71 p61)
 		(leftTo p71 p72)
 		(rightTo p71 p70)
-		(posEmpty p72)
+		(oAt o73 p72)
+		(isLight o73)
+		(isMoveable o73)
+		(onGround o73)
+		(clear o73)
 		(upTo p72 p82)
 		(downTo p72 p62)
 		(leftTo p72 p73)
 		(rightTo p72 p71)
-		(posEmpty p73)
+		(oAt o74 p73)
+		(isLight o74)
+		(isMoveable o74)
+		(onGround o74)
+		(clear o74)
 		(upTo p73 p83)
 		(downTo p73 p63)
 		(leftTo p73 p74)
 		(rightTo p73 p72)
 		(oAt o75 p74)
-		(isLight o75)
+		(isHeavy o75)
 		(isMoveable o75)
 		(onGround o75)
 		(clear o75)
@@ -576,16 +594,16 @@
 		(downTo p74 p64)
 		(leftTo p74 p75)
 		(rightTo p74 p73)
-		(posEmpty p75)
+		(oAt o76 p75)
+		(isLight o76)
+		(isMoveable o76)
+		(onGround o76)
+		(clear o76)
 		(upTo p75 p85)
 		(downTo p75 p65)
 		(leftTo p75 p76)
 		(rightTo p75 p74)
-		(oAt o77 p76)
-		(isHeavy o77)
-		(isMoveable o77)
-		(onGround o77)
-		(clear o77)
+		(posEmpty p76)
 		(upTo p76 p86)
 		(downTo p76 p66)
 		(leftTo p76 p77)
@@ -596,10 +614,6 @@
 		(leftTo p77 p78)
 		(rightTo p77 p76)
 		(oAt o79 p78)
-		(isLight o79)
-		(isMoveable o79)
-		(onGround o79)
-		(clear o79)
 		(upTo p78 p88)
 		(downTo p78 p68)
 		(leftTo p78 p79)
@@ -613,10 +627,6 @@
 		(downTo p80 p70)
 		(leftTo p80 p81)
 		(oAt o82 p81)
-		(isHeavy o82)
-		(isMoveable o82)
-		(onGround o82)
-		(clear o82)
 		(upTo p81 p91)
 		(downTo p81 p71)
 		(leftTo p81 p82)
@@ -627,17 +637,21 @@
 		(leftTo p82 p83)
 		(rightTo p82 p81)
 		(oAt o84 p83)
+		(isLight o84)
+		(isMoveable o84)
+		(onGround o84)
+		(clear o84)
 		(upTo p83 p93)
 		(downTo p83 p73)
 		(leftTo p83 p84)
 		(rightTo p83 p82)
-		(posEmpty p84)
+		(oAt o85 p84)
 		(upTo p84 p94)
 		(downTo p84 p74)
 		(leftTo p84 p85)
 		(rightTo p84 p83)
 		(oAt o86 p85)
-		(isHeavy o86)
+		(isLight o86)
 		(isMoveable o86)
 		(onGround o86)
 		(clear o86)
@@ -655,7 +669,7 @@
 		(downTo p87 p77)
 		(leftTo p87 p88)
 		(rightTo p87 p86)
-		(oAt o89 p88)
+		(posEmpty p88)
 		(upTo p88 p98)
 		(downTo p88 p78)
 		(leftTo p88 p89)
@@ -704,6 +718,6 @@
 		(rightTo p99 p98)
     )
     (:goal
-		(rAt r p44)
+		(rAt r p67)
     )
     )

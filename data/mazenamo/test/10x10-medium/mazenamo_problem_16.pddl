@@ -27,15 +27,15 @@
 		p11 - pos
 		o12 - obstacle
 		p12 - pos
-		o13 - obstacle
 		p13 - pos
+		o14 - obstacle
 		p14 - pos
-		o15 - obstacle
 		p15 - pos
+		o16 - obstacle
 		p16 - pos
+		o17 - obstacle
 		p17 - pos
 		p18 - pos
-		o19 - obstacle
 		p19 - pos
 		o20 - obstacle
 		p20 - pos
@@ -43,6 +43,7 @@
 		p21 - pos
 		p22 - pos
 		p23 - pos
+		o24 - obstacle
 		p24 - pos
 		o25 - obstacle
 		p25 - pos
@@ -55,17 +56,17 @@
 		p30 - pos
 		o31 - obstacle
 		p31 - pos
+		o32 - obstacle
 		p32 - pos
 		o33 - obstacle
 		p33 - pos
+		o34 - obstacle
 		p34 - pos
 		o35 - obstacle
 		p35 - pos
 		p36 - pos
-		o37 - obstacle
 		p37 - pos
 		p38 - pos
-		o39 - obstacle
 		p39 - pos
 		o40 - obstacle
 		p40 - pos
@@ -74,44 +75,44 @@
 		o42 - obstacle
 		p42 - pos
 		p43 - pos
+		o44 - obstacle
 		p44 - pos
-		o45 - obstacle
 		p45 - pos
 		o46 - obstacle
 		p46 - pos
-		o47 - obstacle
 		p47 - pos
+		o48 - obstacle
 		p48 - pos
-		o49 - obstacle
 		p49 - pos
 		o50 - obstacle
 		p50 - pos
 		o51 - obstacle
 		p51 - pos
-		o52 - obstacle
 		p52 - pos
-		o53 - obstacle
 		p53 - pos
+		o54 - obstacle
 		p54 - pos
 		o55 - obstacle
 		p55 - pos
 		o56 - obstacle
 		p56 - pos
+		o57 - obstacle
 		p57 - pos
+		o58 - obstacle
 		p58 - pos
+		o59 - obstacle
 		p59 - pos
 		o60 - obstacle
 		p60 - pos
 		o61 - obstacle
 		p61 - pos
-		o62 - obstacle
 		p62 - pos
 		p63 - pos
-		o64 - obstacle
 		p64 - pos
+		o65 - obstacle
 		p65 - pos
+		o66 - obstacle
 		p66 - pos
-		o67 - obstacle
 		p67 - pos
 		p68 - pos
 		o69 - obstacle
@@ -120,35 +121,32 @@
 		p70 - pos
 		o71 - obstacle
 		p71 - pos
-		o72 - obstacle
 		p72 - pos
 		o73 - obstacle
 		p73 - pos
-		o74 - obstacle
 		p74 - pos
 		o75 - obstacle
 		p75 - pos
-		o76 - obstacle
 		p76 - pos
+		o77 - obstacle
 		p77 - pos
 		p78 - pos
-		o79 - obstacle
 		p79 - pos
 		o80 - obstacle
 		p80 - pos
 		o81 - obstacle
 		p81 - pos
-		o82 - obstacle
 		p82 - pos
 		p83 - pos
 		o84 - obstacle
 		p84 - pos
-		o85 - obstacle
 		p85 - pos
 		o86 - obstacle
 		p86 - pos
+		o87 - obstacle
 		p87 - pos
 		p88 - pos
+		o89 - obstacle
 		p89 - pos
 		o90 - obstacle
 		p90 - pos
@@ -219,39 +217,39 @@
 		(downTo p10 p0)
 		(leftTo p10 p11)
 		(oAt o12 p11)
+		(isLight o12)
+		(isMoveable o12)
+		(onGround o12)
+		(clear o12)
 		(upTo p11 p21)
 		(downTo p11 p1)
 		(leftTo p11 p12)
 		(rightTo p11 p10)
-		(oAt o13 p12)
-		(isLight o13)
-		(isMoveable o13)
-		(onGround o13)
-		(clear o13)
+		(posEmpty p12)
 		(upTo p12 p22)
 		(downTo p12 p2)
 		(leftTo p12 p13)
 		(rightTo p12 p11)
-		(posEmpty p13)
+		(oAt o14 p13)
 		(upTo p13 p23)
 		(downTo p13 p3)
 		(leftTo p13 p14)
 		(rightTo p13 p12)
-		(oAt o15 p14)
-		(isHeavy o15)
-		(isMoveable o15)
-		(onGround o15)
-		(clear o15)
+		(posEmpty p14)
 		(upTo p14 p24)
 		(downTo p14 p4)
 		(leftTo p14 p15)
 		(rightTo p14 p13)
-		(posEmpty p15)
+		(oAt o16 p15)
 		(upTo p15 p25)
 		(downTo p15 p5)
 		(leftTo p15 p16)
 		(rightTo p15 p14)
-		(posEmpty p16)
+		(oAt o17 p16)
+		(isHeavy o17)
+		(isMoveable o17)
+		(onGround o17)
+		(clear o17)
 		(upTo p16 p26)
 		(downTo p16 p6)
 		(leftTo p16 p17)
@@ -261,11 +259,7 @@
 		(downTo p17 p7)
 		(leftTo p17 p18)
 		(rightTo p17 p16)
-		(oAt o19 p18)
-		(isHeavy o19)
-		(isMoveable o19)
-		(onGround o19)
-		(clear o19)
+		(posEmpty p18)
 		(upTo p18 p28)
 		(downTo p18 p8)
 		(leftTo p18 p19)
@@ -288,16 +282,16 @@
 		(downTo p22 p12)
 		(leftTo p22 p23)
 		(rightTo p22 p21)
-		(posEmpty p23)
+		(oAt o24 p23)
+		(isHeavy o24)
+		(isMoveable o24)
+		(onGround o24)
+		(clear o24)
 		(upTo p23 p33)
 		(downTo p23 p13)
 		(leftTo p23 p24)
 		(rightTo p23 p22)
 		(oAt o25 p24)
-		(isLight o25)
-		(isMoveable o25)
-		(onGround o25)
-		(clear o25)
 		(upTo p24 p34)
 		(downTo p24 p14)
 		(leftTo p24 p25)
@@ -330,7 +324,7 @@
 		(upTo p30 p40)
 		(downTo p30 p20)
 		(leftTo p30 p31)
-		(posEmpty p31)
+		(oAt o32 p31)
 		(upTo p31 p41)
 		(downTo p31 p21)
 		(leftTo p31 p32)
@@ -344,12 +338,16 @@
 		(downTo p32 p22)
 		(leftTo p32 p33)
 		(rightTo p32 p31)
-		(posEmpty p33)
+		(oAt o34 p33)
 		(upTo p33 p43)
 		(downTo p33 p23)
 		(leftTo p33 p34)
 		(rightTo p33 p32)
 		(oAt o35 p34)
+		(isLight o35)
+		(isMoveable o35)
+		(onGround o35)
+		(clear o35)
 		(upTo p34 p44)
 		(downTo p34 p24)
 		(leftTo p34 p35)
@@ -359,7 +357,7 @@
 		(downTo p35 p25)
 		(leftTo p35 p36)
 		(rightTo p35 p34)
-		(oAt o37 p36)
+		(posEmpty p36)
 		(upTo p36 p46)
 		(downTo p36 p26)
 		(leftTo p36 p37)
@@ -369,7 +367,7 @@
 		(downTo p37 p27)
 		(leftTo p37 p38)
 		(rightTo p37 p36)
-		(oAt o39 p38)
+		(posEmpty p38)
 		(upTo p38 p48)
 		(downTo p38 p28)
 		(leftTo p38 p39)
@@ -383,10 +381,6 @@
 		(downTo p40 p30)
 		(leftTo p40 p41)
 		(oAt o42 p41)
-		(isLight o42)
-		(isMoveable o42)
-		(onGround o42)
-		(clear o42)
 		(upTo p41 p51)
 		(downTo p41 p31)
 		(leftTo p41 p42)
@@ -396,44 +390,44 @@
 		(downTo p42 p32)
 		(leftTo p42 p43)
 		(rightTo p42 p41)
-		(posEmpty p43)
+		(oAt o44 p43)
+		(isHeavy o44)
+		(isMoveable o44)
+		(onGround o44)
+		(clear o44)
 		(upTo p43 p53)
 		(downTo p43 p33)
 		(leftTo p43 p44)
 		(rightTo p43 p42)
-		(oAt o45 p44)
-		(isHeavy o45)
-		(isMoveable o45)
-		(onGround o45)
-		(clear o45)
+		(posEmpty p44)
 		(upTo p44 p54)
 		(downTo p44 p34)
 		(leftTo p44 p45)
 		(rightTo p44 p43)
 		(oAt o46 p45)
+		(isHeavy o46)
+		(isMoveable o46)
+		(onGround o46)
+		(clear o46)
 		(upTo p45 p55)
 		(downTo p45 p35)
 		(leftTo p45 p46)
 		(rightTo p45 p44)
-		(oAt o47 p46)
-		(isHeavy o47)
-		(isMoveable o47)
-		(onGround o47)
-		(clear o47)
+		(posEmpty p46)
 		(upTo p46 p56)
 		(downTo p46 p36)
 		(leftTo p46 p47)
 		(rightTo p46 p45)
-		(posEmpty p47)
+		(oAt o48 p47)
+		(isHeavy o48)
+		(isMoveable o48)
+		(onGround o48)
+		(clear o48)
 		(upTo p47 p57)
 		(downTo p47 p37)
 		(leftTo p47 p48)
 		(rightTo p47 p46)
-		(oAt o49 p48)
-		(isLight o49)
-		(isMoveable o49)
-		(onGround o49)
-		(clear o49)
+		(posEmpty p48)
 		(upTo p48 p58)
 		(downTo p48 p38)
 		(leftTo p48 p49)
@@ -446,21 +440,17 @@
 		(upTo p50 p60)
 		(downTo p50 p40)
 		(leftTo p50 p51)
-		(oAt o52 p51)
+		(posEmpty p51)
 		(upTo p51 p61)
 		(downTo p51 p41)
 		(leftTo p51 p52)
 		(rightTo p51 p50)
-		(oAt o53 p52)
-		(isLight o53)
-		(isMoveable o53)
-		(onGround o53)
-		(clear o53)
+		(posEmpty p52)
 		(upTo p52 p62)
 		(downTo p52 p42)
 		(leftTo p52 p53)
 		(rightTo p52 p51)
-		(posEmpty p53)
+		(oAt o54 p53)
 		(upTo p53 p63)
 		(downTo p53 p43)
 		(leftTo p53 p54)
@@ -479,17 +469,29 @@
 		(downTo p55 p45)
 		(leftTo p55 p56)
 		(rightTo p55 p54)
-		(posEmpty p56)
+		(oAt o57 p56)
+		(isLight o57)
+		(isMoveable o57)
+		(onGround o57)
+		(clear o57)
 		(upTo p56 p66)
 		(downTo p56 p46)
 		(leftTo p56 p57)
 		(rightTo p56 p55)
-		(posEmpty p57)
+		(oAt o58 p57)
+		(isLight o58)
+		(isMoveable o58)
+		(onGround o58)
+		(clear o58)
 		(upTo p57 p67)
 		(downTo p57 p47)
 		(leftTo p57 p58)
 		(rightTo p57 p56)
-		(posEmpty p58)
+		(oAt o59 p58)
+		(isLight o59)
+		(isMoveable o59)
+		(onGround o59)
+		(clear o59)
 		(upTo p58 p68)
 		(downTo p58 p48)
 		(leftTo p58 p59)
@@ -502,11 +504,7 @@
 		(upTo p60 p70)
 		(downTo p60 p50)
 		(leftTo p60 p61)
-		(oAt o62 p61)
-		(isLight o62)
-		(isMoveable o62)
-		(onGround o62)
-		(clear o62)
+		(posEmpty p61)
 		(upTo p61 p71)
 		(downTo p61 p51)
 		(leftTo p61 p62)
@@ -516,26 +514,26 @@
 		(downTo p62 p52)
 		(leftTo p62 p63)
 		(rightTo p62 p61)
-		(oAt o64 p63)
-		(isLight o64)
-		(isMoveable o64)
-		(onGround o64)
-		(clear o64)
+		(posEmpty p63)
 		(upTo p63 p73)
 		(downTo p63 p53)
 		(leftTo p63 p64)
 		(rightTo p63 p62)
-		(posEmpty p64)
+		(oAt o65 p64)
+		(isHeavy o65)
+		(isMoveable o65)
+		(onGround o65)
+		(clear o65)
 		(upTo p64 p74)
 		(downTo p64 p54)
 		(leftTo p64 p65)
 		(rightTo p64 p63)
-		(posEmpty p65)
+		(oAt o66 p65)
 		(upTo p65 p75)
 		(downTo p65 p55)
 		(leftTo p65 p66)
 		(rightTo p65 p64)
-		(oAt o67 p66)
+		(posEmpty p66)
 		(upTo p66 p76)
 		(downTo p66 p56)
 		(leftTo p66 p67)
@@ -558,11 +556,7 @@
 		(upTo p70 p80)
 		(downTo p70 p60)
 		(leftTo p70 p71)
-		(oAt o72 p71)
-		(isLight o72)
-		(isMoveable o72)
-		(onGround o72)
-		(clear o72)
+		(posEmpty p71)
 		(upTo p71 p81)
 		(downTo p71 p61)
 		(leftTo p71 p72)
@@ -576,34 +570,26 @@
 		(downTo p72 p62)
 		(leftTo p72 p73)
 		(rightTo p72 p71)
-		(oAt o74 p73)
-		(isLight o74)
-		(isMoveable o74)
-		(onGround o74)
-		(clear o74)
+		(posEmpty p73)
 		(upTo p73 p83)
 		(downTo p73 p63)
 		(leftTo p73 p74)
 		(rightTo p73 p72)
 		(oAt o75 p74)
-		(isHeavy o75)
-		(isMoveable o75)
-		(onGround o75)
-		(clear o75)
 		(upTo p74 p84)
 		(downTo p74 p64)
 		(leftTo p74 p75)
 		(rightTo p74 p73)
-		(oAt o76 p75)
-		(isLight o76)
-		(isMoveable o76)
-		(onGround o76)
-		(clear o76)
+		(posEmpty p75)
 		(upTo p75 p85)
 		(downTo p75 p65)
 		(leftTo p75 p76)
 		(rightTo p75 p74)
-		(posEmpty p76)
+		(oAt o77 p76)
+		(isLight o77)
+		(isMoveable o77)
+		(onGround o77)
+		(clear o77)
 		(upTo p76 p86)
 		(downTo p76 p66)
 		(leftTo p76 p77)
@@ -613,7 +599,7 @@
 		(downTo p77 p67)
 		(leftTo p77 p78)
 		(rightTo p77 p76)
-		(oAt o79 p78)
+		(posEmpty p78)
 		(upTo p78 p88)
 		(downTo p78 p68)
 		(leftTo p78 p79)
@@ -626,7 +612,7 @@
 		(upTo p80 p90)
 		(downTo p80 p70)
 		(leftTo p80 p81)
-		(oAt o82 p81)
+		(posEmpty p81)
 		(upTo p81 p91)
 		(downTo p81 p71)
 		(leftTo p81 p82)
@@ -645,7 +631,7 @@
 		(downTo p83 p73)
 		(leftTo p83 p84)
 		(rightTo p83 p82)
-		(oAt o85 p84)
+		(posEmpty p84)
 		(upTo p84 p94)
 		(downTo p84 p74)
 		(leftTo p84 p85)
@@ -659,7 +645,7 @@
 		(downTo p85 p75)
 		(leftTo p85 p86)
 		(rightTo p85 p84)
-		(posEmpty p86)
+		(oAt o87 p86)
 		(upTo p86 p96)
 		(downTo p86 p76)
 		(leftTo p86 p87)
@@ -669,7 +655,7 @@
 		(downTo p87 p77)
 		(leftTo p87 p88)
 		(rightTo p87 p86)
-		(posEmpty p88)
+		(oAt o89 p88)
 		(upTo p88 p98)
 		(downTo p88 p78)
 		(leftTo p88 p89)
@@ -718,6 +704,6 @@
 		(rightTo p99 p98)
     )
     (:goal
-		(rAt r p67)
+		(rAt r p61)
     )
     )

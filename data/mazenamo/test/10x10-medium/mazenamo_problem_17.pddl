@@ -25,10 +25,9 @@
 		p10 - pos
 		o11 - obstacle
 		p11 - pos
-		o12 - obstacle
 		p12 - pos
+		o13 - obstacle
 		p13 - pos
-		o14 - obstacle
 		p14 - pos
 		p15 - pos
 		o16 - obstacle
@@ -36,37 +35,39 @@
 		o17 - obstacle
 		p17 - pos
 		p18 - pos
+		o19 - obstacle
 		p19 - pos
 		o20 - obstacle
 		p20 - pos
 		o21 - obstacle
 		p21 - pos
+		o22 - obstacle
 		p22 - pos
 		p23 - pos
 		o24 - obstacle
 		p24 - pos
-		o25 - obstacle
 		p25 - pos
+		o26 - obstacle
 		p26 - pos
 		p27 - pos
-		o28 - obstacle
 		p28 - pos
 		p29 - pos
 		o30 - obstacle
 		p30 - pos
 		o31 - obstacle
 		p31 - pos
-		o32 - obstacle
 		p32 - pos
 		o33 - obstacle
 		p33 - pos
 		o34 - obstacle
 		p34 - pos
-		o35 - obstacle
 		p35 - pos
+		o36 - obstacle
 		p36 - pos
+		o37 - obstacle
 		p37 - pos
 		p38 - pos
+		o39 - obstacle
 		p39 - pos
 		o40 - obstacle
 		p40 - pos
@@ -75,8 +76,8 @@
 		o42 - obstacle
 		p42 - pos
 		p43 - pos
-		o44 - obstacle
 		p44 - pos
+		o45 - obstacle
 		p45 - pos
 		o46 - obstacle
 		p46 - pos
@@ -90,11 +91,9 @@
 		p51 - pos
 		p52 - pos
 		p53 - pos
-		o54 - obstacle
 		p54 - pos
 		o55 - obstacle
 		p55 - pos
-		o56 - obstacle
 		p56 - pos
 		o57 - obstacle
 		p57 - pos
@@ -108,12 +107,13 @@
 		p61 - pos
 		p62 - pos
 		p63 - pos
+		o64 - obstacle
 		p64 - pos
 		o65 - obstacle
 		p65 - pos
-		o66 - obstacle
 		p66 - pos
 		p67 - pos
+		o68 - obstacle
 		p68 - pos
 		o69 - obstacle
 		p69 - pos
@@ -121,6 +121,7 @@
 		p70 - pos
 		o71 - obstacle
 		p71 - pos
+		o72 - obstacle
 		p72 - pos
 		o73 - obstacle
 		p73 - pos
@@ -138,7 +139,6 @@
 		p81 - pos
 		p82 - pos
 		p83 - pos
-		o84 - obstacle
 		p84 - pos
 		p85 - pos
 		o86 - obstacle
@@ -146,7 +146,6 @@
 		o87 - obstacle
 		p87 - pos
 		p88 - pos
-		o89 - obstacle
 		p89 - pos
 		o90 - obstacle
 		p90 - pos
@@ -171,9 +170,9 @@
 		o100 - obstacle
     )
     (:init
-		(rAt r p17)
+		(rAt r p81)
 		(handempty)
-		(dirIsLeft r)
+		(dirIsDown r)
 		(oAt o1 p0)
 		(upTo p0 p10)
 		(leftTo p0 p1)
@@ -216,21 +215,21 @@
 		(upTo p10 p20)
 		(downTo p10 p0)
 		(leftTo p10 p11)
-		(oAt o12 p11)
-		(isLight o12)
-		(isMoveable o12)
-		(onGround o12)
-		(clear o12)
+		(posEmpty p11)
 		(upTo p11 p21)
 		(downTo p11 p1)
 		(leftTo p11 p12)
 		(rightTo p11 p10)
-		(posEmpty p12)
+		(oAt o13 p12)
+		(isHeavy o13)
+		(isMoveable o13)
+		(onGround o13)
+		(clear o13)
 		(upTo p12 p22)
 		(downTo p12 p2)
 		(leftTo p12 p13)
 		(rightTo p12 p11)
-		(oAt o14 p13)
+		(posEmpty p13)
 		(upTo p13 p23)
 		(downTo p13 p3)
 		(leftTo p13 p14)
@@ -241,12 +240,16 @@
 		(leftTo p14 p15)
 		(rightTo p14 p13)
 		(oAt o16 p15)
+		(isLight o16)
+		(isMoveable o16)
+		(onGround o16)
+		(clear o16)
 		(upTo p15 p25)
 		(downTo p15 p5)
 		(leftTo p15 p16)
 		(rightTo p15 p14)
 		(oAt o17 p16)
-		(isHeavy o17)
+		(isLight o17)
 		(isMoveable o17)
 		(onGround o17)
 		(clear o17)
@@ -259,7 +262,11 @@
 		(downTo p17 p7)
 		(leftTo p17 p18)
 		(rightTo p17 p16)
-		(posEmpty p18)
+		(oAt o19 p18)
+		(isLight o19)
+		(isMoveable o19)
+		(onGround o19)
+		(clear o19)
 		(upTo p18 p28)
 		(downTo p18 p8)
 		(leftTo p18 p19)
@@ -272,7 +279,11 @@
 		(upTo p20 p30)
 		(downTo p20 p10)
 		(leftTo p20 p21)
-		(posEmpty p21)
+		(oAt o22 p21)
+		(isHeavy o22)
+		(isMoveable o22)
+		(onGround o22)
+		(clear o22)
 		(upTo p21 p31)
 		(downTo p21 p11)
 		(leftTo p21 p22)
@@ -283,20 +294,20 @@
 		(leftTo p22 p23)
 		(rightTo p22 p21)
 		(oAt o24 p23)
-		(isHeavy o24)
-		(isMoveable o24)
-		(onGround o24)
-		(clear o24)
 		(upTo p23 p33)
 		(downTo p23 p13)
 		(leftTo p23 p24)
 		(rightTo p23 p22)
-		(oAt o25 p24)
+		(posEmpty p24)
 		(upTo p24 p34)
 		(downTo p24 p14)
 		(leftTo p24 p25)
 		(rightTo p24 p23)
-		(posEmpty p25)
+		(oAt o26 p25)
+		(isLight o26)
+		(isMoveable o26)
+		(onGround o26)
+		(clear o26)
 		(upTo p25 p35)
 		(downTo p25 p15)
 		(leftTo p25 p26)
@@ -306,7 +317,7 @@
 		(downTo p26 p16)
 		(leftTo p26 p27)
 		(rightTo p26 p25)
-		(oAt o28 p27)
+		(posEmpty p27)
 		(upTo p27 p37)
 		(downTo p27 p17)
 		(leftTo p27 p28)
@@ -324,40 +335,36 @@
 		(upTo p30 p40)
 		(downTo p30 p20)
 		(leftTo p30 p31)
-		(oAt o32 p31)
+		(posEmpty p31)
 		(upTo p31 p41)
 		(downTo p31 p21)
 		(leftTo p31 p32)
 		(rightTo p31 p30)
 		(oAt o33 p32)
-		(isHeavy o33)
-		(isMoveable o33)
-		(onGround o33)
-		(clear o33)
 		(upTo p32 p42)
 		(downTo p32 p22)
 		(leftTo p32 p33)
 		(rightTo p32 p31)
 		(oAt o34 p33)
+		(isHeavy o34)
+		(isMoveable o34)
+		(onGround o34)
+		(clear o34)
 		(upTo p33 p43)
 		(downTo p33 p23)
 		(leftTo p33 p34)
 		(rightTo p33 p32)
-		(oAt o35 p34)
-		(isLight o35)
-		(isMoveable o35)
-		(onGround o35)
-		(clear o35)
+		(posEmpty p34)
 		(upTo p34 p44)
 		(downTo p34 p24)
 		(leftTo p34 p35)
 		(rightTo p34 p33)
-		(posEmpty p35)
+		(oAt o36 p35)
 		(upTo p35 p45)
 		(downTo p35 p25)
 		(leftTo p35 p36)
 		(rightTo p35 p34)
-		(posEmpty p36)
+		(oAt o37 p36)
 		(upTo p36 p46)
 		(downTo p36 p26)
 		(leftTo p36 p37)
@@ -367,7 +374,11 @@
 		(downTo p37 p27)
 		(leftTo p37 p38)
 		(rightTo p37 p36)
-		(posEmpty p38)
+		(oAt o39 p38)
+		(isHeavy o39)
+		(isMoveable o39)
+		(onGround o39)
+		(clear o39)
 		(upTo p38 p48)
 		(downTo p38 p28)
 		(leftTo p38 p39)
@@ -390,22 +401,22 @@
 		(downTo p42 p32)
 		(leftTo p42 p43)
 		(rightTo p42 p41)
-		(oAt o44 p43)
-		(isHeavy o44)
-		(isMoveable o44)
-		(onGround o44)
-		(clear o44)
+		(posEmpty p43)
 		(upTo p43 p53)
 		(downTo p43 p33)
 		(leftTo p43 p44)
 		(rightTo p43 p42)
-		(posEmpty p44)
+		(oAt o45 p44)
+		(isHeavy o45)
+		(isMoveable o45)
+		(onGround o45)
+		(clear o45)
 		(upTo p44 p54)
 		(downTo p44 p34)
 		(leftTo p44 p45)
 		(rightTo p44 p43)
 		(oAt o46 p45)
-		(isHeavy o46)
+		(isLight o46)
 		(isMoveable o46)
 		(onGround o46)
 		(clear o46)
@@ -450,39 +461,27 @@
 		(downTo p52 p42)
 		(leftTo p52 p53)
 		(rightTo p52 p51)
-		(oAt o54 p53)
+		(posEmpty p53)
 		(upTo p53 p63)
 		(downTo p53 p43)
 		(leftTo p53 p54)
 		(rightTo p53 p52)
 		(oAt o55 p54)
-		(isHeavy o55)
-		(isMoveable o55)
-		(onGround o55)
-		(clear o55)
 		(upTo p54 p64)
 		(downTo p54 p44)
 		(leftTo p54 p55)
 		(rightTo p54 p53)
-		(oAt o56 p55)
+		(posEmpty p55)
 		(upTo p55 p65)
 		(downTo p55 p45)
 		(leftTo p55 p56)
 		(rightTo p55 p54)
 		(oAt o57 p56)
-		(isLight o57)
-		(isMoveable o57)
-		(onGround o57)
-		(clear o57)
 		(upTo p56 p66)
 		(downTo p56 p46)
 		(leftTo p56 p57)
 		(rightTo p56 p55)
 		(oAt o58 p57)
-		(isLight o58)
-		(isMoveable o58)
-		(onGround o58)
-		(clear o58)
 		(upTo p57 p67)
 		(downTo p57 p47)
 		(leftTo p57 p58)
@@ -514,13 +513,17 @@
 		(downTo p62 p52)
 		(leftTo p62 p63)
 		(rightTo p62 p61)
-		(posEmpty p63)
+		(oAt o64 p63)
+		(isHeavy o64)
+		(isMoveable o64)
+		(onGround o64)
+		(clear o64)
 		(upTo p63 p73)
 		(downTo p63 p53)
 		(leftTo p63 p64)
 		(rightTo p63 p62)
 		(oAt o65 p64)
-		(isHeavy o65)
+		(isLight o65)
 		(isMoveable o65)
 		(onGround o65)
 		(clear o65)
@@ -528,7 +531,7 @@
 		(downTo p64 p54)
 		(leftTo p64 p65)
 		(rightTo p64 p63)
-		(oAt o66 p65)
+		(posEmpty p65)
 		(upTo p65 p75)
 		(downTo p65 p55)
 		(leftTo p65 p66)
@@ -538,12 +541,16 @@
 		(downTo p66 p56)
 		(leftTo p66 p67)
 		(rightTo p66 p65)
-		(posEmpty p67)
+		(oAt o68 p67)
 		(upTo p67 p77)
 		(downTo p67 p57)
 		(leftTo p67 p68)
 		(rightTo p67 p66)
 		(oAt o69 p68)
+		(isLight o69)
+		(isMoveable o69)
+		(onGround o69)
+		(clear o69)
 		(upTo p68 p78)
 		(downTo p68 p58)
 		(leftTo p68 p69)
@@ -556,7 +563,11 @@
 		(upTo p70 p80)
 		(downTo p70 p60)
 		(leftTo p70 p71)
-		(posEmpty p71)
+		(oAt o72 p71)
+		(isHeavy o72)
+		(isMoveable o72)
+		(onGround o72)
+		(clear o72)
 		(upTo p71 p81)
 		(downTo p71 p61)
 		(leftTo p71 p72)
@@ -622,11 +633,7 @@
 		(downTo p82 p72)
 		(leftTo p82 p83)
 		(rightTo p82 p81)
-		(oAt o84 p83)
-		(isLight o84)
-		(isMoveable o84)
-		(onGround o84)
-		(clear o84)
+		(posEmpty p83)
 		(upTo p83 p93)
 		(downTo p83 p73)
 		(leftTo p83 p84)
@@ -637,10 +644,6 @@
 		(leftTo p84 p85)
 		(rightTo p84 p83)
 		(oAt o86 p85)
-		(isLight o86)
-		(isMoveable o86)
-		(onGround o86)
-		(clear o86)
 		(upTo p85 p95)
 		(downTo p85 p75)
 		(leftTo p85 p86)
@@ -655,7 +658,7 @@
 		(downTo p87 p77)
 		(leftTo p87 p88)
 		(rightTo p87 p86)
-		(oAt o89 p88)
+		(posEmpty p88)
 		(upTo p88 p98)
 		(downTo p88 p78)
 		(leftTo p88 p89)
@@ -704,6 +707,6 @@
 		(rightTo p99 p98)
     )
     (:goal
-		(rAt r p61)
+		(rAt r p13)
     )
     )

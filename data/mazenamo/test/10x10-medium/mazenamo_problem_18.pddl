@@ -28,12 +28,13 @@
 		p12 - pos
 		o13 - obstacle
 		p13 - pos
+		o14 - obstacle
 		p14 - pos
 		p15 - pos
 		o16 - obstacle
 		p16 - pos
-		o17 - obstacle
 		p17 - pos
+		o18 - obstacle
 		p18 - pos
 		o19 - obstacle
 		p19 - pos
@@ -46,28 +47,26 @@
 		p23 - pos
 		o24 - obstacle
 		p24 - pos
+		o25 - obstacle
 		p25 - pos
 		o26 - obstacle
 		p26 - pos
 		p27 - pos
 		p28 - pos
+		o29 - obstacle
 		p29 - pos
 		o30 - obstacle
 		p30 - pos
 		o31 - obstacle
 		p31 - pos
 		p32 - pos
-		o33 - obstacle
 		p33 - pos
 		o34 - obstacle
 		p34 - pos
 		p35 - pos
-		o36 - obstacle
 		p36 - pos
-		o37 - obstacle
 		p37 - pos
 		p38 - pos
-		o39 - obstacle
 		p39 - pos
 		o40 - obstacle
 		p40 - pos
@@ -77,19 +76,20 @@
 		p42 - pos
 		p43 - pos
 		p44 - pos
-		o45 - obstacle
 		p45 - pos
-		o46 - obstacle
 		p46 - pos
+		o47 - obstacle
 		p47 - pos
-		o48 - obstacle
 		p48 - pos
+		o49 - obstacle
 		p49 - pos
 		o50 - obstacle
 		p50 - pos
 		o51 - obstacle
 		p51 - pos
+		o52 - obstacle
 		p52 - pos
+		o53 - obstacle
 		p53 - pos
 		p54 - pos
 		o55 - obstacle
@@ -97,23 +97,22 @@
 		p56 - pos
 		o57 - obstacle
 		p57 - pos
-		o58 - obstacle
 		p58 - pos
-		o59 - obstacle
 		p59 - pos
 		o60 - obstacle
 		p60 - pos
 		o61 - obstacle
 		p61 - pos
+		o62 - obstacle
 		p62 - pos
 		p63 - pos
 		o64 - obstacle
 		p64 - pos
-		o65 - obstacle
 		p65 - pos
+		o66 - obstacle
 		p66 - pos
+		o67 - obstacle
 		p67 - pos
-		o68 - obstacle
 		p68 - pos
 		o69 - obstacle
 		p69 - pos
@@ -121,13 +120,12 @@
 		p70 - pos
 		o71 - obstacle
 		p71 - pos
-		o72 - obstacle
 		p72 - pos
-		o73 - obstacle
 		p73 - pos
+		o74 - obstacle
 		p74 - pos
-		o75 - obstacle
 		p75 - pos
+		o76 - obstacle
 		p76 - pos
 		o77 - obstacle
 		p77 - pos
@@ -137,15 +135,19 @@
 		p80 - pos
 		o81 - obstacle
 		p81 - pos
+		o82 - obstacle
 		p82 - pos
 		p83 - pos
+		o84 - obstacle
 		p84 - pos
+		o85 - obstacle
 		p85 - pos
-		o86 - obstacle
 		p86 - pos
 		o87 - obstacle
 		p87 - pos
+		o88 - obstacle
 		p88 - pos
+		o89 - obstacle
 		p89 - pos
 		o90 - obstacle
 		p90 - pos
@@ -170,9 +172,9 @@
 		o100 - obstacle
     )
     (:init
-		(rAt r p81)
+		(rAt r p32)
 		(handempty)
-		(dirIsDown r)
+		(dirIsRight r)
 		(oAt o1 p0)
 		(upTo p0 p10)
 		(leftTo p0 p1)
@@ -221,7 +223,7 @@
 		(leftTo p11 p12)
 		(rightTo p11 p10)
 		(oAt o13 p12)
-		(isHeavy o13)
+		(isLight o13)
 		(isMoveable o13)
 		(onGround o13)
 		(clear o13)
@@ -229,7 +231,11 @@
 		(downTo p12 p2)
 		(leftTo p12 p13)
 		(rightTo p12 p11)
-		(posEmpty p13)
+		(oAt o14 p13)
+		(isLight o14)
+		(isMoveable o14)
+		(onGround o14)
+		(clear o14)
 		(upTo p13 p23)
 		(downTo p13 p3)
 		(leftTo p13 p14)
@@ -240,30 +246,22 @@
 		(leftTo p14 p15)
 		(rightTo p14 p13)
 		(oAt o16 p15)
-		(isLight o16)
-		(isMoveable o16)
-		(onGround o16)
-		(clear o16)
 		(upTo p15 p25)
 		(downTo p15 p5)
 		(leftTo p15 p16)
 		(rightTo p15 p14)
-		(oAt o17 p16)
-		(isLight o17)
-		(isMoveable o17)
-		(onGround o17)
-		(clear o17)
+		(posEmpty p16)
 		(upTo p16 p26)
 		(downTo p16 p6)
 		(leftTo p16 p17)
 		(rightTo p16 p15)
-		(posEmpty p17)
+		(oAt o18 p17)
 		(upTo p17 p27)
 		(downTo p17 p7)
 		(leftTo p17 p18)
 		(rightTo p17 p16)
 		(oAt o19 p18)
-		(isLight o19)
+		(isHeavy o19)
 		(isMoveable o19)
 		(onGround o19)
 		(clear o19)
@@ -280,10 +278,6 @@
 		(downTo p20 p10)
 		(leftTo p20 p21)
 		(oAt o22 p21)
-		(isHeavy o22)
-		(isMoveable o22)
-		(onGround o22)
-		(clear o22)
 		(upTo p21 p31)
 		(downTo p21 p11)
 		(leftTo p21 p22)
@@ -294,11 +288,19 @@
 		(leftTo p22 p23)
 		(rightTo p22 p21)
 		(oAt o24 p23)
+		(isHeavy o24)
+		(isMoveable o24)
+		(onGround o24)
+		(clear o24)
 		(upTo p23 p33)
 		(downTo p23 p13)
 		(leftTo p23 p24)
 		(rightTo p23 p22)
-		(posEmpty p24)
+		(oAt o25 p24)
+		(isHeavy o25)
+		(isMoveable o25)
+		(onGround o25)
+		(clear o25)
 		(upTo p24 p34)
 		(downTo p24 p14)
 		(leftTo p24 p25)
@@ -322,7 +324,7 @@
 		(downTo p27 p17)
 		(leftTo p27 p28)
 		(rightTo p27 p26)
-		(posEmpty p28)
+		(oAt o29 p28)
 		(upTo p28 p38)
 		(downTo p28 p18)
 		(leftTo p28 p29)
@@ -340,16 +342,12 @@
 		(downTo p31 p21)
 		(leftTo p31 p32)
 		(rightTo p31 p30)
-		(oAt o33 p32)
+		(posEmpty p32)
 		(upTo p32 p42)
 		(downTo p32 p22)
 		(leftTo p32 p33)
 		(rightTo p32 p31)
 		(oAt o34 p33)
-		(isHeavy o34)
-		(isMoveable o34)
-		(onGround o34)
-		(clear o34)
 		(upTo p33 p43)
 		(downTo p33 p23)
 		(leftTo p33 p34)
@@ -359,12 +357,12 @@
 		(downTo p34 p24)
 		(leftTo p34 p35)
 		(rightTo p34 p33)
-		(oAt o36 p35)
+		(posEmpty p35)
 		(upTo p35 p45)
 		(downTo p35 p25)
 		(leftTo p35 p36)
 		(rightTo p35 p34)
-		(oAt o37 p36)
+		(posEmpty p36)
 		(upTo p36 p46)
 		(downTo p36 p26)
 		(leftTo p36 p37)
@@ -374,11 +372,7 @@
 		(downTo p37 p27)
 		(leftTo p37 p38)
 		(rightTo p37 p36)
-		(oAt o39 p38)
-		(isHeavy o39)
-		(isMoveable o39)
-		(onGround o39)
-		(clear o39)
+		(posEmpty p38)
 		(upTo p38 p48)
 		(downTo p38 p28)
 		(leftTo p38 p39)
@@ -392,6 +386,10 @@
 		(downTo p40 p30)
 		(leftTo p40 p41)
 		(oAt o42 p41)
+		(isHeavy o42)
+		(isMoveable o42)
+		(onGround o42)
+		(clear o42)
 		(upTo p41 p51)
 		(downTo p41 p31)
 		(leftTo p41 p42)
@@ -406,39 +404,31 @@
 		(downTo p43 p33)
 		(leftTo p43 p44)
 		(rightTo p43 p42)
-		(oAt o45 p44)
-		(isHeavy o45)
-		(isMoveable o45)
-		(onGround o45)
-		(clear o45)
+		(posEmpty p44)
 		(upTo p44 p54)
 		(downTo p44 p34)
 		(leftTo p44 p45)
 		(rightTo p44 p43)
-		(oAt o46 p45)
-		(isLight o46)
-		(isMoveable o46)
-		(onGround o46)
-		(clear o46)
+		(posEmpty p45)
 		(upTo p45 p55)
 		(downTo p45 p35)
 		(leftTo p45 p46)
 		(rightTo p45 p44)
-		(posEmpty p46)
+		(oAt o47 p46)
+		(isLight o47)
+		(isMoveable o47)
+		(onGround o47)
+		(clear o47)
 		(upTo p46 p56)
 		(downTo p46 p36)
 		(leftTo p46 p47)
 		(rightTo p46 p45)
-		(oAt o48 p47)
-		(isHeavy o48)
-		(isMoveable o48)
-		(onGround o48)
-		(clear o48)
+		(posEmpty p47)
 		(upTo p47 p57)
 		(downTo p47 p37)
 		(leftTo p47 p48)
 		(rightTo p47 p46)
-		(posEmpty p48)
+		(oAt o49 p48)
 		(upTo p48 p58)
 		(downTo p48 p38)
 		(leftTo p48 p49)
@@ -451,12 +441,16 @@
 		(upTo p50 p60)
 		(downTo p50 p40)
 		(leftTo p50 p51)
-		(posEmpty p51)
+		(oAt o52 p51)
 		(upTo p51 p61)
 		(downTo p51 p41)
 		(leftTo p51 p52)
 		(rightTo p51 p50)
-		(posEmpty p52)
+		(oAt o53 p52)
+		(isLight o53)
+		(isMoveable o53)
+		(onGround o53)
+		(clear o53)
 		(upTo p52 p62)
 		(downTo p52 p42)
 		(leftTo p52 p53)
@@ -481,16 +475,12 @@
 		(downTo p56 p46)
 		(leftTo p56 p57)
 		(rightTo p56 p55)
-		(oAt o58 p57)
+		(posEmpty p57)
 		(upTo p57 p67)
 		(downTo p57 p47)
 		(leftTo p57 p58)
 		(rightTo p57 p56)
-		(oAt o59 p58)
-		(isLight o59)
-		(isMoveable o59)
-		(onGround o59)
-		(clear o59)
+		(posEmpty p58)
 		(upTo p58 p68)
 		(downTo p58 p48)
 		(leftTo p58 p59)
@@ -503,7 +493,7 @@
 		(upTo p60 p70)
 		(downTo p60 p50)
 		(leftTo p60 p61)
-		(posEmpty p61)
+		(oAt o62 p61)
 		(upTo p61 p71)
 		(downTo p61 p51)
 		(leftTo p61 p62)
@@ -514,34 +504,26 @@
 		(leftTo p62 p63)
 		(rightTo p62 p61)
 		(oAt o64 p63)
-		(isHeavy o64)
-		(isMoveable o64)
-		(onGround o64)
-		(clear o64)
 		(upTo p63 p73)
 		(downTo p63 p53)
 		(leftTo p63 p64)
 		(rightTo p63 p62)
-		(oAt o65 p64)
-		(isLight o65)
-		(isMoveable o65)
-		(onGround o65)
-		(clear o65)
+		(posEmpty p64)
 		(upTo p64 p74)
 		(downTo p64 p54)
 		(leftTo p64 p65)
 		(rightTo p64 p63)
-		(posEmpty p65)
+		(oAt o66 p65)
 		(upTo p65 p75)
 		(downTo p65 p55)
 		(leftTo p65 p66)
 		(rightTo p65 p64)
-		(posEmpty p66)
+		(oAt o67 p66)
 		(upTo p66 p76)
 		(downTo p66 p56)
 		(leftTo p66 p67)
 		(rightTo p66 p65)
-		(oAt o68 p67)
+		(posEmpty p67)
 		(upTo p67 p77)
 		(downTo p67 p57)
 		(leftTo p67 p68)
@@ -563,41 +545,37 @@
 		(upTo p70 p80)
 		(downTo p70 p60)
 		(leftTo p70 p71)
-		(oAt o72 p71)
-		(isHeavy o72)
-		(isMoveable o72)
-		(onGround o72)
-		(clear o72)
+		(posEmpty p71)
 		(upTo p71 p81)
 		(downTo p71 p61)
 		(leftTo p71 p72)
 		(rightTo p71 p70)
-		(oAt o73 p72)
-		(isLight o73)
-		(isMoveable o73)
-		(onGround o73)
-		(clear o73)
+		(posEmpty p72)
 		(upTo p72 p82)
 		(downTo p72 p62)
 		(leftTo p72 p73)
 		(rightTo p72 p71)
-		(posEmpty p73)
+		(oAt o74 p73)
 		(upTo p73 p83)
 		(downTo p73 p63)
 		(leftTo p73 p74)
 		(rightTo p73 p72)
-		(oAt o75 p74)
+		(posEmpty p74)
 		(upTo p74 p84)
 		(downTo p74 p64)
 		(leftTo p74 p75)
 		(rightTo p74 p73)
-		(posEmpty p75)
+		(oAt o76 p75)
+		(isLight o76)
+		(isMoveable o76)
+		(onGround o76)
+		(clear o76)
 		(upTo p75 p85)
 		(downTo p75 p65)
 		(leftTo p75 p76)
 		(rightTo p75 p74)
 		(oAt o77 p76)
-		(isLight o77)
+		(isHeavy o77)
 		(isMoveable o77)
 		(onGround o77)
 		(clear o77)
@@ -623,7 +601,11 @@
 		(upTo p80 p90)
 		(downTo p80 p70)
 		(leftTo p80 p81)
-		(posEmpty p81)
+		(oAt o82 p81)
+		(isHeavy o82)
+		(isMoveable o82)
+		(onGround o82)
+		(clear o82)
 		(upTo p81 p91)
 		(downTo p81 p71)
 		(leftTo p81 p82)
@@ -633,17 +615,25 @@
 		(downTo p82 p72)
 		(leftTo p82 p83)
 		(rightTo p82 p81)
-		(posEmpty p83)
+		(oAt o84 p83)
+		(isLight o84)
+		(isMoveable o84)
+		(onGround o84)
+		(clear o84)
 		(upTo p83 p93)
 		(downTo p83 p73)
 		(leftTo p83 p84)
 		(rightTo p83 p82)
-		(posEmpty p84)
+		(oAt o85 p84)
+		(isLight o85)
+		(isMoveable o85)
+		(onGround o85)
+		(clear o85)
 		(upTo p84 p94)
 		(downTo p84 p74)
 		(leftTo p84 p85)
 		(rightTo p84 p83)
-		(oAt o86 p85)
+		(posEmpty p85)
 		(upTo p85 p95)
 		(downTo p85 p75)
 		(leftTo p85 p86)
@@ -653,12 +643,20 @@
 		(downTo p86 p76)
 		(leftTo p86 p87)
 		(rightTo p86 p85)
-		(posEmpty p87)
+		(oAt o88 p87)
+		(isLight o88)
+		(isMoveable o88)
+		(onGround o88)
+		(clear o88)
 		(upTo p87 p97)
 		(downTo p87 p77)
 		(leftTo p87 p88)
 		(rightTo p87 p86)
-		(posEmpty p88)
+		(oAt o89 p88)
+		(isHeavy o89)
+		(isMoveable o89)
+		(onGround o89)
+		(clear o89)
 		(upTo p88 p98)
 		(downTo p88 p78)
 		(leftTo p88 p89)
@@ -707,6 +705,6 @@
 		(rightTo p99 p98)
     )
     (:goal
-		(rAt r p13)
+		(rAt r p78)
     )
     )

@@ -25,16 +25,16 @@
 		p10 - pos
 		o11 - obstacle
 		p11 - pos
+		o12 - obstacle
 		p12 - pos
-		o13 - obstacle
 		p13 - pos
 		o14 - obstacle
 		p14 - pos
+		o15 - obstacle
 		p15 - pos
-		o16 - obstacle
 		p16 - pos
+		o17 - obstacle
 		p17 - pos
-		o18 - obstacle
 		p18 - pos
 		o19 - obstacle
 		p19 - pos
@@ -42,46 +42,46 @@
 		p20 - pos
 		o21 - obstacle
 		p21 - pos
-		o22 - obstacle
 		p22 - pos
 		p23 - pos
 		o24 - obstacle
 		p24 - pos
-		o25 - obstacle
 		p25 - pos
-		o26 - obstacle
 		p26 - pos
 		p27 - pos
 		p28 - pos
-		o29 - obstacle
 		p29 - pos
 		o30 - obstacle
 		p30 - pos
 		o31 - obstacle
 		p31 - pos
 		p32 - pos
+		o33 - obstacle
 		p33 - pos
-		o34 - obstacle
 		p34 - pos
+		o35 - obstacle
 		p35 - pos
+		o36 - obstacle
 		p36 - pos
+		o37 - obstacle
 		p37 - pos
+		o38 - obstacle
 		p38 - pos
 		p39 - pos
 		o40 - obstacle
 		p40 - pos
 		o41 - obstacle
 		p41 - pos
-		o42 - obstacle
 		p42 - pos
 		p43 - pos
 		p44 - pos
+		o45 - obstacle
 		p45 - pos
+		o46 - obstacle
 		p46 - pos
 		o47 - obstacle
 		p47 - pos
 		p48 - pos
-		o49 - obstacle
 		p49 - pos
 		o50 - obstacle
 		p50 - pos
@@ -89,30 +89,29 @@
 		p51 - pos
 		o52 - obstacle
 		p52 - pos
-		o53 - obstacle
 		p53 - pos
+		o54 - obstacle
 		p54 - pos
-		o55 - obstacle
 		p55 - pos
+		o56 - obstacle
 		p56 - pos
-		o57 - obstacle
 		p57 - pos
+		o58 - obstacle
 		p58 - pos
 		p59 - pos
 		o60 - obstacle
 		p60 - pos
 		o61 - obstacle
 		p61 - pos
-		o62 - obstacle
 		p62 - pos
 		p63 - pos
-		o64 - obstacle
 		p64 - pos
 		p65 - pos
 		o66 - obstacle
 		p66 - pos
 		o67 - obstacle
 		p67 - pos
+		o68 - obstacle
 		p68 - pos
 		o69 - obstacle
 		p69 - pos
@@ -120,10 +119,11 @@
 		p70 - pos
 		o71 - obstacle
 		p71 - pos
+		o72 - obstacle
 		p72 - pos
 		p73 - pos
-		o74 - obstacle
 		p74 - pos
+		o75 - obstacle
 		p75 - pos
 		o76 - obstacle
 		p76 - pos
@@ -135,19 +135,16 @@
 		p80 - pos
 		o81 - obstacle
 		p81 - pos
-		o82 - obstacle
 		p82 - pos
+		o83 - obstacle
 		p83 - pos
-		o84 - obstacle
 		p84 - pos
-		o85 - obstacle
 		p85 - pos
 		p86 - pos
 		o87 - obstacle
 		p87 - pos
 		o88 - obstacle
 		p88 - pos
-		o89 - obstacle
 		p89 - pos
 		o90 - obstacle
 		p90 - pos
@@ -172,9 +169,9 @@
 		o100 - obstacle
     )
     (:init
-		(rAt r p32)
+		(rAt r p38)
 		(handempty)
-		(dirIsRight r)
+		(dirIsUp r)
 		(oAt o1 p0)
 		(upTo p0 p10)
 		(leftTo p0 p1)
@@ -217,16 +214,12 @@
 		(upTo p10 p20)
 		(downTo p10 p0)
 		(leftTo p10 p11)
-		(posEmpty p11)
+		(oAt o12 p11)
 		(upTo p11 p21)
 		(downTo p11 p1)
 		(leftTo p11 p12)
 		(rightTo p11 p10)
-		(oAt o13 p12)
-		(isLight o13)
-		(isMoveable o13)
-		(onGround o13)
-		(clear o13)
+		(posEmpty p12)
 		(upTo p12 p22)
 		(downTo p12 p2)
 		(leftTo p12 p13)
@@ -240,22 +233,30 @@
 		(downTo p13 p3)
 		(leftTo p13 p14)
 		(rightTo p13 p12)
-		(posEmpty p14)
+		(oAt o15 p14)
+		(isHeavy o15)
+		(isMoveable o15)
+		(onGround o15)
+		(clear o15)
 		(upTo p14 p24)
 		(downTo p14 p4)
 		(leftTo p14 p15)
 		(rightTo p14 p13)
-		(oAt o16 p15)
+		(posEmpty p15)
 		(upTo p15 p25)
 		(downTo p15 p5)
 		(leftTo p15 p16)
 		(rightTo p15 p14)
-		(posEmpty p16)
+		(oAt o17 p16)
+		(isHeavy o17)
+		(isMoveable o17)
+		(onGround o17)
+		(clear o17)
 		(upTo p16 p26)
 		(downTo p16 p6)
 		(leftTo p16 p17)
 		(rightTo p16 p15)
-		(oAt o18 p17)
+		(posEmpty p17)
 		(upTo p17 p27)
 		(downTo p17 p7)
 		(leftTo p17 p18)
@@ -277,7 +278,7 @@
 		(upTo p20 p30)
 		(downTo p20 p10)
 		(leftTo p20 p21)
-		(oAt o22 p21)
+		(posEmpty p21)
 		(upTo p21 p31)
 		(downTo p21 p11)
 		(leftTo p21 p22)
@@ -288,28 +289,16 @@
 		(leftTo p22 p23)
 		(rightTo p22 p21)
 		(oAt o24 p23)
-		(isHeavy o24)
-		(isMoveable o24)
-		(onGround o24)
-		(clear o24)
 		(upTo p23 p33)
 		(downTo p23 p13)
 		(leftTo p23 p24)
 		(rightTo p23 p22)
-		(oAt o25 p24)
-		(isHeavy o25)
-		(isMoveable o25)
-		(onGround o25)
-		(clear o25)
+		(posEmpty p24)
 		(upTo p24 p34)
 		(downTo p24 p14)
 		(leftTo p24 p25)
 		(rightTo p24 p23)
-		(oAt o26 p25)
-		(isLight o26)
-		(isMoveable o26)
-		(onGround o26)
-		(clear o26)
+		(posEmpty p25)
 		(upTo p25 p35)
 		(downTo p25 p15)
 		(leftTo p25 p26)
@@ -324,7 +313,7 @@
 		(downTo p27 p17)
 		(leftTo p27 p28)
 		(rightTo p27 p26)
-		(oAt o29 p28)
+		(posEmpty p28)
 		(upTo p28 p38)
 		(downTo p28 p18)
 		(leftTo p28 p29)
@@ -342,32 +331,40 @@
 		(downTo p31 p21)
 		(leftTo p31 p32)
 		(rightTo p31 p30)
-		(posEmpty p32)
+		(oAt o33 p32)
 		(upTo p32 p42)
 		(downTo p32 p22)
 		(leftTo p32 p33)
 		(rightTo p32 p31)
-		(oAt o34 p33)
+		(posEmpty p33)
 		(upTo p33 p43)
 		(downTo p33 p23)
 		(leftTo p33 p34)
 		(rightTo p33 p32)
-		(posEmpty p34)
+		(oAt o35 p34)
 		(upTo p34 p44)
 		(downTo p34 p24)
 		(leftTo p34 p35)
 		(rightTo p34 p33)
-		(posEmpty p35)
+		(oAt o36 p35)
 		(upTo p35 p45)
 		(downTo p35 p25)
 		(leftTo p35 p36)
 		(rightTo p35 p34)
-		(posEmpty p36)
+		(oAt o37 p36)
+		(isHeavy o37)
+		(isMoveable o37)
+		(onGround o37)
+		(clear o37)
 		(upTo p36 p46)
 		(downTo p36 p26)
 		(leftTo p36 p37)
 		(rightTo p36 p35)
-		(posEmpty p37)
+		(oAt o38 p37)
+		(isLight o38)
+		(isMoveable o38)
+		(onGround o38)
+		(clear o38)
 		(upTo p37 p47)
 		(downTo p37 p27)
 		(leftTo p37 p38)
@@ -385,11 +382,7 @@
 		(upTo p40 p50)
 		(downTo p40 p30)
 		(leftTo p40 p41)
-		(oAt o42 p41)
-		(isHeavy o42)
-		(isMoveable o42)
-		(onGround o42)
-		(clear o42)
+		(posEmpty p41)
 		(upTo p41 p51)
 		(downTo p41 p31)
 		(leftTo p41 p42)
@@ -404,18 +397,26 @@
 		(downTo p43 p33)
 		(leftTo p43 p44)
 		(rightTo p43 p42)
-		(posEmpty p44)
+		(oAt o45 p44)
+		(isLight o45)
+		(isMoveable o45)
+		(onGround o45)
+		(clear o45)
 		(upTo p44 p54)
 		(downTo p44 p34)
 		(leftTo p44 p45)
 		(rightTo p44 p43)
-		(posEmpty p45)
+		(oAt o46 p45)
+		(isLight o46)
+		(isMoveable o46)
+		(onGround o46)
+		(clear o46)
 		(upTo p45 p55)
 		(downTo p45 p35)
 		(leftTo p45 p46)
 		(rightTo p45 p44)
 		(oAt o47 p46)
-		(isLight o47)
+		(isHeavy o47)
 		(isMoveable o47)
 		(onGround o47)
 		(clear o47)
@@ -428,7 +429,7 @@
 		(downTo p47 p37)
 		(leftTo p47 p48)
 		(rightTo p47 p46)
-		(oAt o49 p48)
+		(posEmpty p48)
 		(upTo p48 p58)
 		(downTo p48 p38)
 		(leftTo p48 p49)
@@ -442,40 +443,44 @@
 		(downTo p50 p40)
 		(leftTo p50 p51)
 		(oAt o52 p51)
+		(isHeavy o52)
+		(isMoveable o52)
+		(onGround o52)
+		(clear o52)
 		(upTo p51 p61)
 		(downTo p51 p41)
 		(leftTo p51 p52)
 		(rightTo p51 p50)
-		(oAt o53 p52)
-		(isLight o53)
-		(isMoveable o53)
-		(onGround o53)
-		(clear o53)
+		(posEmpty p52)
 		(upTo p52 p62)
 		(downTo p52 p42)
 		(leftTo p52 p53)
 		(rightTo p52 p51)
-		(posEmpty p53)
+		(oAt o54 p53)
 		(upTo p53 p63)
 		(downTo p53 p43)
 		(leftTo p53 p54)
 		(rightTo p53 p52)
-		(oAt o55 p54)
+		(posEmpty p54)
 		(upTo p54 p64)
 		(downTo p54 p44)
 		(leftTo p54 p55)
 		(rightTo p54 p53)
-		(posEmpty p55)
+		(oAt o56 p55)
 		(upTo p55 p65)
 		(downTo p55 p45)
 		(leftTo p55 p56)
 		(rightTo p55 p54)
-		(oAt o57 p56)
+		(posEmpty p56)
 		(upTo p56 p66)
 		(downTo p56 p46)
 		(leftTo p56 p57)
 		(rightTo p56 p55)
-		(posEmpty p57)
+		(oAt o58 p57)
+		(isLight o58)
+		(isMoveable o58)
+		(onGround o58)
+		(clear o58)
 		(upTo p57 p67)
 		(downTo p57 p47)
 		(leftTo p57 p58)
@@ -493,7 +498,7 @@
 		(upTo p60 p70)
 		(downTo p60 p50)
 		(leftTo p60 p61)
-		(oAt o62 p61)
+		(posEmpty p61)
 		(upTo p61 p71)
 		(downTo p61 p51)
 		(leftTo p61 p62)
@@ -503,7 +508,7 @@
 		(downTo p62 p52)
 		(leftTo p62 p63)
 		(rightTo p62 p61)
-		(oAt o64 p63)
+		(posEmpty p63)
 		(upTo p63 p73)
 		(downTo p63 p53)
 		(leftTo p63 p64)
@@ -514,22 +519,34 @@
 		(leftTo p64 p65)
 		(rightTo p64 p63)
 		(oAt o66 p65)
+		(isLight o66)
+		(isMoveable o66)
+		(onGround o66)
+		(clear o66)
 		(upTo p65 p75)
 		(downTo p65 p55)
 		(leftTo p65 p66)
 		(rightTo p65 p64)
 		(oAt o67 p66)
+		(isLight o67)
+		(isMoveable o67)
+		(onGround o67)
+		(clear o67)
 		(upTo p66 p76)
 		(downTo p66 p56)
 		(leftTo p66 p67)
 		(rightTo p66 p65)
-		(posEmpty p67)
+		(oAt o68 p67)
+		(isLight o68)
+		(isMoveable o68)
+		(onGround o68)
+		(clear o68)
 		(upTo p67 p77)
 		(downTo p67 p57)
 		(leftTo p67 p68)
 		(rightTo p67 p66)
 		(oAt o69 p68)
-		(isLight o69)
+		(isHeavy o69)
 		(isMoveable o69)
 		(onGround o69)
 		(clear o69)
@@ -545,7 +562,11 @@
 		(upTo p70 p80)
 		(downTo p70 p60)
 		(leftTo p70 p71)
-		(posEmpty p71)
+		(oAt o72 p71)
+		(isLight o72)
+		(isMoveable o72)
+		(onGround o72)
+		(clear o72)
 		(upTo p71 p81)
 		(downTo p71 p61)
 		(leftTo p71 p72)
@@ -555,27 +576,27 @@
 		(downTo p72 p62)
 		(leftTo p72 p73)
 		(rightTo p72 p71)
-		(oAt o74 p73)
+		(posEmpty p73)
 		(upTo p73 p83)
 		(downTo p73 p63)
 		(leftTo p73 p74)
 		(rightTo p73 p72)
-		(posEmpty p74)
+		(oAt o75 p74)
+		(isLight o75)
+		(isMoveable o75)
+		(onGround o75)
+		(clear o75)
 		(upTo p74 p84)
 		(downTo p74 p64)
 		(leftTo p74 p75)
 		(rightTo p74 p73)
 		(oAt o76 p75)
-		(isLight o76)
-		(isMoveable o76)
-		(onGround o76)
-		(clear o76)
 		(upTo p75 p85)
 		(downTo p75 p65)
 		(leftTo p75 p76)
 		(rightTo p75 p74)
 		(oAt o77 p76)
-		(isHeavy o77)
+		(isLight o77)
 		(isMoveable o77)
 		(onGround o77)
 		(clear o77)
@@ -601,34 +622,26 @@
 		(upTo p80 p90)
 		(downTo p80 p70)
 		(leftTo p80 p81)
-		(oAt o82 p81)
-		(isHeavy o82)
-		(isMoveable o82)
-		(onGround o82)
-		(clear o82)
+		(posEmpty p81)
 		(upTo p81 p91)
 		(downTo p81 p71)
 		(leftTo p81 p82)
 		(rightTo p81 p80)
-		(posEmpty p82)
+		(oAt o83 p82)
+		(isLight o83)
+		(isMoveable o83)
+		(onGround o83)
+		(clear o83)
 		(upTo p82 p92)
 		(downTo p82 p72)
 		(leftTo p82 p83)
 		(rightTo p82 p81)
-		(oAt o84 p83)
-		(isLight o84)
-		(isMoveable o84)
-		(onGround o84)
-		(clear o84)
+		(posEmpty p83)
 		(upTo p83 p93)
 		(downTo p83 p73)
 		(leftTo p83 p84)
 		(rightTo p83 p82)
-		(oAt o85 p84)
-		(isLight o85)
-		(isMoveable o85)
-		(onGround o85)
-		(clear o85)
+		(posEmpty p84)
 		(upTo p84 p94)
 		(downTo p84 p74)
 		(leftTo p84 p85)
@@ -639,6 +652,10 @@
 		(leftTo p85 p86)
 		(rightTo p85 p84)
 		(oAt o87 p86)
+		(isLight o87)
+		(isMoveable o87)
+		(onGround o87)
+		(clear o87)
 		(upTo p86 p96)
 		(downTo p86 p76)
 		(leftTo p86 p87)
@@ -652,11 +669,7 @@
 		(downTo p87 p77)
 		(leftTo p87 p88)
 		(rightTo p87 p86)
-		(oAt o89 p88)
-		(isHeavy o89)
-		(isMoveable o89)
-		(onGround o89)
-		(clear o89)
+		(posEmpty p88)
 		(upTo p88 p98)
 		(downTo p88 p78)
 		(leftTo p88 p89)
@@ -705,6 +718,6 @@
 		(rightTo p99 p98)
     )
     (:goal
-		(rAt r p78)
+		(rAt r p83)
     )
     )

@@ -25,17 +25,17 @@
 		p10 - pos
 		o11 - obstacle
 		p11 - pos
+		o12 - obstacle
 		p12 - pos
-		o13 - obstacle
 		p13 - pos
-		o14 - obstacle
 		p14 - pos
 		p15 - pos
 		o16 - obstacle
 		p16 - pos
+		o17 - obstacle
 		p17 - pos
-		o18 - obstacle
 		p18 - pos
+		o19 - obstacle
 		p19 - pos
 		o20 - obstacle
 		p20 - pos
@@ -43,13 +43,13 @@
 		p21 - pos
 		p22 - pos
 		p23 - pos
+		o24 - obstacle
 		p24 - pos
 		o25 - obstacle
 		p25 - pos
-		o26 - obstacle
 		p26 - pos
-		o27 - obstacle
 		p27 - pos
+		o28 - obstacle
 		p28 - pos
 		p29 - pos
 		o30 - obstacle
@@ -57,31 +57,30 @@
 		o31 - obstacle
 		p31 - pos
 		p32 - pos
+		o33 - obstacle
 		p33 - pos
 		p34 - pos
-		o35 - obstacle
 		p35 - pos
-		o36 - obstacle
 		p36 - pos
+		o37 - obstacle
 		p37 - pos
-		o38 - obstacle
 		p38 - pos
 		p39 - pos
 		o40 - obstacle
 		p40 - pos
 		o41 - obstacle
 		p41 - pos
-		o42 - obstacle
 		p42 - pos
-		o43 - obstacle
 		p43 - pos
+		o44 - obstacle
 		p44 - pos
-		o45 - obstacle
 		p45 - pos
 		p46 - pos
 		o47 - obstacle
 		p47 - pos
+		o48 - obstacle
 		p48 - pos
+		o49 - obstacle
 		p49 - pos
 		o50 - obstacle
 		p50 - pos
@@ -91,9 +90,12 @@
 		p53 - pos
 		o54 - obstacle
 		p54 - pos
+		o55 - obstacle
 		p55 - pos
 		p56 - pos
+		o57 - obstacle
 		p57 - pos
+		o58 - obstacle
 		p58 - pos
 		o59 - obstacle
 		p59 - pos
@@ -102,41 +104,40 @@
 		o61 - obstacle
 		p61 - pos
 		p62 - pos
+		o63 - obstacle
 		p63 - pos
+		o64 - obstacle
 		p64 - pos
-		o65 - obstacle
 		p65 - pos
-		o66 - obstacle
 		p66 - pos
 		p67 - pos
+		o68 - obstacle
 		p68 - pos
+		o69 - obstacle
 		p69 - pos
 		o70 - obstacle
 		p70 - pos
 		o71 - obstacle
 		p71 - pos
-		o72 - obstacle
 		p72 - pos
 		p73 - pos
 		p74 - pos
 		p75 - pos
-		o76 - obstacle
 		p76 - pos
+		o77 - obstacle
 		p77 - pos
 		o78 - obstacle
 		p78 - pos
-		o79 - obstacle
 		p79 - pos
 		o80 - obstacle
 		p80 - pos
 		o81 - obstacle
 		p81 - pos
+		o82 - obstacle
 		p82 - pos
 		p83 - pos
-		o84 - obstacle
 		p84 - pos
 		p85 - pos
-		o86 - obstacle
 		p86 - pos
 		p87 - pos
 		p88 - pos
@@ -165,9 +166,9 @@
 		o100 - obstacle
     )
     (:init
-		(rAt r p47)
+		(rAt r p31)
 		(handempty)
-		(dirIsUp r)
+		(dirIsDown r)
 		(oAt o1 p0)
 		(upTo p0 p10)
 		(leftTo p0 p1)
@@ -210,21 +211,21 @@
 		(upTo p10 p20)
 		(downTo p10 p0)
 		(leftTo p10 p11)
-		(posEmpty p11)
+		(oAt o12 p11)
+		(isLight o12)
+		(isMoveable o12)
+		(onGround o12)
+		(clear o12)
 		(upTo p11 p21)
 		(downTo p11 p1)
 		(leftTo p11 p12)
 		(rightTo p11 p10)
-		(oAt o13 p12)
+		(posEmpty p12)
 		(upTo p12 p22)
 		(downTo p12 p2)
 		(leftTo p12 p13)
 		(rightTo p12 p11)
-		(oAt o14 p13)
-		(isHeavy o14)
-		(isMoveable o14)
-		(onGround o14)
-		(clear o14)
+		(posEmpty p13)
 		(upTo p13 p23)
 		(downTo p13 p3)
 		(leftTo p13 p14)
@@ -239,21 +240,25 @@
 		(downTo p15 p5)
 		(leftTo p15 p16)
 		(rightTo p15 p14)
-		(posEmpty p16)
+		(oAt o17 p16)
+		(isHeavy o17)
+		(isMoveable o17)
+		(onGround o17)
+		(clear o17)
 		(upTo p16 p26)
 		(downTo p16 p6)
 		(leftTo p16 p17)
 		(rightTo p16 p15)
-		(oAt o18 p17)
-		(isLight o18)
-		(isMoveable o18)
-		(onGround o18)
-		(clear o18)
+		(posEmpty p17)
 		(upTo p17 p27)
 		(downTo p17 p7)
 		(leftTo p17 p18)
 		(rightTo p17 p16)
-		(posEmpty p18)
+		(oAt o19 p18)
+		(isLight o19)
+		(isMoveable o19)
+		(onGround o19)
+		(clear o19)
 		(upTo p18 p28)
 		(downTo p18 p8)
 		(leftTo p18 p19)
@@ -276,35 +281,31 @@
 		(downTo p22 p12)
 		(leftTo p22 p23)
 		(rightTo p22 p21)
-		(posEmpty p23)
+		(oAt o24 p23)
 		(upTo p23 p33)
 		(downTo p23 p13)
 		(leftTo p23 p24)
 		(rightTo p23 p22)
 		(oAt o25 p24)
-		(isLight o25)
-		(isMoveable o25)
-		(onGround o25)
-		(clear o25)
 		(upTo p24 p34)
 		(downTo p24 p14)
 		(leftTo p24 p25)
 		(rightTo p24 p23)
-		(oAt o26 p25)
-		(isLight o26)
-		(isMoveable o26)
-		(onGround o26)
-		(clear o26)
+		(posEmpty p25)
 		(upTo p25 p35)
 		(downTo p25 p15)
 		(leftTo p25 p26)
 		(rightTo p25 p24)
-		(oAt o27 p26)
+		(posEmpty p26)
 		(upTo p26 p36)
 		(downTo p26 p16)
 		(leftTo p26 p27)
 		(rightTo p26 p25)
-		(posEmpty p27)
+		(oAt o28 p27)
+		(isHeavy o28)
+		(isMoveable o28)
+		(onGround o28)
+		(clear o28)
 		(upTo p27 p37)
 		(downTo p27 p17)
 		(leftTo p27 p28)
@@ -327,7 +328,11 @@
 		(downTo p31 p21)
 		(leftTo p31 p32)
 		(rightTo p31 p30)
-		(posEmpty p32)
+		(oAt o33 p32)
+		(isHeavy o33)
+		(isMoveable o33)
+		(onGround o33)
+		(clear o33)
 		(upTo p32 p42)
 		(downTo p32 p22)
 		(leftTo p32 p33)
@@ -337,22 +342,22 @@
 		(downTo p33 p23)
 		(leftTo p33 p34)
 		(rightTo p33 p32)
-		(oAt o35 p34)
+		(posEmpty p34)
 		(upTo p34 p44)
 		(downTo p34 p24)
 		(leftTo p34 p35)
 		(rightTo p34 p33)
-		(oAt o36 p35)
+		(posEmpty p35)
 		(upTo p35 p45)
 		(downTo p35 p25)
 		(leftTo p35 p36)
 		(rightTo p35 p34)
-		(posEmpty p36)
+		(oAt o37 p36)
 		(upTo p36 p46)
 		(downTo p36 p26)
 		(leftTo p36 p37)
 		(rightTo p36 p35)
-		(oAt o38 p37)
+		(posEmpty p37)
 		(upTo p37 p47)
 		(downTo p37 p27)
 		(leftTo p37 p38)
@@ -370,34 +375,26 @@
 		(upTo p40 p50)
 		(downTo p40 p30)
 		(leftTo p40 p41)
-		(oAt o42 p41)
-		(isHeavy o42)
-		(isMoveable o42)
-		(onGround o42)
-		(clear o42)
+		(posEmpty p41)
 		(upTo p41 p51)
 		(downTo p41 p31)
 		(leftTo p41 p42)
 		(rightTo p41 p40)
-		(oAt o43 p42)
-		(isLight o43)
-		(isMoveable o43)
-		(onGround o43)
-		(clear o43)
+		(posEmpty p42)
 		(upTo p42 p52)
 		(downTo p42 p32)
 		(leftTo p42 p43)
 		(rightTo p42 p41)
-		(posEmpty p43)
+		(oAt o44 p43)
+		(isHeavy o44)
+		(isMoveable o44)
+		(onGround o44)
+		(clear o44)
 		(upTo p43 p53)
 		(downTo p43 p33)
 		(leftTo p43 p44)
 		(rightTo p43 p42)
-		(oAt o45 p44)
-		(isLight o45)
-		(isMoveable o45)
-		(onGround o45)
-		(clear o45)
+		(posEmpty p44)
 		(upTo p44 p54)
 		(downTo p44 p34)
 		(leftTo p44 p45)
@@ -408,20 +405,24 @@
 		(leftTo p45 p46)
 		(rightTo p45 p44)
 		(oAt o47 p46)
-		(isHeavy o47)
-		(isMoveable o47)
-		(onGround o47)
-		(clear o47)
 		(upTo p46 p56)
 		(downTo p46 p36)
 		(leftTo p46 p47)
 		(rightTo p46 p45)
-		(posEmpty p47)
+		(oAt o48 p47)
+		(isHeavy o48)
+		(isMoveable o48)
+		(onGround o48)
+		(clear o48)
 		(upTo p47 p57)
 		(downTo p47 p37)
 		(leftTo p47 p48)
 		(rightTo p47 p46)
-		(posEmpty p48)
+		(oAt o49 p48)
+		(isHeavy o49)
+		(isMoveable o49)
+		(onGround o49)
+		(clear o49)
 		(upTo p48 p58)
 		(downTo p48 p38)
 		(leftTo p48 p49)
@@ -445,15 +446,11 @@
 		(leftTo p52 p53)
 		(rightTo p52 p51)
 		(oAt o54 p53)
-		(isLight o54)
-		(isMoveable o54)
-		(onGround o54)
-		(clear o54)
 		(upTo p53 p63)
 		(downTo p53 p43)
 		(leftTo p53 p54)
 		(rightTo p53 p52)
-		(posEmpty p54)
+		(oAt o55 p54)
 		(upTo p54 p64)
 		(downTo p54 p44)
 		(leftTo p54 p55)
@@ -463,18 +460,22 @@
 		(downTo p55 p45)
 		(leftTo p55 p56)
 		(rightTo p55 p54)
-		(posEmpty p56)
+		(oAt o57 p56)
 		(upTo p56 p66)
 		(downTo p56 p46)
 		(leftTo p56 p57)
 		(rightTo p56 p55)
-		(posEmpty p57)
+		(oAt o58 p57)
+		(isHeavy o58)
+		(isMoveable o58)
+		(onGround o58)
+		(clear o58)
 		(upTo p57 p67)
 		(downTo p57 p47)
 		(leftTo p57 p58)
 		(rightTo p57 p56)
 		(oAt o59 p58)
-		(isHeavy o59)
+		(isLight o59)
 		(isMoveable o59)
 		(onGround o59)
 		(clear o59)
@@ -495,26 +496,26 @@
 		(downTo p61 p51)
 		(leftTo p61 p62)
 		(rightTo p61 p60)
-		(posEmpty p62)
+		(oAt o63 p62)
+		(isLight o63)
+		(isMoveable o63)
+		(onGround o63)
+		(clear o63)
 		(upTo p62 p72)
 		(downTo p62 p52)
 		(leftTo p62 p63)
 		(rightTo p62 p61)
-		(posEmpty p63)
+		(oAt o64 p63)
 		(upTo p63 p73)
 		(downTo p63 p53)
 		(leftTo p63 p64)
 		(rightTo p63 p62)
-		(oAt o65 p64)
+		(posEmpty p64)
 		(upTo p64 p74)
 		(downTo p64 p54)
 		(leftTo p64 p65)
 		(rightTo p64 p63)
-		(oAt o66 p65)
-		(isHeavy o66)
-		(isMoveable o66)
-		(onGround o66)
-		(clear o66)
+		(posEmpty p65)
 		(upTo p65 p75)
 		(downTo p65 p55)
 		(leftTo p65 p66)
@@ -524,12 +525,20 @@
 		(downTo p66 p56)
 		(leftTo p66 p67)
 		(rightTo p66 p65)
-		(posEmpty p67)
+		(oAt o68 p67)
+		(isLight o68)
+		(isMoveable o68)
+		(onGround o68)
+		(clear o68)
 		(upTo p67 p77)
 		(downTo p67 p57)
 		(leftTo p67 p68)
 		(rightTo p67 p66)
-		(posEmpty p68)
+		(oAt o69 p68)
+		(isLight o69)
+		(isMoveable o69)
+		(onGround o69)
+		(clear o69)
 		(upTo p68 p78)
 		(downTo p68 p58)
 		(leftTo p68 p69)
@@ -542,11 +551,7 @@
 		(upTo p70 p80)
 		(downTo p70 p60)
 		(leftTo p70 p71)
-		(oAt o72 p71)
-		(isLight o72)
-		(isMoveable o72)
-		(onGround o72)
-		(clear o72)
+		(posEmpty p71)
 		(upTo p71 p81)
 		(downTo p71 p61)
 		(leftTo p71 p72)
@@ -566,22 +571,22 @@
 		(downTo p74 p64)
 		(leftTo p74 p75)
 		(rightTo p74 p73)
-		(oAt o76 p75)
-		(isLight o76)
-		(isMoveable o76)
-		(onGround o76)
-		(clear o76)
+		(posEmpty p75)
 		(upTo p75 p85)
 		(downTo p75 p65)
 		(leftTo p75 p76)
 		(rightTo p75 p74)
-		(posEmpty p76)
+		(oAt o77 p76)
+		(isHeavy o77)
+		(isMoveable o77)
+		(onGround o77)
+		(clear o77)
 		(upTo p76 p86)
 		(downTo p76 p66)
 		(leftTo p76 p77)
 		(rightTo p76 p75)
 		(oAt o78 p77)
-		(isLight o78)
+		(isHeavy o78)
 		(isMoveable o78)
 		(onGround o78)
 		(clear o78)
@@ -589,7 +594,7 @@
 		(downTo p77 p67)
 		(leftTo p77 p78)
 		(rightTo p77 p76)
-		(oAt o79 p78)
+		(posEmpty p78)
 		(upTo p78 p88)
 		(downTo p78 p68)
 		(leftTo p78 p79)
@@ -602,7 +607,7 @@
 		(upTo p80 p90)
 		(downTo p80 p70)
 		(leftTo p80 p81)
-		(posEmpty p81)
+		(oAt o82 p81)
 		(upTo p81 p91)
 		(downTo p81 p71)
 		(leftTo p81 p82)
@@ -612,7 +617,7 @@
 		(downTo p82 p72)
 		(leftTo p82 p83)
 		(rightTo p82 p81)
-		(oAt o84 p83)
+		(posEmpty p83)
 		(upTo p83 p93)
 		(downTo p83 p73)
 		(leftTo p83 p84)
@@ -622,11 +627,7 @@
 		(downTo p84 p74)
 		(leftTo p84 p85)
 		(rightTo p84 p83)
-		(oAt o86 p85)
-		(isLight o86)
-		(isMoveable o86)
-		(onGround o86)
-		(clear o86)
+		(posEmpty p85)
 		(upTo p85 p95)
 		(downTo p85 p75)
 		(leftTo p85 p86)
@@ -642,6 +643,10 @@
 		(leftTo p87 p88)
 		(rightTo p87 p86)
 		(oAt o89 p88)
+		(isLight o89)
+		(isMoveable o89)
+		(onGround o89)
+		(clear o89)
 		(upTo p88 p98)
 		(downTo p88 p78)
 		(leftTo p88 p89)
@@ -690,6 +695,6 @@
 		(rightTo p99 p98)
     )
     (:goal
-		(rAt r p16)
+		(rAt r p84)
     )
     )

@@ -27,15 +27,17 @@
 		p11 - pos
 		o12 - obstacle
 		p12 - pos
+		o13 - obstacle
 		p13 - pos
 		p14 - pos
+		o15 - obstacle
 		p15 - pos
 		o16 - obstacle
 		p16 - pos
 		o17 - obstacle
 		p17 - pos
+		o18 - obstacle
 		p18 - pos
-		o19 - obstacle
 		p19 - pos
 		o20 - obstacle
 		p20 - pos
@@ -43,14 +45,13 @@
 		p21 - pos
 		p22 - pos
 		p23 - pos
-		o24 - obstacle
 		p24 - pos
-		o25 - obstacle
 		p25 - pos
 		p26 - pos
+		o27 - obstacle
 		p27 - pos
-		o28 - obstacle
 		p28 - pos
+		o29 - obstacle
 		p29 - pos
 		o30 - obstacle
 		p30 - pos
@@ -59,26 +60,31 @@
 		p32 - pos
 		o33 - obstacle
 		p33 - pos
+		o34 - obstacle
 		p34 - pos
 		p35 - pos
+		o36 - obstacle
 		p36 - pos
 		o37 - obstacle
 		p37 - pos
 		p38 - pos
+		o39 - obstacle
 		p39 - pos
 		o40 - obstacle
 		p40 - pos
 		o41 - obstacle
 		p41 - pos
+		o42 - obstacle
 		p42 - pos
+		o43 - obstacle
 		p43 - pos
 		o44 - obstacle
 		p44 - pos
 		p45 - pos
+		o46 - obstacle
 		p46 - pos
 		o47 - obstacle
 		p47 - pos
-		o48 - obstacle
 		p48 - pos
 		o49 - obstacle
 		p49 - pos
@@ -90,14 +96,12 @@
 		p53 - pos
 		o54 - obstacle
 		p54 - pos
-		o55 - obstacle
 		p55 - pos
+		o56 - obstacle
 		p56 - pos
-		o57 - obstacle
 		p57 - pos
 		o58 - obstacle
 		p58 - pos
-		o59 - obstacle
 		p59 - pos
 		o60 - obstacle
 		p60 - pos
@@ -111,7 +115,6 @@
 		p65 - pos
 		p66 - pos
 		p67 - pos
-		o68 - obstacle
 		p68 - pos
 		o69 - obstacle
 		p69 - pos
@@ -119,29 +122,33 @@
 		p70 - pos
 		o71 - obstacle
 		p71 - pos
+		o72 - obstacle
 		p72 - pos
+		o73 - obstacle
 		p73 - pos
 		p74 - pos
+		o75 - obstacle
 		p75 - pos
+		o76 - obstacle
 		p76 - pos
 		o77 - obstacle
 		p77 - pos
-		o78 - obstacle
 		p78 - pos
 		p79 - pos
 		o80 - obstacle
 		p80 - pos
 		o81 - obstacle
 		p81 - pos
-		o82 - obstacle
 		p82 - pos
+		o83 - obstacle
 		p83 - pos
+		o84 - obstacle
 		p84 - pos
+		o85 - obstacle
 		p85 - pos
 		p86 - pos
 		p87 - pos
 		p88 - pos
-		o89 - obstacle
 		p89 - pos
 		o90 - obstacle
 		p90 - pos
@@ -166,9 +173,9 @@
 		o100 - obstacle
     )
     (:init
-		(rAt r p31)
+		(rAt r p23)
 		(handempty)
-		(dirIsDown r)
+		(dirIsUp r)
 		(oAt o1 p0)
 		(upTo p0 p10)
 		(leftTo p0 p1)
@@ -212,7 +219,7 @@
 		(downTo p10 p0)
 		(leftTo p10 p11)
 		(oAt o12 p11)
-		(isLight o12)
+		(isHeavy o12)
 		(isMoveable o12)
 		(onGround o12)
 		(clear o12)
@@ -220,7 +227,11 @@
 		(downTo p11 p1)
 		(leftTo p11 p12)
 		(rightTo p11 p10)
-		(posEmpty p12)
+		(oAt o13 p12)
+		(isLight o13)
+		(isMoveable o13)
+		(onGround o13)
+		(clear o13)
 		(upTo p12 p22)
 		(downTo p12 p2)
 		(leftTo p12 p13)
@@ -230,7 +241,11 @@
 		(downTo p13 p3)
 		(leftTo p13 p14)
 		(rightTo p13 p12)
-		(posEmpty p14)
+		(oAt o15 p14)
+		(isLight o15)
+		(isMoveable o15)
+		(onGround o15)
+		(clear o15)
 		(upTo p14 p24)
 		(downTo p14 p4)
 		(leftTo p14 p15)
@@ -241,7 +256,7 @@
 		(leftTo p15 p16)
 		(rightTo p15 p14)
 		(oAt o17 p16)
-		(isHeavy o17)
+		(isLight o17)
 		(isMoveable o17)
 		(onGround o17)
 		(clear o17)
@@ -249,16 +264,12 @@
 		(downTo p16 p6)
 		(leftTo p16 p17)
 		(rightTo p16 p15)
-		(posEmpty p17)
+		(oAt o18 p17)
 		(upTo p17 p27)
 		(downTo p17 p7)
 		(leftTo p17 p18)
 		(rightTo p17 p16)
-		(oAt o19 p18)
-		(isLight o19)
-		(isMoveable o19)
-		(onGround o19)
-		(clear o19)
+		(posEmpty p18)
 		(upTo p18 p28)
 		(downTo p18 p8)
 		(leftTo p18 p19)
@@ -281,12 +292,12 @@
 		(downTo p22 p12)
 		(leftTo p22 p23)
 		(rightTo p22 p21)
-		(oAt o24 p23)
+		(posEmpty p23)
 		(upTo p23 p33)
 		(downTo p23 p13)
 		(leftTo p23 p24)
 		(rightTo p23 p22)
-		(oAt o25 p24)
+		(posEmpty p24)
 		(upTo p24 p34)
 		(downTo p24 p14)
 		(leftTo p24 p25)
@@ -296,21 +307,25 @@
 		(downTo p25 p15)
 		(leftTo p25 p26)
 		(rightTo p25 p24)
-		(posEmpty p26)
+		(oAt o27 p26)
+		(isHeavy o27)
+		(isMoveable o27)
+		(onGround o27)
+		(clear o27)
 		(upTo p26 p36)
 		(downTo p26 p16)
 		(leftTo p26 p27)
 		(rightTo p26 p25)
-		(oAt o28 p27)
-		(isHeavy o28)
-		(isMoveable o28)
-		(onGround o28)
-		(clear o28)
+		(posEmpty p27)
 		(upTo p27 p37)
 		(downTo p27 p17)
 		(leftTo p27 p28)
 		(rightTo p27 p26)
-		(posEmpty p28)
+		(oAt o29 p28)
+		(isLight o29)
+		(isMoveable o29)
+		(onGround o29)
+		(clear o29)
 		(upTo p28 p38)
 		(downTo p28 p18)
 		(leftTo p28 p29)
@@ -329,15 +344,15 @@
 		(leftTo p31 p32)
 		(rightTo p31 p30)
 		(oAt o33 p32)
-		(isHeavy o33)
-		(isMoveable o33)
-		(onGround o33)
-		(clear o33)
 		(upTo p32 p42)
 		(downTo p32 p22)
 		(leftTo p32 p33)
 		(rightTo p32 p31)
-		(posEmpty p33)
+		(oAt o34 p33)
+		(isLight o34)
+		(isMoveable o34)
+		(onGround o34)
+		(clear o34)
 		(upTo p33 p43)
 		(downTo p33 p23)
 		(leftTo p33 p34)
@@ -347,12 +362,20 @@
 		(downTo p34 p24)
 		(leftTo p34 p35)
 		(rightTo p34 p33)
-		(posEmpty p35)
+		(oAt o36 p35)
+		(isLight o36)
+		(isMoveable o36)
+		(onGround o36)
+		(clear o36)
 		(upTo p35 p45)
 		(downTo p35 p25)
 		(leftTo p35 p36)
 		(rightTo p35 p34)
 		(oAt o37 p36)
+		(isHeavy o37)
+		(isMoveable o37)
+		(onGround o37)
+		(clear o37)
 		(upTo p36 p46)
 		(downTo p36 p26)
 		(leftTo p36 p37)
@@ -362,7 +385,11 @@
 		(downTo p37 p27)
 		(leftTo p37 p38)
 		(rightTo p37 p36)
-		(posEmpty p38)
+		(oAt o39 p38)
+		(isHeavy o39)
+		(isMoveable o39)
+		(onGround o39)
+		(clear o39)
 		(upTo p38 p48)
 		(downTo p38 p28)
 		(leftTo p38 p39)
@@ -375,12 +402,20 @@
 		(upTo p40 p50)
 		(downTo p40 p30)
 		(leftTo p40 p41)
-		(posEmpty p41)
+		(oAt o42 p41)
+		(isHeavy o42)
+		(isMoveable o42)
+		(onGround o42)
+		(clear o42)
 		(upTo p41 p51)
 		(downTo p41 p31)
 		(leftTo p41 p42)
 		(rightTo p41 p40)
-		(posEmpty p42)
+		(oAt o43 p42)
+		(isLight o43)
+		(isMoveable o43)
+		(onGround o43)
+		(clear o43)
 		(upTo p42 p52)
 		(downTo p42 p32)
 		(leftTo p42 p43)
@@ -399,7 +434,7 @@
 		(downTo p44 p34)
 		(leftTo p44 p45)
 		(rightTo p44 p43)
-		(posEmpty p45)
+		(oAt o46 p45)
 		(upTo p45 p55)
 		(downTo p45 p35)
 		(leftTo p45 p46)
@@ -409,17 +444,13 @@
 		(downTo p46 p36)
 		(leftTo p46 p47)
 		(rightTo p46 p45)
-		(oAt o48 p47)
-		(isHeavy o48)
-		(isMoveable o48)
-		(onGround o48)
-		(clear o48)
+		(posEmpty p47)
 		(upTo p47 p57)
 		(downTo p47 p37)
 		(leftTo p47 p48)
 		(rightTo p47 p46)
 		(oAt o49 p48)
-		(isHeavy o49)
+		(isLight o49)
 		(isMoveable o49)
 		(onGround o49)
 		(clear o49)
@@ -450,23 +481,23 @@
 		(downTo p53 p43)
 		(leftTo p53 p54)
 		(rightTo p53 p52)
-		(oAt o55 p54)
+		(posEmpty p54)
 		(upTo p54 p64)
 		(downTo p54 p44)
 		(leftTo p54 p55)
 		(rightTo p54 p53)
-		(posEmpty p55)
+		(oAt o56 p55)
 		(upTo p55 p65)
 		(downTo p55 p45)
 		(leftTo p55 p56)
 		(rightTo p55 p54)
-		(oAt o57 p56)
+		(posEmpty p56)
 		(upTo p56 p66)
 		(downTo p56 p46)
 		(leftTo p56 p57)
 		(rightTo p56 p55)
 		(oAt o58 p57)
-		(isHeavy o58)
+		(isLight o58)
 		(isMoveable o58)
 		(onGround o58)
 		(clear o58)
@@ -474,11 +505,7 @@
 		(downTo p57 p47)
 		(leftTo p57 p58)
 		(rightTo p57 p56)
-		(oAt o59 p58)
-		(isLight o59)
-		(isMoveable o59)
-		(onGround o59)
-		(clear o59)
+		(posEmpty p58)
 		(upTo p58 p68)
 		(downTo p58 p48)
 		(leftTo p58 p59)
@@ -497,7 +524,7 @@
 		(leftTo p61 p62)
 		(rightTo p61 p60)
 		(oAt o63 p62)
-		(isLight o63)
+		(isHeavy o63)
 		(isMoveable o63)
 		(onGround o63)
 		(clear o63)
@@ -506,6 +533,10 @@
 		(leftTo p62 p63)
 		(rightTo p62 p61)
 		(oAt o64 p63)
+		(isLight o64)
+		(isMoveable o64)
+		(onGround o64)
+		(clear o64)
 		(upTo p63 p73)
 		(downTo p63 p53)
 		(leftTo p63 p64)
@@ -525,11 +556,7 @@
 		(downTo p66 p56)
 		(leftTo p66 p67)
 		(rightTo p66 p65)
-		(oAt o68 p67)
-		(isLight o68)
-		(isMoveable o68)
-		(onGround o68)
-		(clear o68)
+		(posEmpty p67)
 		(upTo p67 p77)
 		(downTo p67 p57)
 		(leftTo p67 p68)
@@ -551,12 +578,16 @@
 		(upTo p70 p80)
 		(downTo p70 p60)
 		(leftTo p70 p71)
-		(posEmpty p71)
+		(oAt o72 p71)
 		(upTo p71 p81)
 		(downTo p71 p61)
 		(leftTo p71 p72)
 		(rightTo p71 p70)
-		(posEmpty p72)
+		(oAt o73 p72)
+		(isHeavy o73)
+		(isMoveable o73)
+		(onGround o73)
+		(clear o73)
 		(upTo p72 p82)
 		(downTo p72 p62)
 		(leftTo p72 p73)
@@ -566,30 +597,26 @@
 		(downTo p73 p63)
 		(leftTo p73 p74)
 		(rightTo p73 p72)
-		(posEmpty p74)
+		(oAt o75 p74)
+		(isHeavy o75)
+		(isMoveable o75)
+		(onGround o75)
+		(clear o75)
 		(upTo p74 p84)
 		(downTo p74 p64)
 		(leftTo p74 p75)
 		(rightTo p74 p73)
-		(posEmpty p75)
+		(oAt o76 p75)
 		(upTo p75 p85)
 		(downTo p75 p65)
 		(leftTo p75 p76)
 		(rightTo p75 p74)
 		(oAt o77 p76)
-		(isHeavy o77)
-		(isMoveable o77)
-		(onGround o77)
-		(clear o77)
 		(upTo p76 p86)
 		(downTo p76 p66)
 		(leftTo p76 p77)
 		(rightTo p76 p75)
-		(oAt o78 p77)
-		(isHeavy o78)
-		(isMoveable o78)
-		(onGround o78)
-		(clear o78)
+		(posEmpty p77)
 		(upTo p77 p87)
 		(downTo p77 p67)
 		(leftTo p77 p78)
@@ -607,22 +634,26 @@
 		(upTo p80 p90)
 		(downTo p80 p70)
 		(leftTo p80 p81)
-		(oAt o82 p81)
+		(posEmpty p81)
 		(upTo p81 p91)
 		(downTo p81 p71)
 		(leftTo p81 p82)
 		(rightTo p81 p80)
-		(posEmpty p82)
+		(oAt o83 p82)
+		(isLight o83)
+		(isMoveable o83)
+		(onGround o83)
+		(clear o83)
 		(upTo p82 p92)
 		(downTo p82 p72)
 		(leftTo p82 p83)
 		(rightTo p82 p81)
-		(posEmpty p83)
+		(oAt o84 p83)
 		(upTo p83 p93)
 		(downTo p83 p73)
 		(leftTo p83 p84)
 		(rightTo p83 p82)
-		(posEmpty p84)
+		(oAt o85 p84)
 		(upTo p84 p94)
 		(downTo p84 p74)
 		(leftTo p84 p85)
@@ -642,11 +673,7 @@
 		(downTo p87 p77)
 		(leftTo p87 p88)
 		(rightTo p87 p86)
-		(oAt o89 p88)
-		(isLight o89)
-		(isMoveable o89)
-		(onGround o89)
-		(clear o89)
+		(posEmpty p88)
 		(upTo p88 p98)
 		(downTo p88 p78)
 		(leftTo p88 p89)
@@ -695,6 +722,6 @@
 		(rightTo p99 p98)
     )
     (:goal
-		(rAt r p84)
+		(rAt r p56)
     )
     )

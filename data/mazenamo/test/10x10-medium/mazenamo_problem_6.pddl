@@ -25,9 +25,7 @@
 		p10 - pos
 		o11 - obstacle
 		p11 - pos
-		o12 - obstacle
 		p12 - pos
-		o13 - obstacle
 		p13 - pos
 		p14 - pos
 		o15 - obstacle
@@ -43,29 +41,29 @@
 		p20 - pos
 		o21 - obstacle
 		p21 - pos
+		o22 - obstacle
 		p22 - pos
+		o23 - obstacle
 		p23 - pos
 		p24 - pos
+		o25 - obstacle
 		p25 - pos
 		p26 - pos
-		o27 - obstacle
 		p27 - pos
 		p28 - pos
-		o29 - obstacle
 		p29 - pos
 		o30 - obstacle
 		p30 - pos
 		o31 - obstacle
 		p31 - pos
 		p32 - pos
-		o33 - obstacle
 		p33 - pos
 		o34 - obstacle
 		p34 - pos
+		o35 - obstacle
 		p35 - pos
 		o36 - obstacle
 		p36 - pos
-		o37 - obstacle
 		p37 - pos
 		p38 - pos
 		o39 - obstacle
@@ -76,32 +74,32 @@
 		p41 - pos
 		o42 - obstacle
 		p42 - pos
-		o43 - obstacle
 		p43 - pos
 		o44 - obstacle
 		p44 - pos
+		o45 - obstacle
 		p45 - pos
-		o46 - obstacle
 		p46 - pos
-		o47 - obstacle
 		p47 - pos
 		p48 - pos
-		o49 - obstacle
 		p49 - pos
 		o50 - obstacle
 		p50 - pos
 		o51 - obstacle
 		p51 - pos
+		o52 - obstacle
 		p52 - pos
+		o53 - obstacle
 		p53 - pos
-		o54 - obstacle
 		p54 - pos
+		o55 - obstacle
 		p55 - pos
 		o56 - obstacle
 		p56 - pos
 		p57 - pos
 		o58 - obstacle
 		p58 - pos
+		o59 - obstacle
 		p59 - pos
 		o60 - obstacle
 		p60 - pos
@@ -110,45 +108,42 @@
 		p62 - pos
 		o63 - obstacle
 		p63 - pos
-		o64 - obstacle
 		p64 - pos
 		p65 - pos
 		p66 - pos
 		p67 - pos
+		o68 - obstacle
 		p68 - pos
-		o69 - obstacle
 		p69 - pos
 		o70 - obstacle
 		p70 - pos
 		o71 - obstacle
 		p71 - pos
-		o72 - obstacle
 		p72 - pos
-		o73 - obstacle
 		p73 - pos
+		o74 - obstacle
 		p74 - pos
-		o75 - obstacle
 		p75 - pos
-		o76 - obstacle
 		p76 - pos
-		o77 - obstacle
 		p77 - pos
 		p78 - pos
+		o79 - obstacle
 		p79 - pos
 		o80 - obstacle
 		p80 - pos
 		o81 - obstacle
 		p81 - pos
+		o82 - obstacle
 		p82 - pos
-		o83 - obstacle
 		p83 - pos
-		o84 - obstacle
 		p84 - pos
 		o85 - obstacle
 		p85 - pos
+		o86 - obstacle
 		p86 - pos
 		p87 - pos
 		p88 - pos
+		o89 - obstacle
 		p89 - pos
 		o90 - obstacle
 		p90 - pos
@@ -173,9 +168,9 @@
 		o100 - obstacle
     )
     (:init
-		(rAt r p23)
+		(rAt r p11)
 		(handempty)
-		(dirIsUp r)
+		(dirIsRight r)
 		(oAt o1 p0)
 		(upTo p0 p10)
 		(leftTo p0 p1)
@@ -218,20 +213,12 @@
 		(upTo p10 p20)
 		(downTo p10 p0)
 		(leftTo p10 p11)
-		(oAt o12 p11)
-		(isHeavy o12)
-		(isMoveable o12)
-		(onGround o12)
-		(clear o12)
+		(posEmpty p11)
 		(upTo p11 p21)
 		(downTo p11 p1)
 		(leftTo p11 p12)
 		(rightTo p11 p10)
-		(oAt o13 p12)
-		(isLight o13)
-		(isMoveable o13)
-		(onGround o13)
-		(clear o13)
+		(posEmpty p12)
 		(upTo p12 p22)
 		(downTo p12 p2)
 		(leftTo p12 p13)
@@ -242,7 +229,7 @@
 		(leftTo p13 p14)
 		(rightTo p13 p12)
 		(oAt o15 p14)
-		(isLight o15)
+		(isHeavy o15)
 		(isMoveable o15)
 		(onGround o15)
 		(clear o15)
@@ -251,6 +238,10 @@
 		(leftTo p14 p15)
 		(rightTo p14 p13)
 		(oAt o16 p15)
+		(isLight o16)
+		(isMoveable o16)
+		(onGround o16)
+		(clear o16)
 		(upTo p15 p25)
 		(downTo p15 p5)
 		(leftTo p15 p16)
@@ -282,12 +273,16 @@
 		(upTo p20 p30)
 		(downTo p20 p10)
 		(leftTo p20 p21)
-		(posEmpty p21)
+		(oAt o22 p21)
+		(isLight o22)
+		(isMoveable o22)
+		(onGround o22)
+		(clear o22)
 		(upTo p21 p31)
 		(downTo p21 p11)
 		(leftTo p21 p22)
 		(rightTo p21 p20)
-		(posEmpty p22)
+		(oAt o23 p22)
 		(upTo p22 p32)
 		(downTo p22 p12)
 		(leftTo p22 p23)
@@ -297,7 +292,7 @@
 		(downTo p23 p13)
 		(leftTo p23 p24)
 		(rightTo p23 p22)
-		(posEmpty p24)
+		(oAt o25 p24)
 		(upTo p24 p34)
 		(downTo p24 p14)
 		(leftTo p24 p25)
@@ -307,11 +302,7 @@
 		(downTo p25 p15)
 		(leftTo p25 p26)
 		(rightTo p25 p24)
-		(oAt o27 p26)
-		(isHeavy o27)
-		(isMoveable o27)
-		(onGround o27)
-		(clear o27)
+		(posEmpty p26)
 		(upTo p26 p36)
 		(downTo p26 p16)
 		(leftTo p26 p27)
@@ -321,11 +312,7 @@
 		(downTo p27 p17)
 		(leftTo p27 p28)
 		(rightTo p27 p26)
-		(oAt o29 p28)
-		(isLight o29)
-		(isMoveable o29)
-		(onGround o29)
-		(clear o29)
+		(posEmpty p28)
 		(upTo p28 p38)
 		(downTo p28 p18)
 		(leftTo p28 p29)
@@ -343,21 +330,21 @@
 		(downTo p31 p21)
 		(leftTo p31 p32)
 		(rightTo p31 p30)
-		(oAt o33 p32)
+		(posEmpty p32)
 		(upTo p32 p42)
 		(downTo p32 p22)
 		(leftTo p32 p33)
 		(rightTo p32 p31)
 		(oAt o34 p33)
-		(isLight o34)
-		(isMoveable o34)
-		(onGround o34)
-		(clear o34)
 		(upTo p33 p43)
 		(downTo p33 p23)
 		(leftTo p33 p34)
 		(rightTo p33 p32)
-		(posEmpty p34)
+		(oAt o35 p34)
+		(isLight o35)
+		(isMoveable o35)
+		(onGround o35)
+		(clear o35)
 		(upTo p34 p44)
 		(downTo p34 p24)
 		(leftTo p34 p35)
@@ -371,11 +358,7 @@
 		(downTo p35 p25)
 		(leftTo p35 p36)
 		(rightTo p35 p34)
-		(oAt o37 p36)
-		(isHeavy o37)
-		(isMoveable o37)
-		(onGround o37)
-		(clear o37)
+		(posEmpty p36)
 		(upTo p36 p46)
 		(downTo p36 p26)
 		(leftTo p36 p37)
@@ -386,7 +369,7 @@
 		(leftTo p37 p38)
 		(rightTo p37 p36)
 		(oAt o39 p38)
-		(isHeavy o39)
+		(isLight o39)
 		(isMoveable o39)
 		(onGround o39)
 		(clear o39)
@@ -411,35 +394,31 @@
 		(downTo p41 p31)
 		(leftTo p41 p42)
 		(rightTo p41 p40)
-		(oAt o43 p42)
-		(isLight o43)
-		(isMoveable o43)
-		(onGround o43)
-		(clear o43)
+		(posEmpty p42)
 		(upTo p42 p52)
 		(downTo p42 p32)
 		(leftTo p42 p43)
 		(rightTo p42 p41)
 		(oAt o44 p43)
-		(isHeavy o44)
-		(isMoveable o44)
-		(onGround o44)
-		(clear o44)
 		(upTo p43 p53)
 		(downTo p43 p33)
 		(leftTo p43 p44)
 		(rightTo p43 p42)
-		(posEmpty p44)
+		(oAt o45 p44)
+		(isHeavy o45)
+		(isMoveable o45)
+		(onGround o45)
+		(clear o45)
 		(upTo p44 p54)
 		(downTo p44 p34)
 		(leftTo p44 p45)
 		(rightTo p44 p43)
-		(oAt o46 p45)
+		(posEmpty p45)
 		(upTo p45 p55)
 		(downTo p45 p35)
 		(leftTo p45 p46)
 		(rightTo p45 p44)
-		(oAt o47 p46)
+		(posEmpty p46)
 		(upTo p46 p56)
 		(downTo p46 p36)
 		(leftTo p46 p47)
@@ -449,11 +428,7 @@
 		(downTo p47 p37)
 		(leftTo p47 p48)
 		(rightTo p47 p46)
-		(oAt o49 p48)
-		(isLight o49)
-		(isMoveable o49)
-		(onGround o49)
-		(clear o49)
+		(posEmpty p48)
 		(upTo p48 p58)
 		(downTo p48 p38)
 		(leftTo p48 p49)
@@ -466,22 +441,34 @@
 		(upTo p50 p60)
 		(downTo p50 p40)
 		(leftTo p50 p51)
-		(posEmpty p51)
+		(oAt o52 p51)
+		(isLight o52)
+		(isMoveable o52)
+		(onGround o52)
+		(clear o52)
 		(upTo p51 p61)
 		(downTo p51 p41)
 		(leftTo p51 p52)
 		(rightTo p51 p50)
-		(posEmpty p52)
+		(oAt o53 p52)
+		(isLight o53)
+		(isMoveable o53)
+		(onGround o53)
+		(clear o53)
 		(upTo p52 p62)
 		(downTo p52 p42)
 		(leftTo p52 p53)
 		(rightTo p52 p51)
-		(oAt o54 p53)
+		(posEmpty p53)
 		(upTo p53 p63)
 		(downTo p53 p43)
 		(leftTo p53 p54)
 		(rightTo p53 p52)
-		(posEmpty p54)
+		(oAt o55 p54)
+		(isHeavy o55)
+		(isMoveable o55)
+		(onGround o55)
+		(clear o55)
 		(upTo p54 p64)
 		(downTo p54 p44)
 		(leftTo p54 p55)
@@ -497,7 +484,7 @@
 		(leftTo p56 p57)
 		(rightTo p56 p55)
 		(oAt o58 p57)
-		(isLight o58)
+		(isHeavy o58)
 		(isMoveable o58)
 		(onGround o58)
 		(clear o58)
@@ -505,7 +492,11 @@
 		(downTo p57 p47)
 		(leftTo p57 p58)
 		(rightTo p57 p56)
-		(posEmpty p58)
+		(oAt o59 p58)
+		(isLight o59)
+		(isMoveable o59)
+		(onGround o59)
+		(clear o59)
 		(upTo p58 p68)
 		(downTo p58 p48)
 		(leftTo p58 p59)
@@ -524,7 +515,7 @@
 		(leftTo p61 p62)
 		(rightTo p61 p60)
 		(oAt o63 p62)
-		(isHeavy o63)
+		(isLight o63)
 		(isMoveable o63)
 		(onGround o63)
 		(clear o63)
@@ -532,11 +523,7 @@
 		(downTo p62 p52)
 		(leftTo p62 p63)
 		(rightTo p62 p61)
-		(oAt o64 p63)
-		(isLight o64)
-		(isMoveable o64)
-		(onGround o64)
-		(clear o64)
+		(posEmpty p63)
 		(upTo p63 p73)
 		(downTo p63 p53)
 		(leftTo p63 p64)
@@ -556,16 +543,16 @@
 		(downTo p66 p56)
 		(leftTo p66 p67)
 		(rightTo p66 p65)
-		(posEmpty p67)
+		(oAt o68 p67)
+		(isHeavy o68)
+		(isMoveable o68)
+		(onGround o68)
+		(clear o68)
 		(upTo p67 p77)
 		(downTo p67 p57)
 		(leftTo p67 p68)
 		(rightTo p67 p66)
-		(oAt o69 p68)
-		(isLight o69)
-		(isMoveable o69)
-		(onGround o69)
-		(clear o69)
+		(posEmpty p68)
 		(upTo p68 p78)
 		(downTo p68 p58)
 		(leftTo p68 p69)
@@ -578,40 +565,36 @@
 		(upTo p70 p80)
 		(downTo p70 p60)
 		(leftTo p70 p71)
-		(oAt o72 p71)
+		(posEmpty p71)
 		(upTo p71 p81)
 		(downTo p71 p61)
 		(leftTo p71 p72)
 		(rightTo p71 p70)
-		(oAt o73 p72)
-		(isHeavy o73)
-		(isMoveable o73)
-		(onGround o73)
-		(clear o73)
+		(posEmpty p72)
 		(upTo p72 p82)
 		(downTo p72 p62)
 		(leftTo p72 p73)
 		(rightTo p72 p71)
-		(posEmpty p73)
+		(oAt o74 p73)
+		(isLight o74)
+		(isMoveable o74)
+		(onGround o74)
+		(clear o74)
 		(upTo p73 p83)
 		(downTo p73 p63)
 		(leftTo p73 p74)
 		(rightTo p73 p72)
-		(oAt o75 p74)
-		(isHeavy o75)
-		(isMoveable o75)
-		(onGround o75)
-		(clear o75)
+		(posEmpty p74)
 		(upTo p74 p84)
 		(downTo p74 p64)
 		(leftTo p74 p75)
 		(rightTo p74 p73)
-		(oAt o76 p75)
+		(posEmpty p75)
 		(upTo p75 p85)
 		(downTo p75 p65)
 		(leftTo p75 p76)
 		(rightTo p75 p74)
-		(oAt o77 p76)
+		(posEmpty p76)
 		(upTo p76 p86)
 		(downTo p76 p66)
 		(leftTo p76 p77)
@@ -621,7 +604,7 @@
 		(downTo p77 p67)
 		(leftTo p77 p78)
 		(rightTo p77 p76)
-		(posEmpty p78)
+		(oAt o79 p78)
 		(upTo p78 p88)
 		(downTo p78 p68)
 		(leftTo p78 p79)
@@ -634,31 +617,39 @@
 		(upTo p80 p90)
 		(downTo p80 p70)
 		(leftTo p80 p81)
-		(posEmpty p81)
+		(oAt o82 p81)
+		(isLight o82)
+		(isMoveable o82)
+		(onGround o82)
+		(clear o82)
 		(upTo p81 p91)
 		(downTo p81 p71)
 		(leftTo p81 p82)
 		(rightTo p81 p80)
-		(oAt o83 p82)
-		(isLight o83)
-		(isMoveable o83)
-		(onGround o83)
-		(clear o83)
+		(posEmpty p82)
 		(upTo p82 p92)
 		(downTo p82 p72)
 		(leftTo p82 p83)
 		(rightTo p82 p81)
-		(oAt o84 p83)
+		(posEmpty p83)
 		(upTo p83 p93)
 		(downTo p83 p73)
 		(leftTo p83 p84)
 		(rightTo p83 p82)
 		(oAt o85 p84)
+		(isHeavy o85)
+		(isMoveable o85)
+		(onGround o85)
+		(clear o85)
 		(upTo p84 p94)
 		(downTo p84 p74)
 		(leftTo p84 p85)
 		(rightTo p84 p83)
-		(posEmpty p85)
+		(oAt o86 p85)
+		(isLight o86)
+		(isMoveable o86)
+		(onGround o86)
+		(clear o86)
 		(upTo p85 p95)
 		(downTo p85 p75)
 		(leftTo p85 p86)
@@ -673,7 +664,7 @@
 		(downTo p87 p77)
 		(leftTo p87 p88)
 		(rightTo p87 p86)
-		(posEmpty p88)
+		(oAt o89 p88)
 		(upTo p88 p98)
 		(downTo p88 p78)
 		(leftTo p88 p89)
@@ -722,6 +713,6 @@
 		(rightTo p99 p98)
     )
     (:goal
-		(rAt r p56)
+		(rAt r p48)
     )
     )

@@ -25,16 +25,14 @@
 		p10 - pos
 		o11 - obstacle
 		p11 - pos
+		o12 - obstacle
 		p12 - pos
 		p13 - pos
+		o14 - obstacle
 		p14 - pos
-		o15 - obstacle
 		p15 - pos
-		o16 - obstacle
 		p16 - pos
-		o17 - obstacle
 		p17 - pos
-		o18 - obstacle
 		p18 - pos
 		p19 - pos
 		o20 - obstacle
@@ -43,13 +41,15 @@
 		p21 - pos
 		o22 - obstacle
 		p22 - pos
-		o23 - obstacle
 		p23 - pos
 		p24 - pos
 		o25 - obstacle
 		p25 - pos
+		o26 - obstacle
 		p26 - pos
+		o27 - obstacle
 		p27 - pos
+		o28 - obstacle
 		p28 - pos
 		p29 - pos
 		o30 - obstacle
@@ -62,24 +62,24 @@
 		p34 - pos
 		o35 - obstacle
 		p35 - pos
-		o36 - obstacle
 		p36 - pos
+		o37 - obstacle
 		p37 - pos
 		p38 - pos
-		o39 - obstacle
 		p39 - pos
 		o40 - obstacle
 		p40 - pos
 		o41 - obstacle
 		p41 - pos
-		o42 - obstacle
 		p42 - pos
+		o43 - obstacle
 		p43 - pos
 		o44 - obstacle
 		p44 - pos
-		o45 - obstacle
 		p45 - pos
+		o46 - obstacle
 		p46 - pos
+		o47 - obstacle
 		p47 - pos
 		p48 - pos
 		p49 - pos
@@ -89,17 +89,15 @@
 		p51 - pos
 		o52 - obstacle
 		p52 - pos
-		o53 - obstacle
 		p53 - pos
 		p54 - pos
 		o55 - obstacle
 		p55 - pos
-		o56 - obstacle
 		p56 - pos
+		o57 - obstacle
 		p57 - pos
 		o58 - obstacle
 		p58 - pos
-		o59 - obstacle
 		p59 - pos
 		o60 - obstacle
 		p60 - pos
@@ -108,24 +106,31 @@
 		p62 - pos
 		o63 - obstacle
 		p63 - pos
+		o64 - obstacle
 		p64 - pos
+		o65 - obstacle
 		p65 - pos
+		o66 - obstacle
 		p66 - pos
+		o67 - obstacle
 		p67 - pos
 		o68 - obstacle
 		p68 - pos
+		o69 - obstacle
 		p69 - pos
 		o70 - obstacle
 		p70 - pos
 		o71 - obstacle
 		p71 - pos
+		o72 - obstacle
 		p72 - pos
 		p73 - pos
-		o74 - obstacle
 		p74 - pos
 		p75 - pos
 		p76 - pos
+		o77 - obstacle
 		p77 - pos
+		o78 - obstacle
 		p78 - pos
 		o79 - obstacle
 		p79 - pos
@@ -133,17 +138,19 @@
 		p80 - pos
 		o81 - obstacle
 		p81 - pos
-		o82 - obstacle
 		p82 - pos
+		o83 - obstacle
 		p83 - pos
+		o84 - obstacle
 		p84 - pos
 		o85 - obstacle
 		p85 - pos
 		o86 - obstacle
 		p86 - pos
+		o87 - obstacle
 		p87 - pos
+		o88 - obstacle
 		p88 - pos
-		o89 - obstacle
 		p89 - pos
 		o90 - obstacle
 		p90 - pos
@@ -168,7 +175,7 @@
 		o100 - obstacle
     )
     (:init
-		(rAt r p11)
+		(rAt r p81)
 		(handempty)
 		(dirIsRight r)
 		(oAt o1 p0)
@@ -213,7 +220,7 @@
 		(upTo p10 p20)
 		(downTo p10 p0)
 		(leftTo p10 p11)
-		(posEmpty p11)
+		(oAt o12 p11)
 		(upTo p11 p21)
 		(downTo p11 p1)
 		(leftTo p11 p12)
@@ -223,39 +230,27 @@
 		(downTo p12 p2)
 		(leftTo p12 p13)
 		(rightTo p12 p11)
-		(posEmpty p13)
+		(oAt o14 p13)
 		(upTo p13 p23)
 		(downTo p13 p3)
 		(leftTo p13 p14)
 		(rightTo p13 p12)
-		(oAt o15 p14)
-		(isHeavy o15)
-		(isMoveable o15)
-		(onGround o15)
-		(clear o15)
+		(posEmpty p14)
 		(upTo p14 p24)
 		(downTo p14 p4)
 		(leftTo p14 p15)
 		(rightTo p14 p13)
-		(oAt o16 p15)
-		(isLight o16)
-		(isMoveable o16)
-		(onGround o16)
-		(clear o16)
+		(posEmpty p15)
 		(upTo p15 p25)
 		(downTo p15 p5)
 		(leftTo p15 p16)
 		(rightTo p15 p14)
-		(oAt o17 p16)
-		(isLight o17)
-		(isMoveable o17)
-		(onGround o17)
-		(clear o17)
+		(posEmpty p16)
 		(upTo p16 p26)
 		(downTo p16 p6)
 		(leftTo p16 p17)
 		(rightTo p16 p15)
-		(oAt o18 p17)
+		(posEmpty p17)
 		(upTo p17 p27)
 		(downTo p17 p7)
 		(leftTo p17 p18)
@@ -274,15 +269,11 @@
 		(downTo p20 p10)
 		(leftTo p20 p21)
 		(oAt o22 p21)
-		(isLight o22)
-		(isMoveable o22)
-		(onGround o22)
-		(clear o22)
 		(upTo p21 p31)
 		(downTo p21 p11)
 		(leftTo p21 p22)
 		(rightTo p21 p20)
-		(oAt o23 p22)
+		(posEmpty p22)
 		(upTo p22 p32)
 		(downTo p22 p12)
 		(leftTo p22 p23)
@@ -293,21 +284,33 @@
 		(leftTo p23 p24)
 		(rightTo p23 p22)
 		(oAt o25 p24)
+		(isHeavy o25)
+		(isMoveable o25)
+		(onGround o25)
+		(clear o25)
 		(upTo p24 p34)
 		(downTo p24 p14)
 		(leftTo p24 p25)
 		(rightTo p24 p23)
-		(posEmpty p25)
+		(oAt o26 p25)
+		(isHeavy o26)
+		(isMoveable o26)
+		(onGround o26)
+		(clear o26)
 		(upTo p25 p35)
 		(downTo p25 p15)
 		(leftTo p25 p26)
 		(rightTo p25 p24)
-		(posEmpty p26)
+		(oAt o27 p26)
 		(upTo p26 p36)
 		(downTo p26 p16)
 		(leftTo p26 p27)
 		(rightTo p26 p25)
-		(posEmpty p27)
+		(oAt o28 p27)
+		(isHeavy o28)
+		(isMoveable o28)
+		(onGround o28)
+		(clear o28)
 		(upTo p27 p37)
 		(downTo p27 p17)
 		(leftTo p27 p28)
@@ -341,7 +344,7 @@
 		(leftTo p33 p34)
 		(rightTo p33 p32)
 		(oAt o35 p34)
-		(isLight o35)
+		(isHeavy o35)
 		(isMoveable o35)
 		(onGround o35)
 		(clear o35)
@@ -349,16 +352,12 @@
 		(downTo p34 p24)
 		(leftTo p34 p35)
 		(rightTo p34 p33)
-		(oAt o36 p35)
-		(isLight o36)
-		(isMoveable o36)
-		(onGround o36)
-		(clear o36)
+		(posEmpty p35)
 		(upTo p35 p45)
 		(downTo p35 p25)
 		(leftTo p35 p36)
 		(rightTo p35 p34)
-		(posEmpty p36)
+		(oAt o37 p36)
 		(upTo p36 p46)
 		(downTo p36 p26)
 		(leftTo p36 p37)
@@ -368,11 +367,7 @@
 		(downTo p37 p27)
 		(leftTo p37 p38)
 		(rightTo p37 p36)
-		(oAt o39 p38)
-		(isLight o39)
-		(isMoveable o39)
-		(onGround o39)
-		(clear o39)
+		(posEmpty p38)
 		(upTo p38 p48)
 		(downTo p38 p28)
 		(leftTo p38 p39)
@@ -385,40 +380,48 @@
 		(upTo p40 p50)
 		(downTo p40 p30)
 		(leftTo p40 p41)
-		(oAt o42 p41)
-		(isHeavy o42)
-		(isMoveable o42)
-		(onGround o42)
-		(clear o42)
+		(posEmpty p41)
 		(upTo p41 p51)
 		(downTo p41 p31)
 		(leftTo p41 p42)
 		(rightTo p41 p40)
-		(posEmpty p42)
+		(oAt o43 p42)
+		(isLight o43)
+		(isMoveable o43)
+		(onGround o43)
+		(clear o43)
 		(upTo p42 p52)
 		(downTo p42 p32)
 		(leftTo p42 p43)
 		(rightTo p42 p41)
 		(oAt o44 p43)
+		(isLight o44)
+		(isMoveable o44)
+		(onGround o44)
+		(clear o44)
 		(upTo p43 p53)
 		(downTo p43 p33)
 		(leftTo p43 p44)
 		(rightTo p43 p42)
-		(oAt o45 p44)
-		(isHeavy o45)
-		(isMoveable o45)
-		(onGround o45)
-		(clear o45)
+		(posEmpty p44)
 		(upTo p44 p54)
 		(downTo p44 p34)
 		(leftTo p44 p45)
 		(rightTo p44 p43)
-		(posEmpty p45)
+		(oAt o46 p45)
+		(isLight o46)
+		(isMoveable o46)
+		(onGround o46)
+		(clear o46)
 		(upTo p45 p55)
 		(downTo p45 p35)
 		(leftTo p45 p46)
 		(rightTo p45 p44)
-		(posEmpty p46)
+		(oAt o47 p46)
+		(isLight o47)
+		(isMoveable o47)
+		(onGround o47)
+		(clear o47)
 		(upTo p46 p56)
 		(downTo p46 p36)
 		(leftTo p46 p47)
@@ -442,19 +445,11 @@
 		(downTo p50 p40)
 		(leftTo p50 p51)
 		(oAt o52 p51)
-		(isLight o52)
-		(isMoveable o52)
-		(onGround o52)
-		(clear o52)
 		(upTo p51 p61)
 		(downTo p51 p41)
 		(leftTo p51 p52)
 		(rightTo p51 p50)
-		(oAt o53 p52)
-		(isLight o53)
-		(isMoveable o53)
-		(onGround o53)
-		(clear o53)
+		(posEmpty p52)
 		(upTo p52 p62)
 		(downTo p52 p42)
 		(leftTo p52 p53)
@@ -465,7 +460,7 @@
 		(leftTo p53 p54)
 		(rightTo p53 p52)
 		(oAt o55 p54)
-		(isHeavy o55)
+		(isLight o55)
 		(isMoveable o55)
 		(onGround o55)
 		(clear o55)
@@ -473,18 +468,18 @@
 		(downTo p54 p44)
 		(leftTo p54 p55)
 		(rightTo p54 p53)
-		(oAt o56 p55)
+		(posEmpty p55)
 		(upTo p55 p65)
 		(downTo p55 p45)
 		(leftTo p55 p56)
 		(rightTo p55 p54)
-		(posEmpty p56)
+		(oAt o57 p56)
 		(upTo p56 p66)
 		(downTo p56 p46)
 		(leftTo p56 p57)
 		(rightTo p56 p55)
 		(oAt o58 p57)
-		(isHeavy o58)
+		(isLight o58)
 		(isMoveable o58)
 		(onGround o58)
 		(clear o58)
@@ -492,11 +487,7 @@
 		(downTo p57 p47)
 		(leftTo p57 p58)
 		(rightTo p57 p56)
-		(oAt o59 p58)
-		(isLight o59)
-		(isMoveable o59)
-		(onGround o59)
-		(clear o59)
+		(posEmpty p58)
 		(upTo p58 p68)
 		(downTo p58 p48)
 		(leftTo p58 p59)
@@ -523,28 +514,36 @@
 		(downTo p62 p52)
 		(leftTo p62 p63)
 		(rightTo p62 p61)
-		(posEmpty p63)
+		(oAt o64 p63)
+		(isHeavy o64)
+		(isMoveable o64)
+		(onGround o64)
+		(clear o64)
 		(upTo p63 p73)
 		(downTo p63 p53)
 		(leftTo p63 p64)
 		(rightTo p63 p62)
-		(posEmpty p64)
+		(oAt o65 p64)
 		(upTo p64 p74)
 		(downTo p64 p54)
 		(leftTo p64 p65)
 		(rightTo p64 p63)
-		(posEmpty p65)
+		(oAt o66 p65)
+		(isLight o66)
+		(isMoveable o66)
+		(onGround o66)
+		(clear o66)
 		(upTo p65 p75)
 		(downTo p65 p55)
 		(leftTo p65 p66)
 		(rightTo p65 p64)
-		(posEmpty p66)
+		(oAt o67 p66)
 		(upTo p66 p76)
 		(downTo p66 p56)
 		(leftTo p66 p67)
 		(rightTo p66 p65)
 		(oAt o68 p67)
-		(isHeavy o68)
+		(isLight o68)
 		(isMoveable o68)
 		(onGround o68)
 		(clear o68)
@@ -552,7 +551,11 @@
 		(downTo p67 p57)
 		(leftTo p67 p68)
 		(rightTo p67 p66)
-		(posEmpty p68)
+		(oAt o69 p68)
+		(isLight o69)
+		(isMoveable o69)
+		(onGround o69)
+		(clear o69)
 		(upTo p68 p78)
 		(downTo p68 p58)
 		(leftTo p68 p69)
@@ -565,7 +568,7 @@
 		(upTo p70 p80)
 		(downTo p70 p60)
 		(leftTo p70 p71)
-		(posEmpty p71)
+		(oAt o72 p71)
 		(upTo p71 p81)
 		(downTo p71 p61)
 		(leftTo p71 p72)
@@ -575,11 +578,7 @@
 		(downTo p72 p62)
 		(leftTo p72 p73)
 		(rightTo p72 p71)
-		(oAt o74 p73)
-		(isLight o74)
-		(isMoveable o74)
-		(onGround o74)
-		(clear o74)
+		(posEmpty p73)
 		(upTo p73 p83)
 		(downTo p73 p63)
 		(leftTo p73 p74)
@@ -594,17 +593,29 @@
 		(downTo p75 p65)
 		(leftTo p75 p76)
 		(rightTo p75 p74)
-		(posEmpty p76)
+		(oAt o77 p76)
+		(isHeavy o77)
+		(isMoveable o77)
+		(onGround o77)
+		(clear o77)
 		(upTo p76 p86)
 		(downTo p76 p66)
 		(leftTo p76 p77)
 		(rightTo p76 p75)
-		(posEmpty p77)
+		(oAt o78 p77)
+		(isLight o78)
+		(isMoveable o78)
+		(onGround o78)
+		(clear o78)
 		(upTo p77 p87)
 		(downTo p77 p67)
 		(leftTo p77 p78)
 		(rightTo p77 p76)
 		(oAt o79 p78)
+		(isHeavy o79)
+		(isMoveable o79)
+		(onGround o79)
+		(clear o79)
 		(upTo p78 p88)
 		(downTo p78 p68)
 		(leftTo p78 p79)
@@ -617,36 +628,36 @@
 		(upTo p80 p90)
 		(downTo p80 p70)
 		(leftTo p80 p81)
-		(oAt o82 p81)
-		(isLight o82)
-		(isMoveable o82)
-		(onGround o82)
-		(clear o82)
+		(posEmpty p81)
 		(upTo p81 p91)
 		(downTo p81 p71)
 		(leftTo p81 p82)
 		(rightTo p81 p80)
-		(posEmpty p82)
+		(oAt o83 p82)
+		(isLight o83)
+		(isMoveable o83)
+		(onGround o83)
+		(clear o83)
 		(upTo p82 p92)
 		(downTo p82 p72)
 		(leftTo p82 p83)
 		(rightTo p82 p81)
-		(posEmpty p83)
+		(oAt o84 p83)
+		(isLight o84)
+		(isMoveable o84)
+		(onGround o84)
+		(clear o84)
 		(upTo p83 p93)
 		(downTo p83 p73)
 		(leftTo p83 p84)
 		(rightTo p83 p82)
 		(oAt o85 p84)
-		(isHeavy o85)
-		(isMoveable o85)
-		(onGround o85)
-		(clear o85)
 		(upTo p84 p94)
 		(downTo p84 p74)
 		(leftTo p84 p85)
 		(rightTo p84 p83)
 		(oAt o86 p85)
-		(isLight o86)
+		(isHeavy o86)
 		(isMoveable o86)
 		(onGround o86)
 		(clear o86)
@@ -654,17 +665,21 @@
 		(downTo p85 p75)
 		(leftTo p85 p86)
 		(rightTo p85 p84)
-		(posEmpty p86)
+		(oAt o87 p86)
 		(upTo p86 p96)
 		(downTo p86 p76)
 		(leftTo p86 p87)
 		(rightTo p86 p85)
-		(posEmpty p87)
+		(oAt o88 p87)
+		(isHeavy o88)
+		(isMoveable o88)
+		(onGround o88)
+		(clear o88)
 		(upTo p87 p97)
 		(downTo p87 p77)
 		(leftTo p87 p88)
 		(rightTo p87 p86)
-		(oAt o89 p88)
+		(posEmpty p88)
 		(upTo p88 p98)
 		(downTo p88 p78)
 		(leftTo p88 p89)
@@ -713,6 +728,6 @@
 		(rightTo p99 p98)
     )
     (:goal
-		(rAt r p48)
+		(rAt r p52)
     )
     )

@@ -25,15 +25,14 @@
 		p10 - pos
 		o11 - obstacle
 		p11 - pos
-		o12 - obstacle
 		p12 - pos
 		p13 - pos
-		o14 - obstacle
 		p14 - pos
 		p15 - pos
 		p16 - pos
 		p17 - pos
 		p18 - pos
+		o19 - obstacle
 		p19 - pos
 		o20 - obstacle
 		p20 - pos
@@ -42,12 +41,11 @@
 		o22 - obstacle
 		p22 - pos
 		p23 - pos
+		o24 - obstacle
 		p24 - pos
 		o25 - obstacle
 		p25 - pos
-		o26 - obstacle
 		p26 - pos
-		o27 - obstacle
 		p27 - pos
 		o28 - obstacle
 		p28 - pos
@@ -56,25 +54,25 @@
 		p30 - pos
 		o31 - obstacle
 		p31 - pos
+		o32 - obstacle
 		p32 - pos
+		o33 - obstacle
 		p33 - pos
-		o34 - obstacle
 		p34 - pos
-		o35 - obstacle
 		p35 - pos
 		p36 - pos
 		o37 - obstacle
 		p37 - pos
+		o38 - obstacle
 		p38 - pos
+		o39 - obstacle
 		p39 - pos
 		o40 - obstacle
 		p40 - pos
 		o41 - obstacle
 		p41 - pos
 		p42 - pos
-		o43 - obstacle
 		p43 - pos
-		o44 - obstacle
 		p44 - pos
 		p45 - pos
 		o46 - obstacle
@@ -87,17 +85,18 @@
 		p50 - pos
 		o51 - obstacle
 		p51 - pos
-		o52 - obstacle
 		p52 - pos
+		o53 - obstacle
 		p53 - pos
+		o54 - obstacle
 		p54 - pos
-		o55 - obstacle
 		p55 - pos
+		o56 - obstacle
 		p56 - pos
-		o57 - obstacle
 		p57 - pos
 		o58 - obstacle
 		p58 - pos
+		o59 - obstacle
 		p59 - pos
 		o60 - obstacle
 		p60 - pos
@@ -108,13 +107,10 @@
 		p63 - pos
 		o64 - obstacle
 		p64 - pos
-		o65 - obstacle
 		p65 - pos
 		o66 - obstacle
 		p66 - pos
-		o67 - obstacle
 		p67 - pos
-		o68 - obstacle
 		p68 - pos
 		o69 - obstacle
 		p69 - pos
@@ -122,32 +118,29 @@
 		p70 - pos
 		o71 - obstacle
 		p71 - pos
-		o72 - obstacle
 		p72 - pos
+		o73 - obstacle
 		p73 - pos
 		p74 - pos
+		o75 - obstacle
 		p75 - pos
+		o76 - obstacle
 		p76 - pos
-		o77 - obstacle
 		p77 - pos
-		o78 - obstacle
 		p78 - pos
-		o79 - obstacle
 		p79 - pos
 		o80 - obstacle
 		p80 - pos
 		o81 - obstacle
 		p81 - pos
+		o82 - obstacle
 		p82 - pos
-		o83 - obstacle
 		p83 - pos
-		o84 - obstacle
 		p84 - pos
 		o85 - obstacle
 		p85 - pos
 		o86 - obstacle
 		p86 - pos
-		o87 - obstacle
 		p87 - pos
 		o88 - obstacle
 		p88 - pos
@@ -175,9 +168,9 @@
 		o100 - obstacle
     )
     (:init
-		(rAt r p81)
+		(rAt r p67)
 		(handempty)
-		(dirIsRight r)
+		(dirIsUp r)
 		(oAt o1 p0)
 		(upTo p0 p10)
 		(leftTo p0 p1)
@@ -220,7 +213,7 @@
 		(upTo p10 p20)
 		(downTo p10 p0)
 		(leftTo p10 p11)
-		(oAt o12 p11)
+		(posEmpty p11)
 		(upTo p11 p21)
 		(downTo p11 p1)
 		(leftTo p11 p12)
@@ -230,7 +223,7 @@
 		(downTo p12 p2)
 		(leftTo p12 p13)
 		(rightTo p12 p11)
-		(oAt o14 p13)
+		(posEmpty p13)
 		(upTo p13 p23)
 		(downTo p13 p3)
 		(leftTo p13 p14)
@@ -255,7 +248,11 @@
 		(downTo p17 p7)
 		(leftTo p17 p18)
 		(rightTo p17 p16)
-		(posEmpty p18)
+		(oAt o19 p18)
+		(isHeavy o19)
+		(isMoveable o19)
+		(onGround o19)
+		(clear o19)
 		(upTo p18 p28)
 		(downTo p18 p8)
 		(leftTo p18 p19)
@@ -278,13 +275,17 @@
 		(downTo p22 p12)
 		(leftTo p22 p23)
 		(rightTo p22 p21)
-		(posEmpty p23)
+		(oAt o24 p23)
+		(isLight o24)
+		(isMoveable o24)
+		(onGround o24)
+		(clear o24)
 		(upTo p23 p33)
 		(downTo p23 p13)
 		(leftTo p23 p24)
 		(rightTo p23 p22)
 		(oAt o25 p24)
-		(isHeavy o25)
+		(isLight o25)
 		(isMoveable o25)
 		(onGround o25)
 		(clear o25)
@@ -292,16 +293,12 @@
 		(downTo p24 p14)
 		(leftTo p24 p25)
 		(rightTo p24 p23)
-		(oAt o26 p25)
-		(isHeavy o26)
-		(isMoveable o26)
-		(onGround o26)
-		(clear o26)
+		(posEmpty p25)
 		(upTo p25 p35)
 		(downTo p25 p15)
 		(leftTo p25 p26)
 		(rightTo p25 p24)
-		(oAt o27 p26)
+		(posEmpty p26)
 		(upTo p26 p36)
 		(downTo p26 p16)
 		(leftTo p26 p27)
@@ -328,26 +325,26 @@
 		(upTo p30 p40)
 		(downTo p30 p20)
 		(leftTo p30 p31)
-		(posEmpty p31)
+		(oAt o32 p31)
+		(isHeavy o32)
+		(isMoveable o32)
+		(onGround o32)
+		(clear o32)
 		(upTo p31 p41)
 		(downTo p31 p21)
 		(leftTo p31 p32)
 		(rightTo p31 p30)
-		(posEmpty p32)
+		(oAt o33 p32)
 		(upTo p32 p42)
 		(downTo p32 p22)
 		(leftTo p32 p33)
 		(rightTo p32 p31)
-		(oAt o34 p33)
+		(posEmpty p33)
 		(upTo p33 p43)
 		(downTo p33 p23)
 		(leftTo p33 p34)
 		(rightTo p33 p32)
-		(oAt o35 p34)
-		(isHeavy o35)
-		(isMoveable o35)
-		(onGround o35)
-		(clear o35)
+		(posEmpty p34)
 		(upTo p34 p44)
 		(downTo p34 p24)
 		(leftTo p34 p35)
@@ -358,16 +355,24 @@
 		(leftTo p35 p36)
 		(rightTo p35 p34)
 		(oAt o37 p36)
+		(isLight o37)
+		(isMoveable o37)
+		(onGround o37)
+		(clear o37)
 		(upTo p36 p46)
 		(downTo p36 p26)
 		(leftTo p36 p37)
 		(rightTo p36 p35)
-		(posEmpty p37)
+		(oAt o38 p37)
+		(isHeavy o38)
+		(isMoveable o38)
+		(onGround o38)
+		(clear o38)
 		(upTo p37 p47)
 		(downTo p37 p27)
 		(leftTo p37 p38)
 		(rightTo p37 p36)
-		(posEmpty p38)
+		(oAt o39 p38)
 		(upTo p38 p48)
 		(downTo p38 p28)
 		(leftTo p38 p39)
@@ -385,20 +390,12 @@
 		(downTo p41 p31)
 		(leftTo p41 p42)
 		(rightTo p41 p40)
-		(oAt o43 p42)
-		(isLight o43)
-		(isMoveable o43)
-		(onGround o43)
-		(clear o43)
+		(posEmpty p42)
 		(upTo p42 p52)
 		(downTo p42 p32)
 		(leftTo p42 p43)
 		(rightTo p42 p41)
-		(oAt o44 p43)
-		(isLight o44)
-		(isMoveable o44)
-		(onGround o44)
-		(clear o44)
+		(posEmpty p43)
 		(upTo p43 p53)
 		(downTo p43 p33)
 		(leftTo p43 p44)
@@ -409,10 +406,6 @@
 		(leftTo p44 p45)
 		(rightTo p44 p43)
 		(oAt o46 p45)
-		(isLight o46)
-		(isMoveable o46)
-		(onGround o46)
-		(clear o46)
 		(upTo p45 p55)
 		(downTo p45 p35)
 		(leftTo p45 p46)
@@ -444,50 +437,54 @@
 		(upTo p50 p60)
 		(downTo p50 p40)
 		(leftTo p50 p51)
-		(oAt o52 p51)
+		(posEmpty p51)
 		(upTo p51 p61)
 		(downTo p51 p41)
 		(leftTo p51 p52)
 		(rightTo p51 p50)
-		(posEmpty p52)
+		(oAt o53 p52)
 		(upTo p52 p62)
 		(downTo p52 p42)
 		(leftTo p52 p53)
 		(rightTo p52 p51)
-		(posEmpty p53)
+		(oAt o54 p53)
+		(isLight o54)
+		(isMoveable o54)
+		(onGround o54)
+		(clear o54)
 		(upTo p53 p63)
 		(downTo p53 p43)
 		(leftTo p53 p54)
 		(rightTo p53 p52)
-		(oAt o55 p54)
-		(isLight o55)
-		(isMoveable o55)
-		(onGround o55)
-		(clear o55)
+		(posEmpty p54)
 		(upTo p54 p64)
 		(downTo p54 p44)
 		(leftTo p54 p55)
 		(rightTo p54 p53)
-		(posEmpty p55)
+		(oAt o56 p55)
+		(isLight o56)
+		(isMoveable o56)
+		(onGround o56)
+		(clear o56)
 		(upTo p55 p65)
 		(downTo p55 p45)
 		(leftTo p55 p56)
 		(rightTo p55 p54)
-		(oAt o57 p56)
+		(posEmpty p56)
 		(upTo p56 p66)
 		(downTo p56 p46)
 		(leftTo p56 p57)
 		(rightTo p56 p55)
 		(oAt o58 p57)
-		(isLight o58)
-		(isMoveable o58)
-		(onGround o58)
-		(clear o58)
 		(upTo p57 p67)
 		(downTo p57 p47)
 		(leftTo p57 p58)
 		(rightTo p57 p56)
-		(posEmpty p58)
+		(oAt o59 p58)
+		(isHeavy o59)
+		(isMoveable o59)
+		(onGround o59)
+		(clear o59)
 		(upTo p58 p68)
 		(downTo p58 p48)
 		(leftTo p58 p59)
@@ -506,7 +503,7 @@
 		(leftTo p61 p62)
 		(rightTo p61 p60)
 		(oAt o63 p62)
-		(isLight o63)
+		(isHeavy o63)
 		(isMoveable o63)
 		(onGround o63)
 		(clear o63)
@@ -515,21 +512,17 @@
 		(leftTo p62 p63)
 		(rightTo p62 p61)
 		(oAt o64 p63)
-		(isHeavy o64)
-		(isMoveable o64)
-		(onGround o64)
-		(clear o64)
 		(upTo p63 p73)
 		(downTo p63 p53)
 		(leftTo p63 p64)
 		(rightTo p63 p62)
-		(oAt o65 p64)
+		(posEmpty p64)
 		(upTo p64 p74)
 		(downTo p64 p54)
 		(leftTo p64 p65)
 		(rightTo p64 p63)
 		(oAt o66 p65)
-		(isLight o66)
+		(isHeavy o66)
 		(isMoveable o66)
 		(onGround o66)
 		(clear o66)
@@ -537,25 +530,17 @@
 		(downTo p65 p55)
 		(leftTo p65 p66)
 		(rightTo p65 p64)
-		(oAt o67 p66)
+		(posEmpty p66)
 		(upTo p66 p76)
 		(downTo p66 p56)
 		(leftTo p66 p67)
 		(rightTo p66 p65)
-		(oAt o68 p67)
-		(isLight o68)
-		(isMoveable o68)
-		(onGround o68)
-		(clear o68)
+		(posEmpty p67)
 		(upTo p67 p77)
 		(downTo p67 p57)
 		(leftTo p67 p68)
 		(rightTo p67 p66)
 		(oAt o69 p68)
-		(isLight o69)
-		(isMoveable o69)
-		(onGround o69)
-		(clear o69)
 		(upTo p68 p78)
 		(downTo p68 p58)
 		(leftTo p68 p69)
@@ -568,12 +553,16 @@
 		(upTo p70 p80)
 		(downTo p70 p60)
 		(leftTo p70 p71)
-		(oAt o72 p71)
+		(posEmpty p71)
 		(upTo p71 p81)
 		(downTo p71 p61)
 		(leftTo p71 p72)
 		(rightTo p71 p70)
-		(posEmpty p72)
+		(oAt o73 p72)
+		(isLight o73)
+		(isMoveable o73)
+		(onGround o73)
+		(clear o73)
 		(upTo p72 p82)
 		(downTo p72 p62)
 		(leftTo p72 p73)
@@ -583,39 +572,31 @@
 		(downTo p73 p63)
 		(leftTo p73 p74)
 		(rightTo p73 p72)
-		(posEmpty p74)
+		(oAt o75 p74)
+		(isLight o75)
+		(isMoveable o75)
+		(onGround o75)
+		(clear o75)
 		(upTo p74 p84)
 		(downTo p74 p64)
 		(leftTo p74 p75)
 		(rightTo p74 p73)
-		(posEmpty p75)
+		(oAt o76 p75)
 		(upTo p75 p85)
 		(downTo p75 p65)
 		(leftTo p75 p76)
 		(rightTo p75 p74)
-		(oAt o77 p76)
-		(isHeavy o77)
-		(isMoveable o77)
-		(onGround o77)
-		(clear o77)
+		(posEmpty p76)
 		(upTo p76 p86)
 		(downTo p76 p66)
 		(leftTo p76 p77)
 		(rightTo p76 p75)
-		(oAt o78 p77)
-		(isLight o78)
-		(isMoveable o78)
-		(onGround o78)
-		(clear o78)
+		(posEmpty p77)
 		(upTo p77 p87)
 		(downTo p77 p67)
 		(leftTo p77 p78)
 		(rightTo p77 p76)
-		(oAt o79 p78)
-		(isHeavy o79)
-		(isMoveable o79)
-		(onGround o79)
-		(clear o79)
+		(posEmpty p78)
 		(upTo p78 p88)
 		(downTo p78 p68)
 		(leftTo p78 p79)
@@ -628,50 +609,42 @@
 		(upTo p80 p90)
 		(downTo p80 p70)
 		(leftTo p80 p81)
-		(posEmpty p81)
+		(oAt o82 p81)
 		(upTo p81 p91)
 		(downTo p81 p71)
 		(leftTo p81 p82)
 		(rightTo p81 p80)
-		(oAt o83 p82)
-		(isLight o83)
-		(isMoveable o83)
-		(onGround o83)
-		(clear o83)
+		(posEmpty p82)
 		(upTo p82 p92)
 		(downTo p82 p72)
 		(leftTo p82 p83)
 		(rightTo p82 p81)
-		(oAt o84 p83)
-		(isLight o84)
-		(isMoveable o84)
-		(onGround o84)
-		(clear o84)
+		(posEmpty p83)
 		(upTo p83 p93)
 		(downTo p83 p73)
 		(leftTo p83 p84)
 		(rightTo p83 p82)
 		(oAt o85 p84)
+		(isLight o85)
+		(isMoveable o85)
+		(onGround o85)
+		(clear o85)
 		(upTo p84 p94)
 		(downTo p84 p74)
 		(leftTo p84 p85)
 		(rightTo p84 p83)
 		(oAt o86 p85)
-		(isHeavy o86)
-		(isMoveable o86)
-		(onGround o86)
-		(clear o86)
 		(upTo p85 p95)
 		(downTo p85 p75)
 		(leftTo p85 p86)
 		(rightTo p85 p84)
-		(oAt o87 p86)
+		(posEmpty p86)
 		(upTo p86 p96)
 		(downTo p86 p76)
 		(leftTo p86 p87)
 		(rightTo p86 p85)
 		(oAt o88 p87)
-		(isHeavy o88)
+		(isLight o88)
 		(isMoveable o88)
 		(onGround o88)
 		(clear o88)
@@ -728,6 +701,6 @@
 		(rightTo p99 p98)
     )
     (:goal
-		(rAt r p52)
+		(rAt r p35)
     )
     )

@@ -25,12 +25,15 @@
 		p10 - pos
 		o11 - obstacle
 		p11 - pos
+		o12 - obstacle
 		p12 - pos
 		p13 - pos
 		p14 - pos
 		p15 - pos
 		p16 - pos
+		o17 - obstacle
 		p17 - pos
+		o18 - obstacle
 		p18 - pos
 		o19 - obstacle
 		p19 - pos
@@ -38,16 +41,13 @@
 		p20 - pos
 		o21 - obstacle
 		p21 - pos
-		o22 - obstacle
 		p22 - pos
 		p23 - pos
-		o24 - obstacle
 		p24 - pos
-		o25 - obstacle
 		p25 - pos
+		o26 - obstacle
 		p26 - pos
 		p27 - pos
-		o28 - obstacle
 		p28 - pos
 		p29 - pos
 		o30 - obstacle
@@ -56,29 +56,29 @@
 		p31 - pos
 		o32 - obstacle
 		p32 - pos
-		o33 - obstacle
 		p33 - pos
 		p34 - pos
+		o35 - obstacle
 		p35 - pos
 		p36 - pos
-		o37 - obstacle
 		p37 - pos
 		o38 - obstacle
 		p38 - pos
-		o39 - obstacle
 		p39 - pos
 		o40 - obstacle
 		p40 - pos
 		o41 - obstacle
 		p41 - pos
 		p42 - pos
+		o43 - obstacle
 		p43 - pos
+		o44 - obstacle
 		p44 - pos
+		o45 - obstacle
 		p45 - pos
-		o46 - obstacle
 		p46 - pos
-		o47 - obstacle
 		p47 - pos
+		o48 - obstacle
 		p48 - pos
 		p49 - pos
 		o50 - obstacle
@@ -86,30 +86,28 @@
 		o51 - obstacle
 		p51 - pos
 		p52 - pos
-		o53 - obstacle
 		p53 - pos
-		o54 - obstacle
 		p54 - pos
+		o55 - obstacle
 		p55 - pos
-		o56 - obstacle
 		p56 - pos
 		p57 - pos
 		o58 - obstacle
 		p58 - pos
-		o59 - obstacle
 		p59 - pos
 		o60 - obstacle
 		p60 - pos
 		o61 - obstacle
 		p61 - pos
+		o62 - obstacle
 		p62 - pos
-		o63 - obstacle
 		p63 - pos
-		o64 - obstacle
 		p64 - pos
+		o65 - obstacle
 		p65 - pos
 		o66 - obstacle
 		p66 - pos
+		o67 - obstacle
 		p67 - pos
 		p68 - pos
 		o69 - obstacle
@@ -118,24 +116,27 @@
 		p70 - pos
 		o71 - obstacle
 		p71 - pos
+		o72 - obstacle
 		p72 - pos
 		o73 - obstacle
 		p73 - pos
+		o74 - obstacle
 		p74 - pos
 		o75 - obstacle
 		p75 - pos
 		o76 - obstacle
 		p76 - pos
 		p77 - pos
+		o78 - obstacle
 		p78 - pos
 		p79 - pos
 		o80 - obstacle
 		p80 - pos
 		o81 - obstacle
 		p81 - pos
-		o82 - obstacle
 		p82 - pos
 		p83 - pos
+		o84 - obstacle
 		p84 - pos
 		o85 - obstacle
 		p85 - pos
@@ -144,6 +145,7 @@
 		p87 - pos
 		o88 - obstacle
 		p88 - pos
+		o89 - obstacle
 		p89 - pos
 		o90 - obstacle
 		p90 - pos
@@ -168,9 +170,9 @@
 		o100 - obstacle
     )
     (:init
-		(rAt r p67)
+		(rAt r p28)
 		(handempty)
-		(dirIsUp r)
+		(dirIsDown r)
 		(oAt o1 p0)
 		(upTo p0 p10)
 		(leftTo p0 p1)
@@ -213,7 +215,7 @@
 		(upTo p10 p20)
 		(downTo p10 p0)
 		(leftTo p10 p11)
-		(posEmpty p11)
+		(oAt o12 p11)
 		(upTo p11 p21)
 		(downTo p11 p1)
 		(leftTo p11 p12)
@@ -238,18 +240,26 @@
 		(downTo p15 p5)
 		(leftTo p15 p16)
 		(rightTo p15 p14)
-		(posEmpty p16)
+		(oAt o17 p16)
+		(isLight o17)
+		(isMoveable o17)
+		(onGround o17)
+		(clear o17)
 		(upTo p16 p26)
 		(downTo p16 p6)
 		(leftTo p16 p17)
 		(rightTo p16 p15)
-		(posEmpty p17)
+		(oAt o18 p17)
+		(isLight o18)
+		(isMoveable o18)
+		(onGround o18)
+		(clear o18)
 		(upTo p17 p27)
 		(downTo p17 p7)
 		(leftTo p17 p18)
 		(rightTo p17 p16)
 		(oAt o19 p18)
-		(isHeavy o19)
+		(isLight o19)
 		(isMoveable o19)
 		(onGround o19)
 		(clear o19)
@@ -265,7 +275,7 @@
 		(upTo p20 p30)
 		(downTo p20 p10)
 		(leftTo p20 p21)
-		(oAt o22 p21)
+		(posEmpty p21)
 		(upTo p21 p31)
 		(downTo p21 p11)
 		(leftTo p21 p22)
@@ -275,25 +285,17 @@
 		(downTo p22 p12)
 		(leftTo p22 p23)
 		(rightTo p22 p21)
-		(oAt o24 p23)
-		(isLight o24)
-		(isMoveable o24)
-		(onGround o24)
-		(clear o24)
+		(posEmpty p23)
 		(upTo p23 p33)
 		(downTo p23 p13)
 		(leftTo p23 p24)
 		(rightTo p23 p22)
-		(oAt o25 p24)
-		(isLight o25)
-		(isMoveable o25)
-		(onGround o25)
-		(clear o25)
+		(posEmpty p24)
 		(upTo p24 p34)
 		(downTo p24 p14)
 		(leftTo p24 p25)
 		(rightTo p24 p23)
-		(posEmpty p25)
+		(oAt o26 p25)
 		(upTo p25 p35)
 		(downTo p25 p15)
 		(leftTo p25 p26)
@@ -303,11 +305,7 @@
 		(downTo p26 p16)
 		(leftTo p26 p27)
 		(rightTo p26 p25)
-		(oAt o28 p27)
-		(isHeavy o28)
-		(isMoveable o28)
-		(onGround o28)
-		(clear o28)
+		(posEmpty p27)
 		(upTo p27 p37)
 		(downTo p27 p17)
 		(leftTo p27 p28)
@@ -334,7 +332,7 @@
 		(downTo p31 p21)
 		(leftTo p31 p32)
 		(rightTo p31 p30)
-		(oAt o33 p32)
+		(posEmpty p32)
 		(upTo p32 p42)
 		(downTo p32 p22)
 		(leftTo p32 p33)
@@ -344,7 +342,11 @@
 		(downTo p33 p23)
 		(leftTo p33 p34)
 		(rightTo p33 p32)
-		(posEmpty p34)
+		(oAt o35 p34)
+		(isHeavy o35)
+		(isMoveable o35)
+		(onGround o35)
+		(clear o35)
 		(upTo p34 p44)
 		(downTo p34 p24)
 		(leftTo p34 p35)
@@ -354,25 +356,17 @@
 		(downTo p35 p25)
 		(leftTo p35 p36)
 		(rightTo p35 p34)
-		(oAt o37 p36)
-		(isLight o37)
-		(isMoveable o37)
-		(onGround o37)
-		(clear o37)
+		(posEmpty p36)
 		(upTo p36 p46)
 		(downTo p36 p26)
 		(leftTo p36 p37)
 		(rightTo p36 p35)
 		(oAt o38 p37)
-		(isHeavy o38)
-		(isMoveable o38)
-		(onGround o38)
-		(clear o38)
 		(upTo p37 p47)
 		(downTo p37 p27)
 		(leftTo p37 p38)
 		(rightTo p37 p36)
-		(oAt o39 p38)
+		(posEmpty p38)
 		(upTo p38 p48)
 		(downTo p38 p28)
 		(leftTo p38 p39)
@@ -390,36 +384,44 @@
 		(downTo p41 p31)
 		(leftTo p41 p42)
 		(rightTo p41 p40)
-		(posEmpty p42)
+		(oAt o43 p42)
+		(isHeavy o43)
+		(isMoveable o43)
+		(onGround o43)
+		(clear o43)
 		(upTo p42 p52)
 		(downTo p42 p32)
 		(leftTo p42 p43)
 		(rightTo p42 p41)
-		(posEmpty p43)
+		(oAt o44 p43)
+		(isHeavy o44)
+		(isMoveable o44)
+		(onGround o44)
+		(clear o44)
 		(upTo p43 p53)
 		(downTo p43 p33)
 		(leftTo p43 p44)
 		(rightTo p43 p42)
-		(posEmpty p44)
+		(oAt o45 p44)
+		(isLight o45)
+		(isMoveable o45)
+		(onGround o45)
+		(clear o45)
 		(upTo p44 p54)
 		(downTo p44 p34)
 		(leftTo p44 p45)
 		(rightTo p44 p43)
-		(oAt o46 p45)
+		(posEmpty p45)
 		(upTo p45 p55)
 		(downTo p45 p35)
 		(leftTo p45 p46)
 		(rightTo p45 p44)
-		(oAt o47 p46)
-		(isLight o47)
-		(isMoveable o47)
-		(onGround o47)
-		(clear o47)
+		(posEmpty p46)
 		(upTo p46 p56)
 		(downTo p46 p36)
 		(leftTo p46 p47)
 		(rightTo p46 p45)
-		(posEmpty p47)
+		(oAt o48 p47)
 		(upTo p47 p57)
 		(downTo p47 p37)
 		(leftTo p47 p48)
@@ -442,30 +444,22 @@
 		(downTo p51 p41)
 		(leftTo p51 p52)
 		(rightTo p51 p50)
-		(oAt o53 p52)
+		(posEmpty p52)
 		(upTo p52 p62)
 		(downTo p52 p42)
 		(leftTo p52 p53)
 		(rightTo p52 p51)
-		(oAt o54 p53)
-		(isLight o54)
-		(isMoveable o54)
-		(onGround o54)
-		(clear o54)
+		(posEmpty p53)
 		(upTo p53 p63)
 		(downTo p53 p43)
 		(leftTo p53 p54)
 		(rightTo p53 p52)
-		(posEmpty p54)
+		(oAt o55 p54)
 		(upTo p54 p64)
 		(downTo p54 p44)
 		(leftTo p54 p55)
 		(rightTo p54 p53)
-		(oAt o56 p55)
-		(isLight o56)
-		(isMoveable o56)
-		(onGround o56)
-		(clear o56)
+		(posEmpty p55)
 		(upTo p55 p65)
 		(downTo p55 p45)
 		(leftTo p55 p56)
@@ -476,15 +470,15 @@
 		(leftTo p56 p57)
 		(rightTo p56 p55)
 		(oAt o58 p57)
+		(isLight o58)
+		(isMoveable o58)
+		(onGround o58)
+		(clear o58)
 		(upTo p57 p67)
 		(downTo p57 p47)
 		(leftTo p57 p58)
 		(rightTo p57 p56)
-		(oAt o59 p58)
-		(isHeavy o59)
-		(isMoveable o59)
-		(onGround o59)
-		(clear o59)
+		(posEmpty p58)
 		(upTo p58 p68)
 		(downTo p58 p48)
 		(leftTo p58 p59)
@@ -497,40 +491,44 @@
 		(upTo p60 p70)
 		(downTo p60 p50)
 		(leftTo p60 p61)
-		(posEmpty p61)
+		(oAt o62 p61)
+		(isLight o62)
+		(isMoveable o62)
+		(onGround o62)
+		(clear o62)
 		(upTo p61 p71)
 		(downTo p61 p51)
 		(leftTo p61 p62)
 		(rightTo p61 p60)
-		(oAt o63 p62)
-		(isHeavy o63)
-		(isMoveable o63)
-		(onGround o63)
-		(clear o63)
+		(posEmpty p62)
 		(upTo p62 p72)
 		(downTo p62 p52)
 		(leftTo p62 p63)
 		(rightTo p62 p61)
-		(oAt o64 p63)
+		(posEmpty p63)
 		(upTo p63 p73)
 		(downTo p63 p53)
 		(leftTo p63 p64)
 		(rightTo p63 p62)
-		(posEmpty p64)
+		(oAt o65 p64)
+		(isLight o65)
+		(isMoveable o65)
+		(onGround o65)
+		(clear o65)
 		(upTo p64 p74)
 		(downTo p64 p54)
 		(leftTo p64 p65)
 		(rightTo p64 p63)
 		(oAt o66 p65)
-		(isHeavy o66)
-		(isMoveable o66)
-		(onGround o66)
-		(clear o66)
 		(upTo p65 p75)
 		(downTo p65 p55)
 		(leftTo p65 p66)
 		(rightTo p65 p64)
-		(posEmpty p66)
+		(oAt o67 p66)
+		(isHeavy o67)
+		(isMoveable o67)
+		(onGround o67)
+		(clear o67)
 		(upTo p66 p76)
 		(downTo p66 p56)
 		(leftTo p66 p67)
@@ -541,6 +539,10 @@
 		(leftTo p67 p68)
 		(rightTo p67 p66)
 		(oAt o69 p68)
+		(isLight o69)
+		(isMoveable o69)
+		(onGround o69)
+		(clear o69)
 		(upTo p68 p78)
 		(downTo p68 p58)
 		(leftTo p68 p69)
@@ -553,13 +555,17 @@
 		(upTo p70 p80)
 		(downTo p70 p60)
 		(leftTo p70 p71)
-		(posEmpty p71)
+		(oAt o72 p71)
+		(isHeavy o72)
+		(isMoveable o72)
+		(onGround o72)
+		(clear o72)
 		(upTo p71 p81)
 		(downTo p71 p61)
 		(leftTo p71 p72)
 		(rightTo p71 p70)
 		(oAt o73 p72)
-		(isLight o73)
+		(isHeavy o73)
 		(isMoveable o73)
 		(onGround o73)
 		(clear o73)
@@ -567,7 +573,7 @@
 		(downTo p72 p62)
 		(leftTo p72 p73)
 		(rightTo p72 p71)
-		(posEmpty p73)
+		(oAt o74 p73)
 		(upTo p73 p83)
 		(downTo p73 p63)
 		(leftTo p73 p74)
@@ -582,6 +588,10 @@
 		(leftTo p74 p75)
 		(rightTo p74 p73)
 		(oAt o76 p75)
+		(isHeavy o76)
+		(isMoveable o76)
+		(onGround o76)
+		(clear o76)
 		(upTo p75 p85)
 		(downTo p75 p65)
 		(leftTo p75 p76)
@@ -591,7 +601,7 @@
 		(downTo p76 p66)
 		(leftTo p76 p77)
 		(rightTo p76 p75)
-		(posEmpty p77)
+		(oAt o78 p77)
 		(upTo p77 p87)
 		(downTo p77 p67)
 		(leftTo p77 p78)
@@ -609,7 +619,7 @@
 		(upTo p80 p90)
 		(downTo p80 p70)
 		(leftTo p80 p81)
-		(oAt o82 p81)
+		(posEmpty p81)
 		(upTo p81 p91)
 		(downTo p81 p71)
 		(leftTo p81 p82)
@@ -619,13 +629,13 @@
 		(downTo p82 p72)
 		(leftTo p82 p83)
 		(rightTo p82 p81)
-		(posEmpty p83)
+		(oAt o84 p83)
 		(upTo p83 p93)
 		(downTo p83 p73)
 		(leftTo p83 p84)
 		(rightTo p83 p82)
 		(oAt o85 p84)
-		(isLight o85)
+		(isHeavy o85)
 		(isMoveable o85)
 		(onGround o85)
 		(clear o85)
@@ -644,15 +654,15 @@
 		(leftTo p86 p87)
 		(rightTo p86 p85)
 		(oAt o88 p87)
-		(isLight o88)
-		(isMoveable o88)
-		(onGround o88)
-		(clear o88)
 		(upTo p87 p97)
 		(downTo p87 p77)
 		(leftTo p87 p88)
 		(rightTo p87 p86)
-		(posEmpty p88)
+		(oAt o89 p88)
+		(isLight o89)
+		(isMoveable o89)
+		(onGround o89)
+		(clear o89)
 		(upTo p88 p98)
 		(downTo p88 p78)
 		(leftTo p88 p89)
@@ -701,6 +711,6 @@
 		(rightTo p99 p98)
     )
     (:goal
-		(rAt r p35)
+		(rAt r p23)
     )
     )

@@ -29,54 +29,56 @@
 		p12 - pos
 		o13 - obstacle
 		p13 - pos
-		o14 - obstacle
 		p14 - pos
 		p15 - pos
 		p16 - pos
 		p17 - pos
 		o18 - obstacle
 		p18 - pos
-		o19 - obstacle
 		p19 - pos
 		p20 - pos
 		o21 - obstacle
 		p21 - pos
+		o22 - obstacle
 		p22 - pos
 		p23 - pos
 		o24 - obstacle
 		p24 - pos
 		o25 - obstacle
 		p25 - pos
-		o26 - obstacle
 		p26 - pos
-		o27 - obstacle
 		p27 - pos
+		o28 - obstacle
 		p28 - pos
 		p29 - pos
-		o30 - obstacle
 		p30 - pos
 		p31 - pos
+		o32 - obstacle
 		p32 - pos
-		o33 - obstacle
 		p33 - pos
+		o34 - obstacle
 		p34 - pos
 		p35 - pos
 		o36 - obstacle
 		p36 - pos
 		o37 - obstacle
 		p37 - pos
+		o38 - obstacle
 		p38 - pos
-		o39 - obstacle
 		p39 - pos
+		o40 - obstacle
 		p40 - pos
+		o41 - obstacle
 		p41 - pos
+		o42 - obstacle
 		p42 - pos
 		p43 - pos
 		o44 - obstacle
 		p44 - pos
+		o45 - obstacle
 		p45 - pos
+		o46 - obstacle
 		p46 - pos
-		o47 - obstacle
 		p47 - pos
 		o48 - obstacle
 		p48 - pos
@@ -84,20 +86,17 @@
 		p49 - pos
 		o50 - obstacle
 		p50 - pos
-		o51 - obstacle
 		p51 - pos
 		p52 - pos
+		o53 - obstacle
 		p53 - pos
 		o54 - obstacle
 		p54 - pos
-		o55 - obstacle
 		p55 - pos
 		p56 - pos
 		o57 - obstacle
 		p57 - pos
-		o58 - obstacle
 		p58 - pos
-		o59 - obstacle
 		p59 - pos
 		o60 - obstacle
 		p60 - pos
@@ -108,10 +107,12 @@
 		p63 - pos
 		o64 - obstacle
 		p64 - pos
+		o65 - obstacle
 		p65 - pos
+		o66 - obstacle
 		p66 - pos
+		o67 - obstacle
 		p67 - pos
-		o68 - obstacle
 		p68 - pos
 		o69 - obstacle
 		p69 - pos
@@ -124,29 +125,31 @@
 		p74 - pos
 		p75 - pos
 		p76 - pos
-		o77 - obstacle
 		p77 - pos
 		o78 - obstacle
 		p78 - pos
 		p79 - pos
-		o80 - obstacle
 		p80 - pos
 		p81 - pos
 		p82 - pos
+		o83 - obstacle
 		p83 - pos
 		o84 - obstacle
 		p84 - pos
 		o85 - obstacle
 		p85 - pos
+		o86 - obstacle
 		p86 - pos
 		p87 - pos
+		o88 - obstacle
 		p88 - pos
-		o89 - obstacle
 		p89 - pos
 		o90 - obstacle
 		p90 - pos
 		p91 - pos
+		o92 - obstacle
 		p92 - pos
+		o93 - obstacle
 		p93 - pos
 		p94 - pos
 		p95 - pos
@@ -161,14 +164,13 @@
 		o101 - obstacle
 		p101 - pos
 		p102 - pos
-		o103 - obstacle
 		p103 - pos
 		o104 - obstacle
 		p104 - pos
 		o105 - obstacle
 		p105 - pos
-		o106 - obstacle
 		p106 - pos
+		o107 - obstacle
 		p107 - pos
 		o108 - obstacle
 		p108 - pos
@@ -186,20 +188,23 @@
 		p116 - pos
 		p117 - pos
 		p118 - pos
+		o119 - obstacle
 		p119 - pos
 		o120 - obstacle
 		p120 - pos
 		o121 - obstacle
 		p121 - pos
 		p122 - pos
+		o123 - obstacle
 		p123 - pos
 		p124 - pos
-		o125 - obstacle
 		p125 - pos
 		p126 - pos
 		p127 - pos
+		o128 - obstacle
 		p128 - pos
 		p129 - pos
+		o130 - obstacle
 		p130 - pos
 		p131 - pos
 		o132 - obstacle
@@ -229,9 +234,9 @@
 		o144 - obstacle
     )
     (:init
-		(rAt r p125)
+		(rAt r p111)
 		(handempty)
-		(dirIsRight r)
+		(dirIsDown r)
 		(oAt o1 p0)
 		(upTo p0 p12)
 		(leftTo p0 p1)
@@ -282,11 +287,7 @@
 		(upTo p12 p24)
 		(downTo p12 p0)
 		(leftTo p12 p13)
-		(oAt o14 p13)
-		(isLight o14)
-		(isMoveable o14)
-		(onGround o14)
-		(clear o14)
+		(posEmpty p13)
 		(upTo p13 p25)
 		(downTo p13 p1)
 		(leftTo p13 p14)
@@ -307,15 +308,15 @@
 		(leftTo p16 p17)
 		(rightTo p16 p15)
 		(oAt o18 p17)
+		(isLight o18)
+		(isMoveable o18)
+		(onGround o18)
+		(clear o18)
 		(upTo p17 p29)
 		(downTo p17 p5)
 		(leftTo p17 p18)
 		(rightTo p17 p16)
-		(oAt o19 p18)
-		(isHeavy o19)
-		(isMoveable o19)
-		(onGround o19)
-		(clear o19)
+		(posEmpty p18)
 		(upTo p18 p30)
 		(downTo p18 p6)
 		(leftTo p18 p19)
@@ -326,15 +327,15 @@
 		(leftTo p19 p20)
 		(rightTo p19 p18)
 		(oAt o21 p20)
-		(isLight o21)
-		(isMoveable o21)
-		(onGround o21)
-		(clear o21)
 		(upTo p20 p32)
 		(downTo p20 p8)
 		(leftTo p20 p21)
 		(rightTo p20 p19)
-		(posEmpty p21)
+		(oAt o22 p21)
+		(isLight o22)
+		(isMoveable o22)
+		(onGround o22)
+		(clear o22)
 		(upTo p21 p33)
 		(downTo p21 p9)
 		(leftTo p21 p22)
@@ -352,17 +353,17 @@
 		(upTo p24 p36)
 		(downTo p24 p12)
 		(leftTo p24 p25)
-		(oAt o26 p25)
+		(posEmpty p25)
 		(upTo p25 p37)
 		(downTo p25 p13)
 		(leftTo p25 p26)
 		(rightTo p25 p24)
-		(oAt o27 p26)
+		(posEmpty p26)
 		(upTo p26 p38)
 		(downTo p26 p14)
 		(leftTo p26 p27)
 		(rightTo p26 p25)
-		(posEmpty p27)
+		(oAt o28 p27)
 		(upTo p27 p39)
 		(downTo p27 p15)
 		(leftTo p27 p28)
@@ -372,11 +373,7 @@
 		(downTo p28 p16)
 		(leftTo p28 p29)
 		(rightTo p28 p27)
-		(oAt o30 p29)
-		(isHeavy o30)
-		(isMoveable o30)
-		(onGround o30)
-		(clear o30)
+		(posEmpty p29)
 		(upTo p29 p41)
 		(downTo p29 p17)
 		(leftTo p29 p30)
@@ -386,21 +383,17 @@
 		(downTo p30 p18)
 		(leftTo p30 p31)
 		(rightTo p30 p29)
-		(posEmpty p31)
+		(oAt o32 p31)
 		(upTo p31 p43)
 		(downTo p31 p19)
 		(leftTo p31 p32)
 		(rightTo p31 p30)
-		(oAt o33 p32)
-		(isHeavy o33)
-		(isMoveable o33)
-		(onGround o33)
-		(clear o33)
+		(posEmpty p32)
 		(upTo p32 p44)
 		(downTo p32 p20)
 		(leftTo p32 p33)
 		(rightTo p32 p31)
-		(posEmpty p33)
+		(oAt o34 p33)
 		(upTo p33 p45)
 		(downTo p33 p21)
 		(leftTo p33 p34)
@@ -418,27 +411,31 @@
 		(upTo p36 p48)
 		(downTo p36 p24)
 		(leftTo p36 p37)
-		(posEmpty p37)
+		(oAt o38 p37)
 		(upTo p37 p49)
 		(downTo p37 p25)
 		(leftTo p37 p38)
 		(rightTo p37 p36)
-		(oAt o39 p38)
+		(posEmpty p38)
 		(upTo p38 p50)
 		(downTo p38 p26)
 		(leftTo p38 p39)
 		(rightTo p38 p37)
-		(posEmpty p39)
+		(oAt o40 p39)
 		(upTo p39 p51)
 		(downTo p39 p27)
 		(leftTo p39 p40)
 		(rightTo p39 p38)
-		(posEmpty p40)
+		(oAt o41 p40)
 		(upTo p40 p52)
 		(downTo p40 p28)
 		(leftTo p40 p41)
 		(rightTo p40 p39)
-		(posEmpty p41)
+		(oAt o42 p41)
+		(isLight o42)
+		(isMoveable o42)
+		(onGround o42)
+		(clear o42)
 		(upTo p41 p53)
 		(downTo p41 p29)
 		(leftTo p41 p42)
@@ -449,7 +446,7 @@
 		(leftTo p42 p43)
 		(rightTo p42 p41)
 		(oAt o44 p43)
-		(isHeavy o44)
+		(isLight o44)
 		(isMoveable o44)
 		(onGround o44)
 		(clear o44)
@@ -457,17 +454,25 @@
 		(downTo p43 p31)
 		(leftTo p43 p44)
 		(rightTo p43 p42)
-		(posEmpty p44)
+		(oAt o45 p44)
+		(isHeavy o45)
+		(isMoveable o45)
+		(onGround o45)
+		(clear o45)
 		(upTo p44 p56)
 		(downTo p44 p32)
 		(leftTo p44 p45)
 		(rightTo p44 p43)
-		(posEmpty p45)
+		(oAt o46 p45)
+		(isHeavy o46)
+		(isMoveable o46)
+		(onGround o46)
+		(clear o46)
 		(upTo p45 p57)
 		(downTo p45 p33)
 		(leftTo p45 p46)
 		(rightTo p45 p44)
-		(oAt o47 p46)
+		(posEmpty p46)
 		(upTo p46 p58)
 		(downTo p46 p34)
 		(leftTo p46 p47)
@@ -481,19 +486,11 @@
 		(downTo p48 p36)
 		(leftTo p48 p49)
 		(oAt o50 p49)
-		(isHeavy o50)
-		(isMoveable o50)
-		(onGround o50)
-		(clear o50)
 		(upTo p49 p61)
 		(downTo p49 p37)
 		(leftTo p49 p50)
 		(rightTo p49 p48)
-		(oAt o51 p50)
-		(isHeavy o51)
-		(isMoveable o51)
-		(onGround o51)
-		(clear o51)
+		(posEmpty p50)
 		(upTo p50 p62)
 		(downTo p50 p38)
 		(leftTo p50 p51)
@@ -503,17 +500,25 @@
 		(downTo p51 p39)
 		(leftTo p51 p52)
 		(rightTo p51 p50)
-		(posEmpty p52)
+		(oAt o53 p52)
+		(isHeavy o53)
+		(isMoveable o53)
+		(onGround o53)
+		(clear o53)
 		(upTo p52 p64)
 		(downTo p52 p40)
 		(leftTo p52 p53)
 		(rightTo p52 p51)
 		(oAt o54 p53)
+		(isLight o54)
+		(isMoveable o54)
+		(onGround o54)
+		(clear o54)
 		(upTo p53 p65)
 		(downTo p53 p41)
 		(leftTo p53 p54)
 		(rightTo p53 p52)
-		(oAt o55 p54)
+		(posEmpty p54)
 		(upTo p54 p66)
 		(downTo p54 p42)
 		(leftTo p54 p55)
@@ -528,20 +533,12 @@
 		(downTo p56 p44)
 		(leftTo p56 p57)
 		(rightTo p56 p55)
-		(oAt o58 p57)
-		(isHeavy o58)
-		(isMoveable o58)
-		(onGround o58)
-		(clear o58)
+		(posEmpty p57)
 		(upTo p57 p69)
 		(downTo p57 p45)
 		(leftTo p57 p58)
 		(rightTo p57 p56)
-		(oAt o59 p58)
-		(isLight o59)
-		(isMoveable o59)
-		(onGround o59)
-		(clear o59)
+		(posEmpty p58)
 		(upTo p58 p70)
 		(downTo p58 p46)
 		(leftTo p58 p59)
@@ -560,48 +557,48 @@
 		(leftTo p61 p62)
 		(rightTo p61 p60)
 		(oAt o63 p62)
-		(isLight o63)
-		(isMoveable o63)
-		(onGround o63)
-		(clear o63)
 		(upTo p62 p74)
 		(downTo p62 p50)
 		(leftTo p62 p63)
 		(rightTo p62 p61)
 		(oAt o64 p63)
+		(isLight o64)
+		(isMoveable o64)
+		(onGround o64)
+		(clear o64)
 		(upTo p63 p75)
 		(downTo p63 p51)
 		(leftTo p63 p64)
 		(rightTo p63 p62)
-		(posEmpty p64)
+		(oAt o65 p64)
 		(upTo p64 p76)
 		(downTo p64 p52)
 		(leftTo p64 p65)
 		(rightTo p64 p63)
-		(posEmpty p65)
+		(oAt o66 p65)
+		(isLight o66)
+		(isMoveable o66)
+		(onGround o66)
+		(clear o66)
 		(upTo p65 p77)
 		(downTo p65 p53)
 		(leftTo p65 p66)
 		(rightTo p65 p64)
-		(posEmpty p66)
+		(oAt o67 p66)
+		(isHeavy o67)
+		(isMoveable o67)
+		(onGround o67)
+		(clear o67)
 		(upTo p66 p78)
 		(downTo p66 p54)
 		(leftTo p66 p67)
 		(rightTo p66 p65)
-		(oAt o68 p67)
-		(isLight o68)
-		(isMoveable o68)
-		(onGround o68)
-		(clear o68)
+		(posEmpty p67)
 		(upTo p67 p79)
 		(downTo p67 p55)
 		(leftTo p67 p68)
 		(rightTo p67 p66)
 		(oAt o69 p68)
-		(isLight o69)
-		(isMoveable o69)
-		(onGround o69)
-		(clear o69)
 		(upTo p68 p80)
 		(downTo p68 p56)
 		(leftTo p68 p69)
@@ -639,20 +636,12 @@
 		(downTo p75 p63)
 		(leftTo p75 p76)
 		(rightTo p75 p74)
-		(oAt o77 p76)
-		(isHeavy o77)
-		(isMoveable o77)
-		(onGround o77)
-		(clear o77)
+		(posEmpty p76)
 		(upTo p76 p88)
 		(downTo p76 p64)
 		(leftTo p76 p77)
 		(rightTo p76 p75)
 		(oAt o78 p77)
-		(isHeavy o78)
-		(isMoveable o78)
-		(onGround o78)
-		(clear o78)
 		(upTo p77 p89)
 		(downTo p77 p65)
 		(leftTo p77 p78)
@@ -662,7 +651,7 @@
 		(downTo p78 p66)
 		(leftTo p78 p79)
 		(rightTo p78 p77)
-		(oAt o80 p79)
+		(posEmpty p79)
 		(upTo p79 p91)
 		(downTo p79 p67)
 		(leftTo p79 p80)
@@ -677,7 +666,11 @@
 		(downTo p81 p69)
 		(leftTo p81 p82)
 		(rightTo p81 p80)
-		(posEmpty p82)
+		(oAt o83 p82)
+		(isLight o83)
+		(isMoveable o83)
+		(onGround o83)
+		(clear o83)
 		(upTo p82 p94)
 		(downTo p82 p70)
 		(leftTo p82 p83)
@@ -690,7 +683,11 @@
 		(upTo p84 p96)
 		(downTo p84 p72)
 		(leftTo p84 p85)
-		(posEmpty p85)
+		(oAt o86 p85)
+		(isLight o86)
+		(isMoveable o86)
+		(onGround o86)
+		(clear o86)
 		(upTo p85 p97)
 		(downTo p85 p73)
 		(leftTo p85 p86)
@@ -700,21 +697,21 @@
 		(downTo p86 p74)
 		(leftTo p86 p87)
 		(rightTo p86 p85)
-		(posEmpty p87)
+		(oAt o88 p87)
 		(upTo p87 p99)
 		(downTo p87 p75)
 		(leftTo p87 p88)
 		(rightTo p87 p86)
-		(oAt o89 p88)
-		(isLight o89)
-		(isMoveable o89)
-		(onGround o89)
-		(clear o89)
+		(posEmpty p88)
 		(upTo p88 p100)
 		(downTo p88 p76)
 		(leftTo p88 p89)
 		(rightTo p88 p87)
 		(oAt o90 p89)
+		(isHeavy o90)
+		(isMoveable o90)
+		(onGround o90)
+		(clear o90)
 		(upTo p89 p101)
 		(downTo p89 p77)
 		(leftTo p89 p90)
@@ -724,12 +721,16 @@
 		(downTo p90 p78)
 		(leftTo p90 p91)
 		(rightTo p90 p89)
-		(posEmpty p91)
+		(oAt o92 p91)
+		(isHeavy o92)
+		(isMoveable o92)
+		(onGround o92)
+		(clear o92)
 		(upTo p91 p103)
 		(downTo p91 p79)
 		(leftTo p91 p92)
 		(rightTo p91 p90)
-		(posEmpty p92)
+		(oAt o93 p92)
 		(upTo p92 p104)
 		(downTo p92 p80)
 		(leftTo p92 p93)
@@ -763,10 +764,6 @@
 		(leftTo p98 p99)
 		(rightTo p98 p97)
 		(oAt o100 p99)
-		(isHeavy o100)
-		(isMoveable o100)
-		(onGround o100)
-		(clear o100)
 		(upTo p99 p111)
 		(downTo p99 p87)
 		(leftTo p99 p100)
@@ -781,17 +778,13 @@
 		(downTo p101 p89)
 		(leftTo p101 p102)
 		(rightTo p101 p100)
-		(oAt o103 p102)
-		(isLight o103)
-		(isMoveable o103)
-		(onGround o103)
-		(clear o103)
+		(posEmpty p102)
 		(upTo p102 p114)
 		(downTo p102 p90)
 		(leftTo p102 p103)
 		(rightTo p102 p101)
 		(oAt o104 p103)
-		(isLight o104)
+		(isHeavy o104)
 		(isMoveable o104)
 		(onGround o104)
 		(clear o104)
@@ -800,16 +793,24 @@
 		(leftTo p103 p104)
 		(rightTo p103 p102)
 		(oAt o105 p104)
+		(isLight o105)
+		(isMoveable o105)
+		(onGround o105)
+		(clear o105)
 		(upTo p104 p116)
 		(downTo p104 p92)
 		(leftTo p104 p105)
 		(rightTo p104 p103)
-		(oAt o106 p105)
+		(posEmpty p105)
 		(upTo p105 p117)
 		(downTo p105 p93)
 		(leftTo p105 p106)
 		(rightTo p105 p104)
-		(posEmpty p106)
+		(oAt o107 p106)
+		(isLight o107)
+		(isMoveable o107)
+		(onGround o107)
+		(clear o107)
 		(upTo p106 p118)
 		(downTo p106 p94)
 		(leftTo p106 p107)
@@ -852,10 +853,6 @@
 		(leftTo p113 p114)
 		(rightTo p113 p112)
 		(oAt o115 p114)
-		(isLight o115)
-		(isMoveable o115)
-		(onGround o115)
-		(clear o115)
 		(upTo p114 p126)
 		(downTo p114 p102)
 		(leftTo p114 p115)
@@ -875,7 +872,11 @@
 		(downTo p117 p105)
 		(leftTo p117 p118)
 		(rightTo p117 p116)
-		(posEmpty p118)
+		(oAt o119 p118)
+		(isLight o119)
+		(isMoveable o119)
+		(onGround o119)
+		(clear o119)
 		(upTo p118 p130)
 		(downTo p118 p106)
 		(leftTo p118 p119)
@@ -893,7 +894,11 @@
 		(downTo p121 p109)
 		(leftTo p121 p122)
 		(rightTo p121 p120)
-		(posEmpty p122)
+		(oAt o123 p122)
+		(isLight o123)
+		(isMoveable o123)
+		(onGround o123)
+		(clear o123)
 		(upTo p122 p134)
 		(downTo p122 p110)
 		(leftTo p122 p123)
@@ -903,11 +908,7 @@
 		(downTo p123 p111)
 		(leftTo p123 p124)
 		(rightTo p123 p122)
-		(oAt o125 p124)
-		(isLight o125)
-		(isMoveable o125)
-		(onGround o125)
-		(clear o125)
+		(posEmpty p124)
 		(upTo p124 p136)
 		(downTo p124 p112)
 		(leftTo p124 p125)
@@ -922,7 +923,7 @@
 		(downTo p126 p114)
 		(leftTo p126 p127)
 		(rightTo p126 p125)
-		(posEmpty p127)
+		(oAt o128 p127)
 		(upTo p127 p139)
 		(downTo p127 p115)
 		(leftTo p127 p128)
@@ -932,7 +933,7 @@
 		(downTo p128 p116)
 		(leftTo p128 p129)
 		(rightTo p128 p127)
-		(posEmpty p129)
+		(oAt o130 p129)
 		(upTo p129 p141)
 		(downTo p129 p117)
 		(leftTo p129 p130)
@@ -994,6 +995,6 @@
 		(rightTo p143 p142)
     )
     (:goal
-		(rAt r p64)
+		(rAt r p116)
     )
     )
