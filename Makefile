@@ -30,7 +30,7 @@ test-all: install
 	$(PY) -m pytest -q -m ''
 
 # The plan3r table: 20 published 10x10 and 10 generated 12x12, lama vs iflax untrained vs trained on full plans.
-BENCH_ARGS ?= --n10 20 --n12 10 --trained $(or $(wildcard runs/mazenamo-offline/model.pt),data/models/mazenamo.pt)
+BENCH_ARGS ?= --n10 20 --n12 10 --trained $(or $(wildcard runs/mazenamo-offline/model.npz),data/models/mazenamo.npz)
 bench: install
 	mkdir -p bench/results
 	$(PY) bench/bench_upper.py | tee bench/results/upper.md
@@ -59,7 +59,7 @@ RUN ?= $(RUNS)/$(DOMAIN)-bilevel
 OFFLINE ?= $(RUNS)/$(DOMAIN)-offline
 EVAL ?= $(RUNS)/$(DOMAIN)-eval
 RESULTS ?= results
-SHIPPED := data/models/$(DOMAIN).pt
+SHIPPED := data/models/$(DOMAIN).npz
 
 field = $(word $(1),$(subst :, ,$(2)))
 SET_NAMES := $(foreach s,$(TEST_SETS),$(call field,1,$(s)))
@@ -93,23 +93,23 @@ $(foreach g,$(TEST_GROUPS),$(eval $(call test_group_rule,$(g))))
 $(RUN)/graphs.jsonl: $(DATA)/train/manifest.json
 	@mkdir -p $(@D)
 	pddl2graph $(sort $(wildcard $(DATA)/train/*.pddl)) -o $@
-$(RUN)/init.pt:
+$(RUN)/init.npz:
 	@mkdir -p $(@D)
 	score --init --domain $(DOMAIN) --seed $(SEED) -o $@
 
 next_epoch = n=1; while [ -f $(1)/epoch-$$(printf %02d $$n)/metrics.json ]; do n=$$((n+1)); done; printf %02d $$n
 
-epoch: $(RUN)/graphs.jsonl $(RUN)/init.pt
+epoch: $(RUN)/graphs.jsonl $(RUN)/init.npz
 	@$(MAKE) --no-print-directory one-epoch EPOCH=$$($(call next_epoch,$(RUN)))
 
-train: $(RUN)/graphs.jsonl $(RUN)/init.pt
+train: $(RUN)/graphs.jsonl $(RUN)/init.npz
 	@for i in $$(seq 1 $(EPOCHS)); do e=$$(printf %02d $$i); \
 	  [ -f $(RUN)/epoch-$$e/metrics.json ] || $(MAKE) --no-print-directory one-epoch EPOCH=$$e; done
 
 ifdef EPOCH
 E := $(RUN)/epoch-$(EPOCH)
 PREV_EPOCH := $(shell printf %02d $$(expr $(EPOCH) - 1))
-PREV_MODEL := $(if $(filter 00,$(PREV_EPOCH)),$(RUN)/init.pt,$(RUN)/epoch-$(PREV_EPOCH)/model.pt)
+PREV_MODEL := $(if $(filter 00,$(PREV_EPOCH)),$(RUN)/init.npz,$(RUN)/epoch-$(PREV_EPOCH)/model.npz)
 TASKS := $(sort $(basename $(notdir $(wildcard $(DATA)/train/*.pddl))))
 
 one-epoch: $(E)/metrics.json
@@ -128,23 +128,23 @@ $(E)/labels.jsonl: $(TASKS:%=$(E)/reports/%.json)
 	label --skip-unsolved $^ -o $@
 
 # An epoch in which no task was solved has nothing to learn from: the model carries over unchanged.
-$(E)/model.pt: $(E)/labels.jsonl
+$(E)/model.npz: $(E)/labels.jsonl
 	if [ -s $< ]; then train-step -m $(PREV_MODEL) -o $@ $(TRAIN_ARGS) --epochs $(STEP_EPOCHS) --seed $(SEED) \
 	  --metrics $(E)/train-metrics.json $(RUN)/graphs.jsonl $<; \
 	else cp $(PREV_MODEL) $@; echo '{"examples": 0}' > $(E)/train-metrics.json; fi
 
-$(E)/metrics.json: $(E)/model.pt
+$(E)/metrics.json: $(E)/model.npz
 	epoch-metrics $(E) -o $@
 	cat $(RUN)/epoch-*/metrics.json > $(RUN)/metrics.jsonl
 endif
 
-ship: $(RUN)/epoch-$(shell printf %02d $(EPOCHS))/model.pt
+ship: $(RUN)/epoch-$(shell printf %02d $(EPOCHS))/model.npz
 	@mkdir -p $(dir $(SHIPPED))
 	cp $< $(SHIPPED)
 
 # --- the offline baseline: fixed labels from full-problem plans, the same initial model
 OFFLINE_TASKS := $(sort $(basename $(notdir $(wildcard $(DATA)/train/*.pddl))))
-offline: $(OFFLINE)/model.pt
+offline: $(OFFLINE)/model.npz
 
 $(OFFLINE)/reports/%.json: $(DATA)/train/%.pddl
 	@mkdir -p $(@D) $(OFFLINE)/plans
@@ -154,9 +154,9 @@ $(OFFLINE)/labels.jsonl: $(OFFLINE_TASKS:%=$(OFFLINE)/reports/%.json)
 	label --skip-unsolved $^ -o $@
 
 # Trained in chunks of STEP_EPOCHS so that checkpoints line up with the bilevel epochs for the curves.
-$(OFFLINE)/model.pt: $(OFFLINE)/labels.jsonl $(RUN)/graphs.jsonl $(RUN)/init.pt
-	@prev=$(RUN)/init.pt; for i in $$(seq 1 $$(( $(OFFLINE_EPOCHS) / $(STEP_EPOCHS) ))); do e=$$(printf %02d $$i); \
-	  ck=$(OFFLINE)/ckpt-$$e.pt; [ -f $$ck ] || train-step -m $$prev -o $$ck $(TRAIN_ARGS) --epochs $(STEP_EPOCHS) --seed $(SEED) \
+$(OFFLINE)/model.npz: $(OFFLINE)/labels.jsonl $(RUN)/graphs.jsonl $(RUN)/init.npz
+	@prev=$(RUN)/init.npz; for i in $$(seq 1 $$(( $(OFFLINE_EPOCHS) / $(STEP_EPOCHS) ))); do e=$$(printf %02d $$i); \
+	  ck=$(OFFLINE)/ckpt-$$e.npz; [ -f $$ck ] || train-step -m $$prev -o $$ck $(TRAIN_ARGS) --epochs $(STEP_EPOCHS) --seed $(SEED) \
 	    --metrics $(OFFLINE)/ckpt-$$e.metrics.json $(RUN)/graphs.jsonl $(OFFLINE)/labels.jsonl; prev=$$ck; done; cp $$prev $@
 
 # --- evaluation: every method on every test set, side by side in one run
@@ -165,7 +165,7 @@ METHODS ?= lama:none:--method=lama ploi:offline:--method=ploi flax:offline:--met
            flax3r:offline:--method=iflax iflax-no3r:bilevel:--method=ploi iflax:bilevel:--method=iflax
 RULE_METHODS := $(foreach r,$(RULES),iflax-$(r):bilevel:--method=iflax:--rule=$(r))
 EVAL_SETS ?= $(foreach s,$(SET_NAMES),$(if $(wildcard $(DATA)/test/$(s)/*.pddl),$(s)))# sets with problems
-model_of = $(if $(filter offline,$(1)),$(OFFLINE)/model.pt,$(SHIPPED))
+model_of = $(if $(filter offline,$(1)),$(OFFLINE)/model.npz,$(SHIPPED))
 method_spec = $(filter $(1):%,$(METHODS) $(RULE_METHODS))
 method_args = $(subst =, ,$(subst :, ,$(wordlist 3,9,$(subst :, ,$(call method_spec,$(1))))))
 method_scorer = $(call field,2,$(call method_spec,$(1)))
@@ -182,8 +182,8 @@ eval-scores: $(foreach s,$(EVAL_SETS),$(EVAL)/scores/$(s)/offline.jsonl $(EVAL)/
 $(EVAL)/graphs/%.jsonl: $(DATA)/test/%/manifest.json
 	@mkdir -p $(@D)
 	pddl2graph $(sort $(wildcard $(DATA)/test/$*/*.pddl)) -o $@
-$(EVAL)/scores/%/offline.jsonl: $(EVAL)/graphs/%.jsonl $(OFFLINE)/model.pt
-	score -m $(OFFLINE)/model.pt $< --each $(@D)/offline -o $@
+$(EVAL)/scores/%/offline.jsonl: $(EVAL)/graphs/%.jsonl $(OFFLINE)/model.npz
+	score -m $(OFFLINE)/model.npz $< --each $(@D)/offline -o $@
 $(EVAL)/scores/%/bilevel.jsonl: $(EVAL)/graphs/%.jsonl $(SHIPPED)
 	score -m $(SHIPPED) $< --each $(@D)/bilevel -o $@
 
@@ -217,7 +217,7 @@ VAL_TASKS := $(sort $(basename $(notdir $(wildcard $(DATA)/val/*.pddl))))
 curves: $(VAL)/graphs.jsonl
 	@for i in $$(seq 1 $(EPOCHS)); do e=$$(printf %02d $$i); \
 	  for kind in bilevel offline; do \
-	    if [ $$kind = bilevel ]; then m=$(RUN)/epoch-$$e/model.pt; else m=$(OFFLINE)/ckpt-$$e.pt; fi; \
+	    if [ $$kind = bilevel ]; then m=$(RUN)/epoch-$$e/model.npz; else m=$(OFFLINE)/ckpt-$$e.npz; fi; \
 	    [ -f $$m ] || continue; d=$(VAL)/$$kind/epoch-$$e; [ -f $$d/summary.json ] && continue; \
 	    $(MAKE) --no-print-directory val-epoch VAL_MODEL=$$m VAL_DIR=$$d; done; done
 	curves "iFlax (bilevel)=$(VAL)/bilevel" "Flax3R (offline)=$(VAL)/offline" -o $(RESULTS)/$(DOMAIN)-curves.svg

@@ -7,7 +7,7 @@ failure rate (FR) and weighted planning time (WPT: mean planning time, unsolved 
 side by side, as a markdown table on stdout; progress on stderr. Every call is a real tool call in a pipeline:
 `pddl2graph p | score -m model | plan3r --report r.json`.
 
-    .venv/bin/python bench/bench_plan3r.py --n10 20 --n12 10 [--trained data/models/mazenamo.pt]
+    .venv/bin/python bench/bench_plan3r.py --n10 20 --n12 10 [--trained data/models/mazenamo.npz]
     .venv/bin/python bench/bench_plan3r.py --n10 3 --n12 0        # a quick check
 """
 
@@ -130,7 +130,7 @@ def main():
     args = ap.parse_args()
     with tempfile.TemporaryDirectory(prefix="bench-plan3r-") as tmp:
         work = Path(tmp)
-        untrained = work / "untrained.pt"
+        untrained = work / "untrained.npz"
         tool("score", "--init", "--domain", "mazenamo", "-o", untrained)
         configs = [("lama", "lama", None), ("iflax-untrained", "iflax", untrained)]
         if args.trained:

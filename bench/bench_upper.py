@@ -92,7 +92,7 @@ def main() -> None:
         tmp = Path(tmp)
         problem = tmp / f"maze{args.size}.pddl"
         problem.write_text(generate_maze(args.size))
-        model = tmp / "m.pt"
+        model = tmp / "m.npz"
         timed([BIN / "score", "--init", "--domain", domain, "-o", model])
         rows = [bench_problem(f"generated {args.size}x{args.size}", problem, domain, model, args.repeat)]
         published = sorted((SHARED / "train" / "mazenamo" / "10x10_train").glob("*.pddl"),

@@ -40,7 +40,7 @@ from pathlib import Path
 
 from iflax_tools.exitcodes import BAD_INPUT, PLANNER_ERROR, UNSOLVED, ToolError
 from iflax_tools.files import atomic_write
-from iflax_tools.planner import plan
+from iflax_tools.planner import plan, release_signals, signals_held
 
 LEVELS = ("easy", "medium", "hard", "expert")
 ANY = "any"
@@ -117,6 +117,7 @@ def _init_worker(job: dict) -> None:
     _JOB.update(job)
     # Pool.terminate sends SIGTERM: raise, so planner.run_killable takes Fast Downward down with us.
     signal.signal(signal.SIGTERM, lambda *_: sys.exit(1))
+    release_signals()
 
 
 def _run_attempt(attempt: int) -> Instance:
@@ -189,7 +190,7 @@ def _log_draw(path, job: dict, inst: Instance) -> None:
 def _timed_plan(domain_path, text, time_limit):
     """Return (PlanResult, CPU seconds of the planner's processes); one planner at a time per process."""
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
-    res = plan(domain_path, text, time_limit)
+    res = plan(domain_path, text, time_limit, engine="driver")  # the draws logs' levels were measured so
     after = resource.getrusage(resource.RUSAGE_CHILDREN)
     return res, (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
 
@@ -318,7 +319,8 @@ def _attempts(job: dict, jobs: int, max_attempts: int):
             yield _run_attempt(i)
         return
     ctx = multiprocessing.get_context("fork")
-    pool = ctx.Pool(jobs, initializer=_init_worker, initargs=(job,))
+    with signals_held():  # workers (and the pool's threads) start with SIGTERM held; _init_worker lets it in
+        pool = ctx.Pool(jobs, initializer=_init_worker, initargs=(job,))
     try:
         window, nxt = {}, 0
         while nxt < min(jobs * 2, max_attempts):

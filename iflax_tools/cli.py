@@ -12,21 +12,32 @@ import sys
 
 import click
 
-from .exitcodes import BAD_INPUT, INTERNAL_ERROR, ToolError
+from .exitcodes import BAD_INPUT, INTERNAL_ERROR, Interrupted, ToolError
 from .files import atomic_write  # also imported from here by the tools
 from .pddl_task import read_text
 
 
 def tool(fn):
-    """Wrap a click callback: ToolError -> one stderr line and its exit code; SIGPIPE exits quietly."""
+    """Wrap a click callback: ToolError -> one stderr line and its exit code; SIGPIPE exits quietly;
+    SIGINT and SIGTERM unwind (so every planner is killed on the way out) and exit 130 / 143."""
 
     @functools.wraps(fn)
     def wrapper(*args, **kwargs):
         name = click.get_current_context().info_name or fn.__name__
-        if hasattr(signal, "SIGPIPE") and _in_main_thread():
-            signal.signal(signal.SIGPIPE, signal.SIG_DFL)
+        previous = {}
+        if _in_main_thread():
+            if hasattr(signal, "SIGPIPE"):
+                signal.signal(signal.SIGPIPE, signal.SIG_DFL)
+            for signum in (signal.SIGTERM, signal.SIGINT):
+                previous[signum] = signal.signal(signum, _raise_interrupted)
         try:
             return fn(*args, **kwargs)
+        except (Interrupted, KeyboardInterrupt) as err:
+            signal.signal(signal.SIGINT, signal.SIG_IGN)  # a second Ctrl-C must not cut the message short
+            signal.signal(signal.SIGTERM, signal.SIG_IGN)
+            stop = err if isinstance(err, Interrupted) else Interrupted(signal.SIGINT)
+            click.echo(f"{name}: interrupted ({stop.signal_name})", err=True)
+            sys.exit(stop.code)
         except ToolError as err:
             click.echo(f"{name}: {err}", err=True)
             sys.exit(err.code)
@@ -37,8 +48,15 @@ def tool(fn):
         except Exception as err:  # a bug: still one line, and a code that says so
             click.echo(f"{name}: internal error: {type(err).__name__}: {err}"[:500], err=True)
             sys.exit(INTERNAL_ERROR)
+        finally:  # a tool called in-process (tests, CliRunner) leaves the caller's handlers as they were
+            for signum, handler in previous.items():
+                signal.signal(signum, handler)
 
     return wrapper
+
+
+def _raise_interrupted(signum, frame):
+    raise Interrupted(signum)
 
 
 def _in_main_thread() -> bool:
@@ -66,8 +84,13 @@ def read_input(path) -> str:
 
 def read_records(path) -> list:
     """Return the JSON objects of a JSON-lines file or stdin; a ToolError on a malformed line."""
+    return parse_records(read_input(path), path)
+
+
+def parse_records(text: str, path) -> list:
+    """Return the JSON objects of a JSON-lines text read from ``path``; a ToolError on a malformed line."""
     records = []
-    for n, line in enumerate(read_input(path).splitlines(), 1):
+    for n, line in enumerate(text.splitlines(), 1):
         if not line.strip():
             continue
         try:
@@ -92,6 +115,11 @@ def write_json(data, path) -> None:
 domain_option = click.option(
     "--domain", "domain", type=click.Path(dir_okay=False), default=None,
     help="Domain file; default: domains/<name>/ by the problem's (:domain), else domain.pddl beside it.",
+)
+engine_option = click.option(
+    "--engine", type=click.Choice(["warm", "driver"]), default=None,
+    help="Planner engine: warm (translator in this process, search binary per task; the default, "
+         "or $IFLAX_ENGINE) or driver (Fast Downward's fast-downward.py per task, the reference).",
 )
 output_option = click.option(
     "-o", "--output", type=click.Path(dir_okay=False), default=None,

@@ -18,6 +18,8 @@ DOMAIN_NOT_FOUND = 41  # no domain file for the problem, or an unknown domain na
 MODEL_ERROR = 42  # missing or corrupt model file, or a model built for another domain
 INVALID_PLAN = 43  # a plan that VAL rejects on the full problem
 NO_RULES = 44  # the domain declares no rules for the requested operation
+INTERRUPTED = 130  # SIGINT (Ctrl-C), as a shell reports a process killed by it
+TERMINATED = 143  # SIGTERM (timeout, Slurm, kill)
 
 EXIT_CODES = {
     OK: "success: plan found and validated, or artifact written",
@@ -33,7 +35,18 @@ EXIT_CODES = {
     MODEL_ERROR: "missing or corrupt model, or a model for another domain or vocabulary",
     INVALID_PLAN: "the plan is not valid for the full problem",
     NO_RULES: "the domain has no relaxation or complementary rules",
+    INTERRUPTED: "interrupted by SIGINT (Ctrl-C); every planner it started is killed",
+    TERMINATED: "terminated by SIGTERM; every planner it started is killed",
 }
+
+
+class Interrupted(BaseException):
+    """A signal that stops the tool: raised by its handler, so cleanup (finally, except BaseException) runs."""
+
+    def __init__(self, signum: int):
+        super().__init__(signum)
+        self.code = INTERRUPTED if signum == 2 else TERMINATED
+        self.signal_name = "SIGINT" if signum == 2 else "SIGTERM"
 
 
 class ToolError(Exception):

@@ -34,6 +34,7 @@ class Attempt:
     plan: list = field(default_factory=list)
     objects: list = field(default_factory=list)
     message: str = ""
+    proof: str | None = None  # how an unsolvable verdict was reached (planner.PlanResult.proof)
 
     @property
     def solved(self) -> bool:
@@ -57,6 +58,7 @@ class Context:
     rules: object = None  # rules.Rules or None
     on_call: object = None  # callable(Attempt) or None
     source: str = ""  # the full problem for VAL: its path, or its PDDL text
+    engine: str | None = None  # planner engine (planner.ENGINES); None: planner.DEFAULT_ENGINE
 
     def __post_init__(self):
         if not self.source:
@@ -71,14 +73,14 @@ class Context:
         sub = self.task.restrict(objects)
         names = sorted(sub.objects, key=natural_key)
         start = time.monotonic()
-        result = planner.plan(self.task.domain.path, sub.to_pddl(), deadline - start)
+        result = planner.plan(self.task.domain.path, sub, deadline - start, engine=self.engine)
         status, message = result.status, result.message
         if result.solved:
             verdict = validate(self.task.domain.path, self.source, result.plan)
             if not verdict.valid:
                 status, message = "invalid", verdict.reason
         out = Attempt(branch, len(names), status, round(time.monotonic() - start, 3), result.evaluated, q,
-                      result.plan if status == "solved" else [], names, message)
+                      result.plan if status == "solved" else [], names, message, result.proof)
         if self.on_call:
             self.on_call(out)
         return out

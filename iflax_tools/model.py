@@ -1,6 +1,8 @@
-"""The object scorer: an encode-process-decode graph network, its model file, scoring and a training step.
+"""The object scorer in torch: the encode-process-decode graph network, its training step, legacy .pt model files.
 
-The only layer (with model_*.py) that imports torch. Graph records come from `iflax_tools.graph`.
+The only module that imports torch: `train-step`, `score --init` and `score --device cuda` use it; plain
+`score` runs the same network in numpy (`iflax_tools.inference`). Graph records come from `iflax_tools.graph`,
+model files are read and written by `iflax_tools.model_file`.
 
 Network (Battaglia et al. 2018, as in the published reference code):
 - encoders: node MLP and edge MLP (Linear-ReLU-Linear-LayerNorm) to `hidden`; a graph's 0-ary
@@ -21,13 +23,12 @@ import numpy as np
 import torch
 from torch import nn
 
+from . import model_file
 from .exitcodes import BAD_INPUT, MODEL_ERROR, ToolError
-from .graph import check_graph
+from .inference import SCORE_EPS, graph_arrays
+from .model_file import ModelFile
 
-MODEL_FORMAT = "iflax-model"
-MODEL_VERSION = 1
 DEFAULTS = {"hidden": 16, "steps": 3}
-SCORE_EPS = 1e-7  # keeps scores strictly inside (0, 1) where float32 sigmoid saturates
 
 # Our graphs are small: one intra-op thread is as fast as several, is deterministic, and does not
 # collapse when the cores are shared with planners running in parallel (spinning OpenMP threads do).
@@ -67,22 +68,7 @@ class ObjectScorer(nn.Module):
 
 def graph_tensors(record: dict) -> tuple:
     """Return a graph record as CPU tensors (nodes+graph features [N, F_v+F_g], edges [E, F_e], senders, receivers)."""
-    vocab = record["vocabulary"]
-    n = len(record["objects"])
-    g = record["graph_features"]
-    node_dim = len(vocab["node_features"]) + len(vocab["graph_features"])
-    nodes = np.asarray([row + g for row in record["node_features"]], dtype=np.float32).reshape(n, node_dim)
-    m = len(record["senders"])
-    edge_dim = len(vocab["edge_features"])
-    edges = np.asarray(record["edge_features"], dtype=np.float32).reshape(m, edge_dim)
-    if edge_dim == 0:  # a domain with no n-ary predicate still gets one (always zero) edge column
-        edges = np.zeros((m, 1), dtype=np.float32)
-    return (
-        torch.from_numpy(nodes),
-        torch.from_numpy(edges),
-        torch.tensor(record["senders"], dtype=torch.long),
-        torch.tensor(record["receivers"], dtype=torch.long),
-    )
+    return tuple(torch.from_numpy(a) for a in graph_arrays(record))
 
 
 def collate(graphs: list, device="cpu") -> tuple:
@@ -113,35 +99,34 @@ class Model:
             len(vocabulary["graph_features"]), hidden, steps,
         )
 
-    def to_file_dict(self) -> dict:
-        """Return the model file's content: plain types and tensors only (loads with weights_only)."""
-        return {
-            "format": MODEL_FORMAT,
-            "version": MODEL_VERSION,
-            "domain_name": self.domain_name,
-            "vocabulary": self.vocabulary,
-            "hparams": dict(self.hparams),
-            "state_dict": {k: v.detach().cpu().clone() for k, v in self.net.state_dict().items()},
-            "optimizer": self.optimizer_state,
-            "history": list(self.history),
-        }
+    def to_file(self) -> ModelFile:
+        """Return the model file's content (numpy arrays, plain types)."""
+        return ModelFile(
+            domain_name=self.domain_name,
+            vocabulary=self.vocabulary,
+            hparams=dict(self.hparams),
+            weights={k: _numpy(v) for k, v in self.net.state_dict().items()},
+            optimizer=_numpy_optimizer(self.optimizer_state),
+            history=list(self.history),
+        )
+
+    @classmethod
+    def from_file(cls, data: ModelFile) -> "Model":
+        """Return the model that a model file's content describes."""
+        hp = data.hparams
+        model = cls(data.domain_name, data.vocabulary, hp["hidden"], hp["steps"], hp["seed"])
+        model.net.load_state_dict({k: torch.tensor(v) for k, v in data.weights.items()})
+        model.history = list(data.history)
+        if data.optimizer:
+            model.optimizer_state = {
+                "state": {i: {k: torch.tensor(v) for k, v in state.items()} for i, state in data.optimizer["state"].items()},
+                "param_groups": data.optimizer["param_groups"],
+            }
+        return model
 
     def save(self, path) -> None:
-        """Write the model file atomically."""
-        from .files import atomic_write_with
-
-        data = self.to_file_dict()
-        atomic_write_with(path, lambda f: torch.save(data, f))
-
-    def check_record(self, record: dict, where: str = "record") -> None:
-        """Raise a ToolError (MODEL_ERROR) when a graph record is of another domain or vocabulary."""
-        if str(record["domain_name"]).lower() != self.domain_name.lower():
-            raise ToolError(
-                f"{where}: model is for domain '{self.domain_name}', record is for '{record['domain_name']}'",
-                MODEL_ERROR,
-            )
-        if record["vocabulary"] != self.vocabulary:
-            raise ToolError(f"{where}: record's feature vocabulary differs from the model's", MODEL_ERROR)
+        """Write the model file (.npz) atomically."""
+        model_file.write(path, self.to_file())
 
     def logits(self, records: list, device="cpu"):
         """Return the logits of all records' nodes in one forward pass, as a tensor [N]."""
@@ -172,27 +157,42 @@ def init_model(domain_name: str, vocabulary: dict, hidden=16, steps=3, seed=0) -
 
 
 def load_model(path) -> Model:
-    """Return the model in a model file; a ToolError (MODEL_ERROR) when missing, corrupt or foreign."""
-    path = str(path)
-    if not os.path.isfile(path):
-        raise ToolError(f"model file not found: {path}", MODEL_ERROR)
+    """Return the model in a model file (.npz or legacy .pt); a ToolError (MODEL_ERROR) when missing, corrupt or foreign."""
+    return Model.from_file(model_file.read(path))
+
+
+def read_torch_file(path: str) -> ModelFile:
+    """Return the content of a legacy (version 1, torch.save) model file; a ToolError (MODEL_ERROR) when it
+    is corrupt, not an iflax model or of another version."""
     try:
         data = torch.load(path, map_location="cpu", weights_only=True)
     except Exception as err:
         raise ToolError(f"corrupt model file {path}: {type(err).__name__}", MODEL_ERROR) from None
-    if not isinstance(data, dict) or data.get("format") != MODEL_FORMAT:
-        raise ToolError(f"{path} is not an iflax model file", MODEL_ERROR)
-    if data.get("version") != MODEL_VERSION:
-        raise ToolError(f"{path}: model file version {data.get('version')!r} unsupported", MODEL_ERROR)
+    model_file.check_header(data, model_file.LEGACY_VERSION, path)
     try:
-        hp = data["hparams"]
-        model = Model(data["domain_name"], data["vocabulary"], hp["hidden"], hp["steps"], hp.get("seed", 0))
-        model.net.load_state_dict(data["state_dict"])
-        model.history = list(data.get("history") or [])
-        model.optimizer_state = data.get("optimizer")
-    except (KeyError, TypeError, RuntimeError, ValueError) as err:
+        return ModelFile(
+            domain_name=str(data["domain_name"]),
+            vocabulary=dict(data["vocabulary"]),
+            hparams=model_file.parse_hparams(data["hparams"]),
+            weights={k: _numpy(v) for k, v in data["state_dict"].items()},
+            optimizer=_numpy_optimizer(data.get("optimizer")),
+            history=list(data.get("history") or []),
+        )
+    except (KeyError, TypeError, AttributeError, ValueError) as err:
         raise ToolError(f"corrupt model file {path}: {type(err).__name__}: {str(err)[:120]}", MODEL_ERROR) from None
-    return model
+
+
+def _numpy(value) -> np.ndarray:
+    return value.detach().cpu().numpy().copy() if isinstance(value, torch.Tensor) else np.asarray(value)
+
+
+def _numpy_optimizer(state_dict):
+    if not state_dict:
+        return None
+    return {
+        "state": {int(i): {k: _numpy(v) for k, v in state.items()} for i, state in state_dict["state"].items()},
+        "param_groups": state_dict["param_groups"],
+    }
 
 
 def pick_device(name: str) -> str:
@@ -314,10 +314,3 @@ def _cpu(obj):
     if isinstance(obj, list):
         return [_cpu(v) for v in obj]
     return obj
-
-
-def check_graphs(records: list, model: Model, where: str) -> None:
-    """Raise a ToolError unless every record is a graph record this model can score."""
-    for n, rec in enumerate(records, 1):
-        check_graph(rec, f"{where} record {n}")
-        model.check_record(rec, f"{where} record {n}")

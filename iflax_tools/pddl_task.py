@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import os
 import re
+import threading
 from dataclasses import dataclass, field
 from functools import lru_cache
 from pathlib import Path
@@ -198,14 +199,27 @@ def find_domain(problem_path, problem_text: str, domain=None) -> str:
     )
 
 
+# Building the pddl problem parser compiles a lark grammar (~40 ms, as long as parsing a 10x10 maze): one per
+# thread, not one per problem. Per thread because its transformer holds state during a parse; between parses
+# that state is only the last problem's objects, replaced by the next problem's (:objects ...).
+_parsers = threading.local()
+
+
+def _problem_parser():
+    parser = getattr(_parsers, "problem", None)
+    if parser is None:
+        from pddl.parser.problem import ProblemParser
+
+        parser = _parsers.problem = ProblemParser()
+    return parser
+
+
 def parse_task(problem_text: str, domain: Domain, path: str = "<stdin>") -> Task:
     """Return the task that ``problem_text`` states over ``domain``; a ToolError when malformed."""
-    from pddl.parser.problem import ProblemParser
-
     if not problem_text.strip():
         raise ToolError(f"empty problem: {path}", BAD_INPUT)
     try:
-        p = ProblemParser()(problem_text)
+        p = _problem_parser()(problem_text)
     except Exception as err:
         raise _parse_error("problem", path, err) from None
     if str(p.domain_name).lower() != domain.name.lower():

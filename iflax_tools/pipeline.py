@@ -61,6 +61,7 @@ class Settings:
     mode: str = "deploy"
     fallback_full: bool = False
     ssp: bool = False
+    engine: str | None = None  # planner engine; None: planner.DEFAULT_ENGINE
 
     def budgets(self) -> tuple:
         """Return (T1, T2): T1 = share·B for the method unless given, T2 = B - T1 unless given."""
@@ -80,7 +81,7 @@ def run(task: Task, scores: dict | None, settings: Settings, log=None) -> dict:
     start = time.monotonic()
     end = start + settings.budget
     calls = []
-    ctx = Context(task, scores or {}, rules, on_call=calls.append)
+    ctx = Context(task, scores or {}, rules, on_call=calls.append, engine=settings.engine)
     notes = []
     if METHODS[method].recovery != "none" and rules is None:
         notes.append(f"domain '{task.domain.name}' has no rules: recovery is Rollback only")
@@ -144,10 +145,10 @@ def relaxed_plan_objects(ctx: Context, rule: str | None, deadline: float, branch
     """Return the objects of a plan for the relaxed full problem (sorted), or None when none was found."""
     relaxed = rules_mod.relax(ctx.task, ctx.rules, rule)
     t0 = time.monotonic()
-    result = planner.plan(ctx.task.domain.path, relaxed.to_pddl(), deadline - t0)
+    result = planner.plan(ctx.task.domain.path, relaxed, deadline - t0, engine=ctx.engine)
     if ctx.on_call:
         ctx.on_call(Attempt(branch, len(relaxed.objects), result.status, round(time.monotonic() - t0, 3),
-                            result.evaluated, message=result.message))
+                            result.evaluated, message=result.message, proof=result.proof))
     if not result.solved:
         return None
     return sorted(plan_objects(ctx.task, result.plan), key=natural_key)
@@ -199,8 +200,10 @@ def _raise_on_sigterm(signum, frame):
 
 def _branch_main(name: str, ctx: Context, stuck: Outcome, sketch, settings: Settings, deadline: float, conn):
     """Run one branch in a child process; send each planner call, then the result, over ``conn``."""
+    planner.set_parent_death_signal()  # a SIGKILLed plan3r takes its branches (and so their planners) along
     signal.signal(signal.SIGTERM, _raise_on_sigterm)
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # the parent decides; Ctrl-C reaches it and it terminates us
+    planner.release_signals()
     ctx.on_call = lambda a: conn.send(("call", a.record()))
     try:
         out = BRANCH_FUNCTIONS[name](ctx, stuck, sketch, settings, deadline)
@@ -227,7 +230,8 @@ class _Branches:
         sys.stderr.flush()
         p = self.mp.Process(target=_branch_main, name=f"iflax-{name}", daemon=True,
                             args=(name, self.ctx, self.stuck, sketch, self.settings, self.deadline, writer))
-        p.start()
+        with planner.signals_held():
+            p.start()
         writer.close()
         self.live[name] = (p, reader)
 
@@ -347,6 +351,7 @@ def _report(task: Task, ctx: Context, method: str, settings: Settings, result: d
         "branches": result.get("branches") or {},
         "stuck": result.get("stuck"),
         "planning_time": round(wall, 3),
+        "engine": settings.engine or planner.DEFAULT_ENGINE,
         "mode": settings.mode, "budget": settings.budget, "t1": round(t1, 3), "t2": round(t2, 3),
         "q_max": settings.q_max, "gamma": settings.gamma,
         "rule": (ctx.rules.relaxation(settings.rule)[0] if ctx.rules and ctx.rules.relaxations else None),

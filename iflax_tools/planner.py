@@ -1,12 +1,19 @@
-"""Fast Downward (lama-first) as a subprocess, with a wall-clock budget and a clean kill.
+"""Fast Downward (lama-first) with a wall-clock budget and a clean kill, by one of two engines.
 
-The only module, with `validator`, that starts or kills processes. Each call plans in its own
-temporary directory, so calls can run in parallel; the directory and the planner's whole
-process group are gone when `plan` returns, raises, or its caller is interrupted.
+- ``warm`` (the default, `warm_engine`): the translator imported once in this process, each task translated
+  in a forked child and searched by the `downward` binary directly;
+- ``driver`` (the reference): FD's `fast-downward.py` driver as a subprocess, a new interpreter per call.
+
+This module, `warm_engine` and `validator` are the only ones that start or kill processes. Each call plans
+in its own temporary directory, so calls can run in parallel; the directory and the planner's whole
+process group are gone when `plan` returns, raises, or its caller is interrupted; every child gets the
+parent-death signal, so a SIGKILLed tool leaves no planner behind either.
 """
 
 from __future__ import annotations
 
+import contextlib
+import ctypes
 import math
 import os
 import re
@@ -32,6 +39,9 @@ FD_STATUS = {
 }  # 30-37 and anything else: ERROR
 
 ALIAS = "lama-first"
+ENGINES = ("warm", "driver")
+DEFAULT_ENGINE = os.environ.get("IFLAX_ENGINE", "warm")
+_PR_SET_PDEATHSIG = 1  # <linux/prctl.h>
 
 
 @dataclass
@@ -47,6 +57,8 @@ class PlanResult:
     search_time: float | None = None
     fd_exit_code: int | None = None
     message: str = ""
+    proof: str | None = None  # for unsolvable: "reachability" (relaxed exploration), "translator" or None (search)
+    engine: str = ""
 
     @property
     def solved(self) -> bool:
@@ -83,13 +95,55 @@ def _kill_stragglers(proc: subprocess.Popen) -> None:
         pass
 
 
-def run_killable(cmd: list, timeout: float, cwd: str | None = None) -> tuple:
-    """Run ``cmd`` in its own process group; return (exit code or None on timeout, stdout, elapsed)."""
-    start = time.monotonic()
-    proc = subprocess.Popen(
-        cmd, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, start_new_session=True
-    )
+def set_parent_death_signal() -> None:
+    """Ask Linux to SIGKILL this process when its parent dies (no-op elsewhere); exit if it already has."""
+    parent = os.getppid()
     try:
+        ctypes.CDLL(None, use_errno=True).prctl(_PR_SET_PDEATHSIG, signal.SIGKILL, 0, 0, 0)
+    except (OSError, AttributeError):
+        return
+    if os.getppid() != parent:  # the parent died before the request took effect
+        os._exit(1)
+
+
+STOP_SIGNALS = (signal.SIGINT, signal.SIGTERM)
+
+
+@contextlib.contextmanager
+def signals_held():
+    """Hold SIGINT and SIGTERM while forking: delivered inside Python's after-fork hooks, a handler's
+    exception is swallowed there ("Exception ignored") and the stop is lost. Held ones arrive on exit."""
+    old = signal.pthread_sigmask(signal.SIG_BLOCK, STOP_SIGNALS)
+    try:
+        yield
+    finally:
+        signal.pthread_sigmask(signal.SIG_SETMASK, old)
+
+
+def release_signals() -> None:
+    """In a child forked under `signals_held`: let SIGINT and SIGTERM in again (after its own handlers are set)."""
+    signal.pthread_sigmask(signal.SIG_UNBLOCK, STOP_SIGNALS)
+
+
+def run_killable(cmd: list, timeout: float, cwd: str | None = None, stdin=None, setup=None) -> tuple:
+    """Run ``cmd`` in its own process group; return (exit code or None on timeout, stdout, elapsed).
+
+    The child dies with this process (parent-death signal); ``setup`` runs in the child before exec."""
+    start = time.monotonic()
+
+    def prepare():
+        set_parent_death_signal()
+        release_signals()
+        if setup:
+            setup()
+
+    proc = None
+    try:
+        with signals_held():
+            proc = subprocess.Popen(
+                cmd, cwd=cwd, stdin=stdin if stdin is not None else subprocess.DEVNULL, stdout=subprocess.PIPE,
+                stderr=subprocess.STDOUT, text=True, start_new_session=True, preexec_fn=prepare,
+            )
         out, _ = proc.communicate(timeout=max(timeout, 0.01))
         _kill_stragglers(proc)  # a driver that died (or was killed) may leave its search process behind
         return proc.returncode, out, time.monotonic() - start
@@ -97,7 +151,8 @@ def run_killable(cmd: list, timeout: float, cwd: str | None = None) -> tuple:
         _kill_group(proc)
         return None, "", time.monotonic() - start
     except BaseException:  # interrupted (SIGTERM handler, KeyboardInterrupt): take the planner down too
-        _kill_group(proc)
+        if proc is not None:
+            _kill_group(proc)
         raise
 
 
@@ -110,10 +165,27 @@ def problem_file(problem, tmp: str) -> str:
     return os.path.abspath(str(problem))
 
 
-def plan(domain_path, problem, time_limit: float, memory_limit_mb: int | None = None) -> PlanResult:
-    """Return the result of lama-first on a problem (a path, or PDDL text) within ``time_limit`` wall seconds."""
+def plan(domain_path, problem, time_limit: float, memory_limit_mb: int | None = None,
+         engine: str | None = None) -> PlanResult:
+    """Return the result of lama-first on a problem (path, PDDL text or Task) within ``time_limit`` wall seconds."""
+    engine = engine or DEFAULT_ENGINE
+    if engine == "warm":
+        from . import warm_engine
+
+        result = warm_engine.plan(domain_path, problem, time_limit, memory_limit_mb)
+    elif engine == "driver":
+        result = _plan_by_driver(domain_path, problem, time_limit, memory_limit_mb)
+    else:
+        raise ToolError(f"unknown planner engine '{engine}' (one of {', '.join(ENGINES)})")
+    result.engine = engine
+    return result
+
+
+def _plan_by_driver(domain_path, problem, time_limit: float, memory_limit_mb: int | None) -> PlanResult:
     if time_limit <= 0:
         return PlanResult(TIMEOUT, message="no time left")
+    if not isinstance(problem, (str, Path)):
+        problem = problem.to_pddl()
     with tempfile.TemporaryDirectory(prefix="iflax-fd-") as tmp:
         problem_path = problem_file(problem, tmp)
         plan_file = os.path.join(tmp, "sas_plan")
@@ -129,27 +201,36 @@ def plan(domain_path, problem, time_limit: float, memory_limit_mb: int | None = 
         code, out, elapsed = run_killable(cmd, time_limit, cwd=tmp)
         if code is None:
             return PlanResult(TIMEOUT, wall_time=elapsed, message=f"killed at the {time_limit:g} s deadline")
-        status = FD_STATUS.get(code, ERROR)
-        steps = []
-        if status == SOLVED and os.path.isfile(plan_file):
-            steps = [ln.strip() for ln in Path(plan_file).read_text().splitlines() if ln.strip().startswith("(")]
-        elif status == SOLVED:
-            status = ERROR
-        message = ""
-        if status == ERROR:
-            tail = [ln for ln in out.strip().splitlines() if ln.strip()][-3:]
-            message = f"Fast Downward exit code {code}: " + " | ".join(tail)[:300]
-        return PlanResult(
-            status,
-            steps,
-            evaluated=_number(r"Evaluated (\d+) state", out),
-            expanded=_number(r"Expanded (\d+) state", out),
-            wall_time=elapsed,
-            translate_time=_number(r"Done! \[[\d.]+s CPU, ([\d.]+)s wall-clock\]", out, float),
-            search_time=_number(r"Search time: ([\d.]+)s", out, float),
-            fd_exit_code=code,
-            message=message,
-        )
+        result = result_from_output(code, out, plan_file, elapsed,
+                                    _number(r"Done! \[[\d.]+s CPU, ([\d.]+)s wall-clock\]", out, float))
+        if code == 10:
+            result.proof = "translator"
+        return result
+
+
+def result_from_output(code: int, out: str, plan_file: str, wall: float, translate_time=None) -> PlanResult:
+    """Return the PlanResult of a finished FD run (driver or search binary): status, plan, statistics."""
+    status = FD_STATUS.get(code, ERROR)
+    steps = []
+    if status == SOLVED and os.path.isfile(plan_file):
+        steps = [ln.strip() for ln in Path(plan_file).read_text().splitlines() if ln.strip().startswith("(")]
+    elif status == SOLVED:
+        status = ERROR
+    message = ""
+    if status == ERROR:
+        tail = [ln for ln in out.strip().splitlines() if ln.strip()][-3:]
+        message = f"Fast Downward exit code {code}: " + " | ".join(tail)[:300]
+    return PlanResult(
+        status,
+        steps,
+        evaluated=_number(r"Evaluated (\d+) state", out),
+        expanded=_number(r"Expanded (\d+) state", out),
+        wall_time=wall,
+        translate_time=translate_time,
+        search_time=_number(r"Search time: ([\d.]+)s", out, float),
+        fd_exit_code=code,
+        message=message,
+    )
 
 
 def format_plan(steps: list) -> str:

@@ -24,12 +24,12 @@ def loop(tmp_path_factory):
     data, runs, results = tmp / "data", tmp / "runs", tmp / "results"
     common = [f"DATA={data}", f"RUNS={runs}", f"RESULTS={results}", "TRAIN_BUDGET=4", "STEP_EPOCHS=3",
               "OFFLINE_EPOCHS=6", "TEST_SETS=tiny:6:any:3", "TEST_COUNT=4", "EVAL_SETS=tiny",
-              f"SHIPPED={runs}/mazenamo-bilevel/epoch-02/model.pt"]
+              f"SHIPPED={runs}/mazenamo-bilevel/epoch-02/model.npz"]
     for split, seed, count in (("train", 11, 8), ("test/tiny", 12, 4)):
         subprocess.run([str(ROOT / "bin" / "gen-maze"), "--size", "6", "--level", "any", "--count", str(count),
                         "--seed", str(seed), "-o", str(data / split)], check=True, capture_output=True, timeout=300)
     make("epoch", *common)
-    first_model = (runs / "mazenamo-bilevel" / "epoch-01" / "model.pt").read_bytes()
+    first_model = (runs / "mazenamo-bilevel" / "epoch-01" / "model.npz").read_bytes()
     make("epoch", *common)
     make("offline", *common)
     make("eval", *common)
@@ -49,10 +49,10 @@ def test_two_epochs_write_every_artifact(loop):
         assert labels and all(lab["source"].startswith("plan3r:") for lab in labels)
         solved = [json.loads(p.read_text()) for p in reports]
         assert len(labels) == sum(r["status"] == "solved" for r in solved)
-        assert (ep / "model.pt").stat().st_size > 0
+        assert (ep / "model.npz").stat().st_size > 0
         metrics = json.loads((ep / "metrics.json").read_text())
         assert metrics["tasks"] == 8 and "time_planning" in metrics
-    assert (run / "epoch-02" / "model.pt").read_bytes() != first_model
+    assert (run / "epoch-02" / "model.npz").read_bytes() != first_model
     assert len((run / "metrics.jsonl").read_text().splitlines()) == 2
 
 

@@ -23,7 +23,7 @@ def test_failed_write_leaves_nothing(tmp_path):
         raise RuntimeError("disk full")
 
     with pytest.raises(RuntimeError):
-        atomic_write_with(tmp_path / "model.pt", boom)
+        atomic_write_with(tmp_path / "model.npz", boom)
     assert list(tmp_path.iterdir()) == []
 
 

@@ -29,8 +29,10 @@ def test_stuck_state_is_json_with_both_sets_and_exit_12(tmp_path):
     assert result.exit_code == exitcodes.UNSOLVED
     state = json.loads(result.stdout.splitlines()[0])
     assert state["format"] == "iflax-expansion-state" and state["status"] == "stuck"
-    assert state["current"] and state["previous"] == ["p2", "r"] and state["q"] == 0.81
-    assert state["trace"][0]["status"] == "timeout"
+    # the goal objects alone (q = 0.81) are refuted by relaxed reachability at once; the next set,
+    # every object at 0.5, cannot be planned in 0.05 s: stuck there, with the goal objects as O_n-1
+    assert state["trace"][0]["status"] == "unsolvable" and state["trace"][-1]["status"] == "timeout"
+    assert state["previous"] == ["p2", "r"] and len(state["current"]) > 2 and state["q"] < 0.81
 
 
 def test_record_without_scores_is_bad_input(tmp_path):

@@ -80,7 +80,7 @@ def test_expansion_with_no_time_is_stuck_with_its_sets(task):
 
 def test_expansion_times_out_into_stuck(task):
     out = iterative_expansion(Context(task, {}), task.goal_objects(), time.monotonic() + 0.05)
-    assert out.status == "stuck" and out.trace and out.trace[0]["status"] == "timeout"
+    assert out.status == "stuck" and out.trace and out.trace[-1]["status"] == "timeout"
 
 
 def test_incremental_expansion_adds_one_object_at_a_time_in_score_order(task):

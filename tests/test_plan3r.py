@@ -58,7 +58,7 @@ def test_scores_omitting_a_critical_obstacle_are_recovered_by_a_named_branch(tmp
     assert_valid(info, proc)
     assert info["stage"] in ("repair", "restart", "rollback")
     assert info["branches"][info["stage"]]["winner"] is True
-    assert info["stuck"]["n"] == 0 and "o42" not in info["stuck"]["current"]
+    assert "o42" not in info["stuck"]["current"]  # stuck before the set that holds it (score 0: the full set)
     assert "o42" in info["objects"]  # Comp brought it back through its cell
     assert {c["branch"] for c in info["calls"]} >= {"expansion", "relax", info["stage"]}
 

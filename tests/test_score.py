@@ -4,11 +4,13 @@ import json
 import os
 from pathlib import Path
 
+import numpy as np
 import pytest
 import torch
 from click.testing import CliRunner
 
 from conftest import TEST_DATA, assert_refused, published_domain, published_problems, requires_shared, run_tool
+from iflax_tools import model_file
 from iflax_tools.exitcodes import BAD_INPUT, MODEL_ERROR
 from iflax_tools.graph import dumps, task_to_graph
 from iflax_tools.pddl_task import load_task
@@ -24,7 +26,7 @@ def invoke(*args, input=None):
 
 @pytest.fixture(scope="module")
 def model(tmp_path_factory):
-    path = tmp_path_factory.mktemp("models") / "tiny.pt"
+    path = tmp_path_factory.mktemp("models") / "tiny.npz"
     result = invoke("--init", "--domain", TINY_DOMAIN, "-o", path, "--seed", 3)
     assert result.exit_code == 0, result.output
     return path
@@ -36,28 +38,33 @@ def graph_line():
 
 
 def test_init_writes_a_self_describing_model(model):
-    data = torch.load(model, weights_only=True)
-    assert data["format"] == "iflax-model" and data["version"] == 1
-    assert data["domain_name"] == "tiny"
-    assert data["hparams"] == {"hidden": 16, "steps": 3, "seed": 3}
-    assert data["vocabulary"]["node_features"][0] == "type:agent"
-    assert data["history"] == [{"event": "init", "seed": 3}]
-    assert all(isinstance(v, torch.Tensor) for v in data["state_dict"].values())
+    with np.load(model, allow_pickle=False) as archive:  # plain numpy reads it: no pickle, no torch
+        meta = json.loads(archive["meta"].tobytes())
+        arrays = {k: archive[k] for k in archive.files if k != "meta"}
+    assert meta["format"] == "iflax-model" and meta["version"] == 2
+    assert meta["domain_name"] == "tiny"
+    assert meta["hparams"] == {"hidden": 16, "steps": 3, "seed": 3}
+    assert meta["vocabulary"]["node_features"][0] == "type:agent"
+    assert meta["history"] == [{"event": "init", "seed": 3}]
+    assert meta["optimizer_param_groups"] is None
+    assert all(k.startswith("weights/") and v.dtype == np.float32 for k, v in arrays.items())
+    assert "weights/decoder.weight" in arrays
 
 
 def test_init_is_seeded(tmp_path):
     for name, seed in (("a", 1), ("b", 1), ("c", 2)):
-        assert invoke("--init", "--domain", TINY_DOMAIN, "-o", tmp_path / f"{name}.pt", "--seed", seed).exit_code == 0
-    a, b, c = (torch.load(tmp_path / f"{n}.pt", weights_only=True)["state_dict"] for n in "abc")
-    assert all(torch.equal(a[k], b[k]) for k in a)
-    assert not all(torch.equal(a[k], c[k]) for k in a)
+        assert invoke("--init", "--domain", TINY_DOMAIN, "-o", tmp_path / f"{name}.npz", "--seed", seed).exit_code == 0
+    a, b, c = (model_file.read(tmp_path / f"{n}.npz").weights for n in "abc")
+    assert all(np.array_equal(a[k], b[k]) for k in a)
+    assert not all(np.array_equal(a[k], c[k]) for k in a)
+    assert (tmp_path / "a.npz").read_bytes() == (tmp_path / "b.npz").read_bytes()  # byte-reproducible
 
 
 def test_init_by_domain_name_and_hyper_parameters(tmp_path, monkeypatch):
     monkeypatch.setenv("IFLAX_DOMAINS", str(TEST_DATA))  # so that 'tiny' resolves to tests/data/tiny/domain.pddl
-    proc = run_tool("score", "--init", "--domain", "tiny", "-o", tmp_path / "m.pt", "--hidden", 8, "--steps", 2)
+    proc = run_tool("score", "--init", "--domain", "tiny", "-o", tmp_path / "m.npz", "--hidden", 8, "--steps", 2)
     assert proc.returncode == 0, proc.stderr
-    assert torch.load(tmp_path / "m.pt", weights_only=True)["hparams"]["hidden"] == 8
+    assert model_file.read(tmp_path / "m.npz").hparams == {"hidden": 8, "steps": 2, "seed": 0}
 
 
 def test_scores_are_added_and_everything_else_passes_through(model, graph_line):
@@ -91,28 +98,57 @@ def test_cuda_request_falls_back_or_runs(model, graph_line):
 def test_model_of_another_domain(tmp_path, graph_line):
     other = tmp_path / "other.pddl"
     other.write_text(TINY_DOMAIN.read_text().replace("(domain tiny)", "(domain other)"))
-    assert invoke("--init", "--domain", other, "-o", tmp_path / "other.pt").exit_code == 0
-    assert_refused("score", invoke("-m", tmp_path / "other.pt", input=graph_line), MODEL_ERROR, "domain 'other'")
+    assert invoke("--init", "--domain", other, "-o", tmp_path / "other.npz").exit_code == 0
+    assert_refused("score", invoke("-m", tmp_path / "other.npz", input=graph_line), MODEL_ERROR, "domain 'other'")
 
 
 def test_model_of_another_vocabulary(tmp_path, graph_line):
     grown = tmp_path / "grown.pddl"
     grown.write_text(TINY_DOMAIN.read_text().replace("    (free))\n", "    (free) (dark ?r - room))\n"))
-    assert invoke("--init", "--domain", grown, "-o", tmp_path / "grown.pt").exit_code == 0
-    assert_refused("score", invoke("-m", tmp_path / "grown.pt", input=graph_line), MODEL_ERROR, "vocabulary")
+    assert invoke("--init", "--domain", grown, "-o", tmp_path / "grown.npz").exit_code == 0
+    assert_refused("score", invoke("-m", tmp_path / "grown.npz", input=graph_line), MODEL_ERROR, "vocabulary")
 
 
 class NotPlain:
     pass
 
 
-def test_corrupt_missing_and_unsafe_model_files(tmp_path, graph_line):
-    (tmp_path / "garbage.pt").write_bytes(b"\x00not a model at all")
+def _npz(path, meta=None, **arrays):
+    if meta is not None:
+        arrays["meta"] = np.frombuffer(json.dumps(meta).encode() if isinstance(meta, dict) else meta, dtype=np.uint8)
+    np.savez(path, **arrays)
+
+
+def test_corrupt_missing_and_foreign_npz_model_files(model, tmp_path, graph_line):
+    good = model_file.read(model)
+    meta = {"format": "iflax-model", "version": 2, "domain_name": "tiny", "vocabulary": good.vocabulary,
+            "hparams": good.hparams, "history": [], "optimizer_param_groups": None}
+    weights = {f"weights/{k}": v for k, v in good.weights.items()}
+    (tmp_path / "garbage.npz").write_bytes(b"\x00not a model at all")
+    _npz(tmp_path / "foreign.npz", a=np.arange(3))
+    _npz(tmp_path / "badjson.npz", b"{not json", **weights)
+    _npz(tmp_path / "other-format.npz", {**meta, "format": "something-else"}, **weights)
+    _npz(tmp_path / "future.npz", {**meta, "version": 3}, **weights)
+    _npz(tmp_path / "partial.npz", {k: v for k, v in meta.items() if k != "hparams"}, **weights)
+    _npz(tmp_path / "no-weights.npz", meta)
+    _npz(tmp_path / "bad-shape.npz", meta, **{**weights, "weights/decoder.bias": np.zeros(2, np.float32)})
+    truncated = tmp_path / "truncated.npz"
+    truncated.write_bytes(model.read_bytes()[:2000])
+    for name, text in [("garbage.npz", "corrupt"), ("foreign.npz", "not an iflax model"),
+                       ("badjson.npz", "corrupt"), ("other-format.npz", "not an iflax model"),
+                       ("future.npz", "version 3 unsupported"), ("partial.npz", "corrupt"),
+                       ("no-weights.npz", "corrupt"), ("bad-shape.npz", "decoder.bias"),
+                       ("truncated.npz", "corrupt"), ("missing.npz", "not found")]:
+        assert_refused("score", invoke("-m", tmp_path / name, input=graph_line), MODEL_ERROR, text)
+
+
+def test_corrupt_and_unsafe_legacy_pt_model_files(tmp_path, graph_line):
     torch.save({"a": 1}, tmp_path / "foreign.pt")
     torch.save({"format": "iflax-model", "obj": NotPlain()}, tmp_path / "unsafe.pt")
     torch.save({"format": "iflax-model", "version": 1, "domain_name": "tiny"}, tmp_path / "partial.pt")
-    for name, text in [("garbage.pt", "corrupt"), ("foreign.pt", "not an iflax model"),
-                       ("unsafe.pt", "corrupt"), ("partial.pt", "corrupt"), ("missing.pt", "not found")]:
+    torch.save({"format": "iflax-model", "version": 7}, tmp_path / "future.pt")
+    for name, text in [("foreign.pt", "not an iflax model"), ("unsafe.pt", "corrupt"), ("partial.pt", "corrupt"),
+                       ("future.pt", "version 7 unsupported")]:
         assert_refused("score", invoke("-m", tmp_path / name, input=graph_line), MODEL_ERROR, text)
 
 
@@ -129,8 +165,8 @@ def test_unknown_or_malformed_records(model, graph_line):
 
 
 def test_init_needs_domain_and_output(tmp_path):
-    assert_refused("score", invoke("--init", "-o", tmp_path / "m.pt"), BAD_INPUT, "--init needs")
-    assert not (tmp_path / "m.pt").exists()
+    assert_refused("score", invoke("--init", "-o", tmp_path / "m.npz"), BAD_INPUT, "--init needs")
+    assert not (tmp_path / "m.npz").exists()
 
 
 def test_output_file_is_written_atomically(model, graph_line, tmp_path):
@@ -152,9 +188,9 @@ def test_real_pipeline(model):
 @requires_shared
 def test_published_mazenamo_batch_in_one_call(tmp_path):
     dom = published_domain("mazenamo")
-    assert run_tool("score", "--init", "--domain", dom, "-o", tmp_path / "m.pt").returncode == 0
+    assert run_tool("score", "--init", "--domain", dom, "-o", tmp_path / "m.npz").returncode == 0
     graphs = run_tool("pddl2graph", "--domain", dom, *published_problems("mazenamo/8x8_train")[:4]).stdout
-    proc = run_tool("score", "-m", tmp_path / "m.pt", input=graphs)
+    proc = run_tool("score", "-m", tmp_path / "m.npz", input=graphs)
     assert proc.returncode == 0, proc.stderr
     recs = [json.loads(x) for x in proc.stdout.splitlines()]
     assert len(recs) == 4 and all(len(r["scores"]) == len(r["objects"]) for r in recs)

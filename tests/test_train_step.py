@@ -5,11 +5,12 @@ import random
 import time
 from concurrent.futures import ThreadPoolExecutor
 
+import numpy as np
 import pytest
-import torch
 from click.testing import CliRunner
 
 from conftest import TEST_DATA, published_domain, published_problems, requires_shared
+from iflax_tools import model_file
 from iflax_tools.exitcodes import BAD_INPUT, MODEL_ERROR
 from iflax_tools.graph import dumps, task_to_graph
 from iflax_tools.labels import label_record
@@ -53,30 +54,52 @@ def tiny_set(tmp_path):
 
 
 def test_deterministic_under_a_seed(tmp_path, tiny_set):
-    model = init_model(tmp_path / "m.pt")
+    model = init_model(tmp_path / "m.npz")
     runs = []
     for name, seed in (("a", 1), ("b", 1), ("c", 2)):
-        result = train("-m", model, "-o", tmp_path / f"{name}.pt", "--epochs", 3, "--batch", 4, "--seed", seed, tiny_set)
+        result = train("-m", model, "-o", tmp_path / f"{name}.npz", "--epochs", 3, "--batch", 4, "--seed", seed, tiny_set)
         assert result.exit_code == 0, result.output
-        runs.append((metrics_of(result), torch.load(tmp_path / f"{name}.pt", weights_only=True)["state_dict"]))
+        runs.append((metrics_of(result), model_file.read(tmp_path / f"{name}.npz").weights))
     (ma, wa), (mb, wb), (mc, wc) = runs
-    assert ma == mb and all(torch.equal(wa[k], wb[k]) for k in wa)
+    assert ma == mb and all(np.array_equal(wa[k], wb[k]) for k in wa)
     assert ma["loss_after"] != mc["loss_after"]
 
 
 def test_model_file_grows_its_history_and_keeps_adam(tmp_path, tiny_set):
-    model = init_model(tmp_path / "m.pt")
-    first = train("-m", model, "-o", tmp_path / "m1.pt", "--epochs", 2, "--metrics", tmp_path / "m1.json", tiny_set)
+    model = init_model(tmp_path / "m.npz")
+    first = train("-m", model, "-o", tmp_path / "m1.npz", "--epochs", 2, "--metrics", tmp_path / "m1.json", tiny_set)
     assert first.exit_code == 0, first.output
     m1 = json.loads((tmp_path / "m1.json").read_text())
-    second = train("-m", tmp_path / "m1.pt", "-o", tmp_path / "m2.pt", "--epochs", 2, tiny_set)
+    second = train("-m", tmp_path / "m1.npz", "-o", tmp_path / "m2.npz", "--epochs", 2, tiny_set)
     m2 = metrics_of(second)
     assert m2["loss_before"] == pytest.approx(m1["loss_after"], rel=1e-6)
-    data = torch.load(tmp_path / "m2.pt", weights_only=True)
-    assert [h["event"] for h in data["history"]] == ["init", "train-step", "train-step"]
-    assert data["history"][1]["examples"] == 20 and data["history"][1]["epochs"] == 2
-    assert data["optimizer"]["state"]  # Adam moments travel with the model
+    data = model_file.read(tmp_path / "m2.npz")
+    assert [h["event"] for h in data.history] == ["init", "train-step", "train-step"]
+    assert data.history[1]["examples"] == 20 and data.history[1]["epochs"] == 2
+    # Adam moments travel with the model: 2 epochs x 2 batches (20 pairs, 16 a batch), twice
+    assert {float(state["step"]) for state in data.optimizer["state"].values()} == {8.0}
     assert {"loss_before", "loss_after", "accuracy_after", "recall_after", "epoch_losses"} <= set(m1)
+
+
+def test_successive_calls_continue_one_adam_optimisation(tmp_path, tiny_set):
+    """Two 1-epoch calls make the weights of one 2-epoch call (one batch per epoch, so the shuffle order
+    only permutes a sum), and differ from a second call that starts Adam afresh."""
+    model = init_model(tmp_path / "m.npz")
+    args = ("--epochs", 1, "--batch", 64, "--lr", 0.01, tiny_set)
+    assert train("-m", model, "-o", tmp_path / "once.npz", *args).exit_code == 0
+    assert train("-m", tmp_path / "once.npz", "-o", tmp_path / "twice.npz", *args).exit_code == 0
+    assert train("-m", model, "-o", tmp_path / "two.npz", "--epochs", 2, *args[2:]).exit_code == 0
+    fresh = model_file.read(tmp_path / "once.npz")
+    fresh.optimizer = None
+    model_file.write(tmp_path / "fresh.npz", fresh)
+    assert train("-m", tmp_path / "fresh.npz", "-o", tmp_path / "restarted.npz", *args).exit_code == 0
+    twice, two, restarted = (model_file.read(tmp_path / f"{n}.npz") for n in ("twice", "two", "restarted"))
+    for k in two.weights:
+        np.testing.assert_allclose(twice.weights[k], two.weights[k], atol=1e-6)
+    for i, state in two.optimizer["state"].items():
+        for name, value in state.items():
+            np.testing.assert_allclose(twice.optimizer["state"][i][name], value, rtol=1e-4, atol=1e-8)
+    assert max(np.abs(restarted.weights[k] - two.weights[k]).max() for k in two.weights) > 1e-4
 
 
 def test_pairs_by_problem_across_files_and_folders(tmp_path):
@@ -91,8 +114,8 @@ def test_pairs_by_problem_across_files_and_folders(tmp_path):
     lab["mask"] = [mask[i] for i in order]
     orphan = {**lab, "problem": "/nowhere/orphan.pddl"}
     (tmp_path / "labels.jsonl").write_text(json.dumps(lab) + "\n" + json.dumps(orphan) + "\n")
-    model = init_model(tmp_path / "m.pt")
-    result = train("-m", model, "-o", tmp_path / "n.pt", tmp_path / "in", tmp_path / "labels.jsonl")
+    model = init_model(tmp_path / "m.npz")
+    result = train("-m", model, "-o", tmp_path / "n.npz", tmp_path / "in", tmp_path / "labels.jsonl")
     assert result.exit_code == 0, result.output
     assert "skipped 1 graph(s) without a label, 1 label(s) without a graph" in result.stderr
     m = metrics_of(result)
@@ -108,8 +131,8 @@ def _refused(result, code, text, never=None):
 
 
 def test_refusals(tmp_path, tiny_set):
-    model = init_model(tmp_path / "m.pt")
-    out = tmp_path / "never.pt"
+    model = init_model(tmp_path / "m.npz")
+    out = tmp_path / "never.npz"
     graph = task_to_graph(load_task(TINY))
     only_graphs = tmp_path / "g.jsonl"
     only_graphs.write_text(dumps(graph))
@@ -123,8 +146,10 @@ def test_refusals(tmp_path, tiny_set):
     _refused(train("-m", model, "-o", out, wrong), BAD_INPUT, "different objects", out)
     other = tmp_path / "other.pddl"
     other.write_text(TINY_DOMAIN.read_text().replace("(domain tiny)", "(domain other)"))
-    _refused(train("-m", init_model(tmp_path / "o.pt", other), "-o", out, tiny_set), MODEL_ERROR, "domain 'other'", out)
-    _refused(train("-m", tmp_path / "missing.pt", "-o", out, tiny_set), MODEL_ERROR, "not found", out)
+    _refused(train("-m", init_model(tmp_path / "o.npz", other), "-o", out, tiny_set), MODEL_ERROR, "domain 'other'", out)
+    _refused(train("-m", tmp_path / "missing.npz", "-o", out, tiny_set), MODEL_ERROR, "not found", out)
+    (tmp_path / "corrupt.npz").write_bytes(b"PK\x03\x04 truncated")
+    _refused(train("-m", tmp_path / "corrupt.npz", "-o", out, tiny_set), MODEL_ERROR, "corrupt", out)
     _refused(train("-m", model, "-o", out, "--lr", 0, tiny_set), BAD_INPUT, "--lr", out)
 
 
@@ -151,9 +176,9 @@ def maze_pairs(tmp_path_factory):
 
 @requires_shared
 def test_fifty_epochs_halve_the_loss_and_recall_positives(tmp_path, maze_pairs):
-    model = init_model(tmp_path / "m.pt", published_domain("mazenamo"))
+    model = init_model(tmp_path / "m.npz", published_domain("mazenamo"))
     start = time.monotonic()
-    result = train("-m", model, "-o", tmp_path / "trained.pt", "--epochs", 50, "--pos-weight", 10,
+    result = train("-m", model, "-o", tmp_path / "trained.npz", "--epochs", 50, "--pos-weight", 10,
                    "--seed", 0, "--metrics", tmp_path / "metrics.json", maze_pairs)
     seconds = time.monotonic() - start
     assert result.exit_code == 0, result.output
@@ -165,7 +190,7 @@ def test_fifty_epochs_halve_the_loss_and_recall_positives(tmp_path, maze_pairs):
     # the written model scores the same way: recall of plan objects at score >= 0.5, through `score`
     graphs = "".join(line + "\n" for line in maze_pairs.read_text().splitlines() if '"iflax-graph"' in line)
     labels = [json.loads(line) for line in maze_pairs.read_text().splitlines() if '"iflax-label"' in line]
-    scored = CliRunner().invoke(score.main, ["-m", str(tmp_path / "trained.pt")], input=graphs)
+    scored = CliRunner().invoke(score.main, ["-m", str(tmp_path / "trained.npz")], input=graphs)
     assert scored.exit_code == 0, scored.output
     hits = positives = 0
     for rec, lab in zip((json.loads(x) for x in scored.stdout.splitlines()), labels):

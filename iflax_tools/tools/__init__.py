@@ -11,6 +11,7 @@ TOOLS = {
     "score": "score",
     "label": "label",
     "train-step": "train_step",
+    "convert-model": "convert_model",
     "relax": "relax",
     "comp": "comp",
     "expand": "expand",

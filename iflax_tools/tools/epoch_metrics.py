@@ -31,7 +31,7 @@ def epoch_timing(epoch_dir: Path) -> dict:
     """Return wall seconds spent scoring, planning and training in an epoch, read off its files' mtimes."""
     started, scored = _mtime(epoch_dir / ".started"), _mtime(epoch_dir / "scores.jsonl")
     planned = max((p.stat().st_mtime for p in (epoch_dir / "reports").glob("*.json")), default=None)
-    trained = _mtime(epoch_dir / "model.pt")
+    trained = _mtime(epoch_dir / "model.npz")
     if None in (started, scored, planned, trained):
         return {}
     return {

@@ -6,7 +6,7 @@ import time
 import click
 
 from .. import exitcodes
-from ..cli import domain_option, emit, output_option, read_input, tool
+from ..cli import domain_option, emit, engine_option, output_option, read_input, tool
 from ..exitcodes import ToolError
 from ..expansion import GAMMA, Q_MAX, Context, iterative_expansion
 from ..planner import format_plan
@@ -23,9 +23,10 @@ OUTCOME_EXIT = {"solved": exitcodes.OK, "stuck": exitcodes.UNSOLVED, "exhausted"
 @click.option("--budget", type=float, default=30.0, show_default=True, help="Wall-clock seconds for the whole expansion.")
 @click.option("--q-max", type=float, default=Q_MAX, show_default=True, help="First score threshold.")
 @click.option("--gamma", type=float, default=GAMMA, show_default=True, help="Threshold decay per step.")
+@engine_option
 @output_option
 @tool
-def main(record, domain, budget, q_max, gamma, output):
+def main(record, domain, budget, q_max, gamma, engine, output):
     """Expand from the goal objects of a scored RECORD ('-': stdin) until a sub-task has a valid plan.
 
     Writes the plan (sas_plan format; exit 0), or the stuck state as JSON (current set O_n, previous set
@@ -33,7 +34,7 @@ def main(record, domain, budget, q_max, gamma, output):
     """
     check_schedule(budget, q_max, gamma)
     scored = from_text(read_input(record), record, domain, require_scores=True)
-    ctx = Context(scored.task, scored.scores)
+    ctx = Context(scored.task, scored.scores, engine=engine)
     start = time.monotonic()
     outcome = iterative_expansion(ctx, scored.task.goal_objects(), start + budget, q_max, gamma)
     if outcome.solved:

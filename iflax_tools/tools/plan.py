@@ -3,7 +3,7 @@
 import click
 
 from .. import exitcodes
-from ..cli import domain_option, emit, output_option, tool, write_json
+from ..cli import domain_option, emit, engine_option, output_option, tool, write_json
 from ..pddl_task import load_task
 from ..planner import format_plan, plan
 from ..validator import validate
@@ -22,15 +22,16 @@ STATUS_EXIT = {
 @click.argument("problem", type=click.Path(allow_dash=True))
 @click.option("--time-limit", type=float, default=60.0, show_default=True, help="Wall-clock seconds.")
 @click.option("--report", type=click.Path(dir_okay=False), default=None, help="JSON report file (default: stderr).")
+@engine_option
 @output_option
 @tool
-def main(problem, domain, time_limit, report, output):
+def main(problem, domain, time_limit, report, engine, output):
     """Plan PROBLEM ('-' for stdin) with lama-first on the full problem; plan on stdout."""
     if time_limit <= 0:
         raise exitcodes.ToolError("--time-limit must be > 0", exitcodes.BAD_INPUT)
     task = load_task(problem, domain)
     source = task.path if task.path != "-" else task.to_pddl()
-    result = plan(task.domain.path, source, time_limit)
+    result = plan(task.domain.path, source, time_limit, engine=engine)
     info = {"format": "iflax-plan-report", "version": 1, "method": "lama", "stage": "full",
             "problem": task.path, "domain": task.domain.path, **result.to_json()}
     info["plan_length"] = len(result.plan)

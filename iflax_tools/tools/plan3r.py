@@ -1,16 +1,18 @@
 """`plan3r`: the whole planning pipeline (expansion + parallel 3R recovery) on a scored graph record."""
 
 import time
+from pathlib import Path
 
 import click
 
-from .. import exitcodes
-from ..cli import domain_option, emit, output_option, read_input, tool, write_json
+from .. import exitcodes, stream
+from ..cli import (atomic_write, domain_option, emit, engine_option, output_option, parse_records, read_input, tool,
+                   write_json)
 from ..exitcodes import BAD_INPUT, ToolError
 from ..expansion import GAMMA, Q_MAX
 from ..pipeline import METHODS, MODES, Settings, run
 from ..planner import format_plan
-from ..scored import from_text
+from ..scored import from_record, from_text, is_record
 
 STATUS_EXIT = {"solved": exitcodes.OK, "unsolved": exitcodes.UNSOLVED, "unsolvable": exitcodes.UNSOLVABLE}
 METHOD_HELP = "; ".join(f"{m.name}: {m.description}" for m in METHODS.values())
@@ -29,13 +31,16 @@ def check_schedule(budget, q_max, gamma, t1=None, t2=None):
         raise ToolError(f"--gamma must be in (0, 1), got {gamma:g}", BAD_INPUT)
 
 
-@click.command(name="plan3r", help=f"""Plan a scored graph RECORD ('-': stdin) or a plain PDDL problem.
+@click.command(name="plan3r", help=f"""Plan scored graph RECORDS ('-': stdin) or a plain PDDL problem.
 
-Writes the plan (sas_plan format) on stdout or -o; exit 0 only for a plan validated on the full problem,
-12 when no stage found one, 11 when the full problem was proved unsolvable. Methods: {METHOD_HELP}.
-Budgets: T1 = share x B (iflax 0.5, flax 1/6, ploi 1), T2 = B - T1.""")
+One record: writes the plan (sas_plan format) on stdout or -o; exit 0 only for a plan validated on the full
+problem, 12 when no stage found one, 11 when the full problem was proved unsolvable. Many records (a stream,
+e.g. `pddl2graph *.pddl | score | plan3r --out-dir DIR`): each problem is planned with its own budget and
+written to DIR/<stem>.plan (when solved) and DIR/<stem>.json (its report); a problem whose report exists is
+skipped, so a rerun resumes; exit 0 when every problem is solved, else 12 (or the first input error's code).
+Methods: {METHOD_HELP}. Budgets: T1 = share x B (iflax 0.5, flax 1/6, ploi 1), T2 = B - T1.""")
 @domain_option
-@click.argument("record", type=click.Path(allow_dash=True), default="-")
+@click.argument("records", type=click.Path(allow_dash=True), default="-")
 @click.option("--method", type=click.Choice(list(METHODS)), default="iflax", show_default=True)
 @click.option("--budget", type=float, default=60.0, show_default=True, help="Total wall-clock budget B (seconds).")
 @click.option("--t1", type=float, default=None, help="Expansion budget (default: the method's share of B).")
@@ -48,31 +53,66 @@ Budgets: T1 = share x B (iflax 0.5, flax 1/6, ploi 1), T2 = B - T1.""")
 @click.option("--fallback-full", is_flag=True, help="When every stage fails, plan the full problem in the time left.")
 @click.option("--ssp", is_flag=True, help="After success, re-plan on the plan's objects only (ssp_evaluated_necessary).")
 @click.option("--report", type=click.Path(dir_okay=False), default=None, help="Write the JSON plan report here.")
+@click.option("--out-dir", type=click.Path(file_okay=False), default=None,
+              help="Plan every record of the input: DIR/<stem>.plan and DIR/<stem>.json; done ones are skipped.")
+@click.option("--jobs", type=int, default=1, show_default=True, help="With --out-dir: problems planned at once.")
+@engine_option
 @output_option
 @tool
-def main(record, domain, method, budget, t1, t2, q_max, gamma, rule, mode, fallback_full, ssp, report, output):
+def main(records, domain, method, budget, t1, t2, q_max, gamma, rule, mode, fallback_full, ssp, report, out_dir,
+         jobs, engine, output):
     check_schedule(budget, q_max, gamma, t1, t2)
-    text = read_input(record)
+    if jobs < 1:
+        raise ToolError(f"--jobs must be >= 1, got {jobs}", BAD_INPUT)
+    text = read_input(records)
     started = time.monotonic()  # after the input arrived: in a pipe, waiting for `score` is scoring time
-    scored = from_text(text, record, domain)
-    if rule is not None:
+    settings = Settings(method, budget, t1, t2, q_max, gamma, rule, mode, fallback_full, ssp, engine)
+    log = lambda msg: click.echo(f"plan3r: {msg}", err=True)  # noqa: E731
+    if out_dir is None:
+        if not is_record(text) or len(text.strip().splitlines()) == 1:
+            info, code, problem = plan_one(from_text(text, records, domain), settings, started, log)
+            if info["status"] == "solved":
+                emit(format_plan(info["plan"]), output)
+            if report:
+                write_json(info, report)
+            if code != exitcodes.OK:
+                raise ToolError(f"{info['status']} (method {info['method']}, stage {info['stage']}): {problem}", code)
+            return
+        raise ToolError(f"{records}: {len(text.strip().splitlines())} records; plan a stream with --out-dir DIR",
+                        BAD_INPUT)
+    if output or report:
+        raise ToolError("--out-dir writes DIR/<stem>.plan and .json: drop -o and --report", BAD_INPUT)
+    batch = stream.Batch(parse_records(text, records), out_dir, jobs)
+    code = batch.run(lambda rec: plan_to_files(rec, domain, settings, out_dir, log))
+    if code != exitcodes.OK:
+        raise ToolError(batch.summary(), code)
+    click.echo(f"plan3r: {batch.summary()}", err=True)
+
+
+def plan_one(scored, settings: Settings, started: float, log) -> tuple:
+    """Return (report, exit code, problem path) of planning one scored task under ``settings``."""
+    if settings.rule is not None:
         from ..rules import require_rules
 
-        require_rules(scored.task).relaxation(rule)  # an unknown rule is bad input before any planning
-    settings = Settings(method, budget, t1, t2, q_max, gamma, rule, mode, fallback_full, ssp)
-    log = lambda msg: click.echo(f"plan3r: {msg}", err=True)  # noqa: E731
+        require_rules(scored.task).relaxation(settings.rule)  # an unknown rule is bad input before any planning
     info = run(scored.task, scored.scores, settings, log)
     info["scoring_time"] = scored.scoring_time
     # The task's whole wall time with its share of scoring; the opt-in SSP re-plan is not part of it.
     elapsed = time.monotonic() - started - info.get("ssp_time", 0.0)
     info["wall_time"] = round(elapsed + (scored.scoring_time or 0.0), 3)
+    return info, STATUS_EXIT[info["status"]], scored.task.path
+
+
+def plan_to_files(rec: dict, domain, settings: Settings, out_dir: str, log) -> int:
+    """Plan one record of a stream; write DIR/<stem>.plan (if solved), then DIR/<stem>.json; return its exit code."""
+    started = time.monotonic()
+    stem = stream.stem(rec)
+    info, code, _ = plan_one(from_record(rec, domain), settings, started, log)
     if info["status"] == "solved":
-        emit(format_plan(info["plan"]), output)
-    if report:
-        write_json(info, report)
-    code = STATUS_EXIT[info["status"]]
-    if code != exitcodes.OK:
-        raise ToolError(f"{info['status']} (method {info['method']}, stage {info['stage']}): {scored.task.path}", code)
+        atomic_write(Path(out_dir) / f"{stem}.plan", format_plan(info["plan"]))
+    write_json(info, Path(out_dir) / f"{stem}.json")
+    log(f"{stem}: {info['status']} (stage {info['stage']}, {info['planning_time']:.2f} s)")
+    return code
 
 
 if __name__ == "__main__":

@@ -1,4 +1,7 @@
-"""`score`: add object scores to graph records with a model file, or create an untrained model (--init)."""
+"""`score`: add object scores to graph records with a model file, or create an untrained model (--init).
+
+Scoring runs the network in numpy (`iflax_tools.inference`): torch is imported only by --init and --device cuda.
+"""
 
 import os
 import time
@@ -13,10 +16,14 @@ from ..pddl_task import PACKAGE_ROOT, domains_dir_for, load_domain
 
 MODELS_DIR = PACKAGE_ROOT / "data" / "models"
 
+# Set before numpy loads: OpenBLAS otherwise starts a thread per core, which made a one-record call 0.24 s
+# instead of 0.14 s on two shared cores, and buys nothing on our small matrices.
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+
 
 def default_model(domain_name: str):
-    """Return data/models/<domain folder name>.pt, where a model of this domain is looked for by default."""
-    return MODELS_DIR / f"{domains_dir_for(domain_name).name}.pt"
+    """Return data/models/<domain folder name>.npz, where a model of this domain is looked for by default."""
+    return MODELS_DIR / f"{domains_dir_for(domain_name).name}.npz"
 
 
 def resolve_domain(name: str) -> str:
@@ -29,7 +36,7 @@ def resolve_domain(name: str) -> str:
 @click.command(name="score")
 @click.argument("graphs", required=False, default="-", type=click.Path(allow_dash=True))
 @click.option("-m", "--model", "model_path", type=click.Path(dir_okay=False), default=None,
-              help="Model file; default: data/models/<domain>.pt by the records' domain.")
+              help="Model file (.npz, or a legacy .pt); default: data/models/<domain>.npz by the records' domain.")
 @click.option("--init", "init", is_flag=True, help="Create an untrained model (-o) for --domain instead.")
 @click.option("--domain", "domain", default=None, help="With --init: a domain name (domains/<name>/) or file.")
 @click.option("--hidden", type=int, default=16, show_default=True, help="With --init: latent size.")
@@ -44,8 +51,8 @@ def resolve_domain(name: str) -> str:
 def main(graphs, model_path, init, domain, hidden, steps, seed, device, each_dir, output):
     """Write GRAPHS (JSON lines, '-' for stdin) back with "scores" (one per object) and "model" added.
 
-    Each record also gets "scoring_time": this call's wall time (torch import and model load included)
-    divided by the number of records, i.e. its share of one batched forward pass.
+    Each record also gets "scoring_time": this call's wall time (model load included) divided by the
+    number of records, i.e. its share of one batched forward pass.
     """
     started = time.monotonic()
     if init:
@@ -64,11 +71,18 @@ def main(graphs, model_path, init, domain, hidden, steps, seed, device, each_dir
         if not path.is_file():
             raise ToolError(f"no -m given and no default model {path}", MODEL_ERROR)
         model_path = str(path)
-    from ..model import check_graphs, load_model, pick_device  # torch: only once inputs are known good
+    from .. import model_file  # numpy: only once inputs are known good
 
-    model = load_model(model_path)
-    check_graphs(records, model, str(graphs))
-    scores = model.score(records, pick_device(device))
+    model = model_file.read(model_path)
+    model_file.check_records(model, records, str(graphs))
+    if device == "cuda":
+        from ..model import Model, pick_device
+
+        scores = Model.from_file(model).score(records, pick_device(device))
+    else:
+        from ..inference import score_records
+
+        scores = score_records(model, records)
     absolute = os.path.abspath(model_path)
     share = round((time.monotonic() - started) / len(records), 4)
     scored = [dumps({**rec, "scores": s, "model": absolute, "scoring_time": share}) for rec, s in zip(records, scores)]

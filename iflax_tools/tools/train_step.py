@@ -62,10 +62,11 @@ def main(files, model_path, output, lr, epochs, batch, pos_weight, seed, metrics
     if lone_graphs or lone_labels:
         sys.stderr.write(f"train-step: skipped {lone_graphs} graph(s) without a label, "
                          f"{lone_labels} label(s) without a graph\n")
-    from ..model import align_mask, check_graphs, load_model, pick_device, train
+    from ..model import align_mask, load_model, pick_device, train
+    from ..model_file import check_records
 
     model = load_model(model_path)
-    check_graphs([g for g, _ in pairs], model, "input")
+    check_records(model, [g for g, _ in pairs], "input")
     examples = [(g, align_mask(g, lab)) for g, lab in pairs]
     result = train(model, examples, lr=lr, epochs=epochs, batch=batch, pos_weight=pos_weight,
                    seed=seed, device=pick_device(device))

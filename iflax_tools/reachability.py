@@ -1,0 +1,287 @@
+"""Relaxed reachability: is a task's goal reachable when actions never delete? Decided without grounding.
+
+A sound filter for sub-tasks: "unreachable" proves the task unsolvable (delete relaxation), so the planner
+need not be called. What the check cannot reason about counts as satisfiable: negative and equality
+preconditions, disjunctions, quantifiers and conditions of conditional effects. A domain whose add effects
+it cannot read (quantified effects, `either` types) gets no verdict (None) and the planner decides.
+
+Facts spread from the initial state: each new fact triggers the action schemas with a precondition on its
+predicate, those are joined against the facts reached so far, and their add effects are queued.
+"""
+
+from __future__ import annotations
+
+import os
+import time
+from collections import defaultdict, deque
+from dataclasses import dataclass
+from functools import lru_cache
+
+REACHABLE, UNREACHABLE = True, False
+_CHECK_EVERY = 512  # facts between deadline checks
+
+
+@dataclass(frozen=True)
+class Schema:
+    """An action schema as the relaxation sees it: typed parameters, positive preconditions, add effects."""
+
+    name: str
+    params: tuple  # ((variable, type), ...)
+    pre: tuple  # ((predicate, term, ...), ...) positive atoms only
+    adds: tuple  # ((predicate, term, ...), ...)
+
+
+@dataclass(frozen=True)
+class RelaxedDomain:
+    """The schemas and the type hierarchy (type -> its supertypes, itself included) of a domain."""
+
+    schemas: tuple
+    supertypes: dict
+    constants: dict  # name -> type
+    triggers: dict  # predicate -> [_Trigger]: the schemas a new fact of that predicate may enable
+
+
+class _Unsupported(Exception):
+    pass
+
+
+def _typed_list(items: list) -> list:
+    """Return [(name, type)] of a PDDL typed list (untyped names are of type object)."""
+    out, pending = [], []
+    it = iter(items)
+    for item in it:
+        if item == "-":
+            typ = next(it)
+            if not isinstance(typ, str):
+                raise _Unsupported("either types")
+            out += [(name, typ) for name in pending]
+            pending = []
+        else:
+            pending.append(item)
+    return out + [(name, "object") for name in pending]
+
+
+def _conjuncts(condition) -> list:
+    """Return the positive atoms a condition requires; what it cannot read is dropped (counts as true)."""
+    if not condition:
+        return []
+    head = condition[0]
+    if head == "and":
+        return [a for part in condition[1:] for a in _conjuncts(part)]
+    if head in ("not", "or", "imply", "exists", "forall", "="):
+        return []
+    return [tuple(condition)]
+
+
+def _adds(effect) -> list:
+    if not effect:
+        return []
+    head = effect[0]
+    if head == "and":
+        return [a for part in effect[1:] for a in _adds(part)]
+    if head == "not":
+        return []
+    if head == "when":
+        return _adds(effect[2])  # the condition is dropped: more reachable, never less
+    if head in ("forall", "increase", "decrease", "assign", "scale-up", "scale-down"):
+        raise _Unsupported(head)
+    return [tuple(effect)]
+
+
+def _schema(entry: list) -> Schema:
+    fields = dict(zip(entry[2::2], entry[3::2]))
+    params = tuple(_typed_list(fields.get(":parameters", [])))
+    return Schema(entry[1], params, tuple(_conjuncts(fields.get(":precondition"))),
+                  tuple(_adds(fields.get(":effect"))))
+
+
+def relaxed_domain(domain_lists: list) -> RelaxedDomain | None:
+    """Return the relaxation of a parsed domain (the translator's nested lists), or None when unsupported."""
+    parents, constants, schemas = {}, {}, []
+    try:
+        for entry in domain_lists[2:]:
+            if entry[0] == ":types":
+                parents.update(_typed_list(entry[1:]))
+            elif entry[0] == ":constants":
+                constants.update(_typed_list(entry[1:]))
+            elif entry[0] == ":action":
+                schemas.append(_schema(entry))
+            elif entry[0] == ":derived":
+                raise _Unsupported("derived predicates")
+    except (_Unsupported, StopIteration, IndexError, TypeError):
+        return None
+    supertypes = {}
+    for typ in set(parents) | set(parents.values()) | {"object"}:
+        chain, t = [typ], typ
+        while t in parents and parents[t] not in chain:
+            t = parents[t]
+            chain.append(t)
+        supertypes[typ] = frozenset(chain + ["object"])
+    triggers = defaultdict(list)
+    for schema in schemas:
+        for trigger in _triggers(schema):
+            triggers[trigger.first.atom[0]].append(trigger)
+    return RelaxedDomain(tuple(schemas), supertypes, constants, dict(triggers))
+
+
+@lru_cache(maxsize=32)
+def _cached(path: str, mtime: float) -> RelaxedDomain | None:
+    from fast_downward.translate.pddl_parser.pddl_file import parse_pddl_file
+
+    return relaxed_domain(parse_pddl_file("domain", path))
+
+
+def domain_relaxation(domain_path: str) -> RelaxedDomain | None:
+    """Return the relaxation of a domain file (parsed once per process), or None when unsupported."""
+    path = os.path.abspath(domain_path)
+    return _cached(path, os.path.getmtime(path))
+
+
+def goal_reachable(task, deadline: float | None = None) -> bool | None:
+    """Return False when the task's goal is unreachable in the delete relaxation, True when it is
+    reachable, None when the domain is unsupported or the deadline (time.monotonic) came first."""
+    domain = domain_relaxation(task.domain.path)
+    if domain is None:
+        return None
+    low = str.lower
+    objects = {low(o): low(t) for o, t in task.objects.items()}
+    objects.update({low(c): low(t) for c, t in domain.constants.items()})
+    by_type = defaultdict(list)
+    for obj, typ in objects.items():
+        for sup in domain.supertypes.get(typ, (typ, "object")):
+            by_type[sup].append(obj)
+    is_of = {typ: {o for o in objs} for typ, objs in by_type.items()}
+    goal = {tuple(map(low, atom)) for atom in task.goal}
+    queue = deque(tuple(map(low, atom)) for atom in task.init)
+    for schema in domain.schemas:
+        if not schema.pre:
+            for binding in _complete(schema, {}, by_type):
+                queue.extend(_ground(schema.adds, binding))
+    facts, by_pred, by_arg = set(), defaultdict(list), defaultdict(list)
+    missing = len(goal)
+    count = 0
+    while queue:
+        fact = queue.popleft()
+        if fact in facts:
+            continue
+        facts.add(fact)
+        pred = fact[0]
+        by_pred[pred].append(fact)
+        for pos in range(1, len(fact)):
+            by_arg[(pred, pos, fact[pos])].append(fact)
+        if fact in goal:
+            missing -= 1
+            if missing == 0:
+                return REACHABLE
+        count += 1
+        if deadline is not None and count % _CHECK_EVERY == 0 and time.monotonic() > deadline:
+            return None
+        for trigger in domain.triggers.get(pred, ()):
+            binding = trigger.first.match(fact, {}, is_of)
+            if binding is None:
+                continue
+            for full in _join(trigger.steps, 0, binding, by_pred, by_arg, is_of):
+                for complete in _complete(trigger.schema, full, by_type):
+                    for added in _ground(trigger.schema.adds, complete):
+                        if added not in facts:
+                            queue.append(added)
+    return REACHABLE if missing == 0 else UNREACHABLE
+
+
+@dataclass(frozen=True)
+class _Step:
+    """One precondition atom of a join: what is bound when it is matched, and what it binds."""
+
+    atom: tuple
+    lookup: tuple  # (position, term) used to find candidate facts, or () to scan the predicate
+    checks: tuple  # ((position, term), ...) bound terms (variables or constants) to compare
+    binds: tuple  # ((position, variable, type), ...) first occurrences of unbound variables
+
+    def match(self, fact: tuple, binding: dict, is_of: dict):
+        """Return ``binding`` extended by this atom matching ``fact``, or None."""
+        if len(fact) != len(self.atom):
+            return None
+        for pos, term in self.checks:
+            if fact[pos] != binding.get(term, term):
+                return None
+        if not self.binds:
+            return binding
+        out = dict(binding)
+        for pos, var, typ in self.binds:
+            value = fact[pos]
+            if var in out:  # the same new variable twice in one atom
+                if out[var] != value:
+                    return None
+            elif typ != "object" and value not in is_of.get(typ, ()):
+                return None
+            else:
+                out[var] = value
+        return out
+
+
+@dataclass(frozen=True)
+class _Trigger:
+    """A schema woken by a new fact of its precondition ``first``; ``steps`` joins the other atoms."""
+
+    schema: Schema
+    first: _Step
+    steps: tuple
+
+
+def _step(atom: tuple, bound: set, types: dict) -> _Step:
+    checks, binds, seen = [], [], set()
+    for pos, term in enumerate(atom[1:], 1):
+        if term[0] != "?" or term in bound:
+            checks.append((pos, term))
+        else:
+            binds.append((pos, term, types.get(term, "object")))
+            seen.add(term)
+    return _Step(atom, checks[0] if checks else (), tuple(checks), tuple(binds))
+
+
+def _triggers(schema: Schema) -> list:
+    """Return one trigger per precondition atom, the others ordered so each shares bound variables."""
+    types = dict(schema.params)
+    out = []
+    for i, atom in enumerate(schema.pre):
+        bound = {t for t in atom[1:] if t[0] == "?"}
+        first = _step(atom, set(), types)
+        rest, steps = list(schema.pre[:i] + schema.pre[i + 1:]), []
+        while rest:
+            nxt = max(rest, key=lambda a: sum(1 for t in a[1:] if t[0] != "?" or t in bound) - 0.01 * len(a))
+            rest.remove(nxt)
+            steps.append(_step(nxt, bound, types))
+            bound |= {t for t in nxt[1:] if t[0] == "?"}
+        out.append(_Trigger(schema, first, tuple(steps)))
+    return out
+
+
+def _join(steps: tuple, k: int, binding: dict, by_pred: dict, by_arg: dict, is_of: dict):
+    if k == len(steps):
+        yield binding
+        return
+    step = steps[k]
+    if step.lookup:
+        pos, term = step.lookup
+        candidates = by_arg.get((step.atom[0], pos, binding.get(term, term)), ())
+    else:
+        candidates = by_pred.get(step.atom[0], ())
+    for fact in list(candidates):
+        extended = step.match(fact, binding, is_of)
+        if extended is not None:
+            yield from _join(steps, k + 1, extended, by_pred, by_arg, is_of)
+
+
+def _complete(schema: Schema, binding: dict, by_type: dict):
+    """Yield the binding extended over parameters no precondition binds (each object of their type)."""
+    free = [(v, t) for v, t in schema.params if v not in binding]
+    if not free:
+        yield binding
+        return
+    var, typ = free[0]
+    for obj in by_type.get(typ, ()):
+        yield from _complete(schema, {**binding, var: obj}, by_type)
+
+
+def _ground(atoms: tuple, binding: dict) -> list:
+    return [(a[0], *(binding.get(t, t) for t in a[1:])) for a in atoms]

@@ -1,0 +1,121 @@
+"""Many problems through one tool process: DIR/<stem>.* outputs, resume by skipping done ones, N at a time.
+
+Each problem runs in a forked child when ``jobs`` > 1 (its own budget, its own planner processes; children
+die with this process); with one job they run here, one after the other. A problem is done when its report
+file exists: tools write it last, atomically, so a killed run leaves no half-done problem that looks done.
+"""
+
+from __future__ import annotations
+
+import multiprocessing
+import os
+import sys
+from collections import Counter
+from multiprocessing.connection import wait
+from pathlib import Path
+
+from . import exitcodes
+from .exitcodes import BAD_INPUT, Interrupted, ToolError
+from .planner import release_signals, set_parent_death_signal, signals_held
+
+REPORT_SUFFIX = ".json"
+JOIN_TIMEOUT_S = 5.0
+
+
+def stem(record: dict) -> str:
+    """Return the output name of a record: its problem file's stem."""
+    return Path(str(record.get("problem", ""))).stem
+
+
+class Batch:
+    """Records to process into ``out_dir`` with ``jobs`` at a time, and what became of each."""
+
+    def __init__(self, records: list, out_dir, jobs: int = 1):
+        stems = [stem(r) for r in records]
+        if any(not s for s in stems):
+            raise ToolError('a record has no "problem" field', BAD_INPUT)
+        repeated = [s for s, n in Counter(stems).items() if n > 1]
+        if repeated:
+            raise ToolError(f"two records write the same output name: {repeated[0]}", BAD_INPUT)
+        self.records, self.out_dir, self.jobs = records, Path(out_dir), jobs
+        self.out_dir.mkdir(parents=True, exist_ok=True)
+        self.codes: dict = {}  # stem -> exit code of its problem
+        self.skipped = 0
+
+    def todo(self) -> list:
+        """Return the records whose report is not written yet."""
+        out = [r for r in self.records if not (self.out_dir / f"{stem(r)}{REPORT_SUFFIX}").exists()]
+        self.skipped = len(self.records) - len(out)
+        return out
+
+    def run(self, process) -> int:
+        """Call ``process(record) -> exit code`` on every record not done; return the batch's exit code:
+        0 when every processed problem succeeded, else the code of the first failed one in input order."""
+        todo = self.todo()
+        if self.jobs == 1 or len(todo) <= 1:
+            for rec in todo:
+                self.codes[stem(rec)] = _guarded(process, rec)
+        else:
+            self._run_forked(process, todo)
+        for rec in todo:
+            if self.codes.get(stem(rec), exitcodes.OK) != exitcodes.OK:
+                return self.codes[stem(rec)]
+        return exitcodes.OK
+
+    def _run_forked(self, process, todo: list) -> None:
+        mp = multiprocessing.get_context("fork")
+        live = {}  # sentinel -> (process, stem)
+        queue = list(todo)
+        try:
+            while queue or live:
+                while queue and len(live) < self.jobs:
+                    rec = queue.pop(0)
+                    sys.stdout.flush()
+                    sys.stderr.flush()
+                    p = mp.Process(target=_child, args=(process, rec), name=f"iflax-{stem(rec)}")
+                    with signals_held():
+                        p.start()
+                    live[p.sentinel] = (p, stem(rec))
+                for sentinel in wait(list(live)):
+                    p, name = live.pop(sentinel)
+                    p.join()
+                    code = p.exitcode
+                    self.codes[name] = code if code is not None and code >= 0 else exitcodes.PLANNER_ERROR
+        finally:
+            for p, _ in live.values():
+                p.terminate()
+            for p, _ in live.values():
+                p.join(JOIN_TIMEOUT_S)
+                if p.is_alive():
+                    p.kill()
+                    p.join()
+
+    def summary(self) -> str:
+        """Return one line: how many problems were processed, with which outcome, and how many skipped."""
+        names = {exitcodes.OK: "solved", exitcodes.UNSOLVED: "unsolved", exitcodes.UNSOLVABLE: "unsolvable"}
+        counts = Counter(names.get(c, f"exit {c}") for c in self.codes.values())
+        parts = [f"{n} {what}" for what, n in sorted(counts.items())]
+        return f"{len(self.records)} problems: " + ", ".join(parts + [f"{self.skipped} already done"])
+
+
+def _guarded(process, rec: dict) -> int:
+    try:
+        return process(rec)
+    except ToolError as err:
+        sys.stderr.write(f"{stem(rec)}: {err}\n")
+        return err.code
+
+
+def _child(process, rec: dict) -> None:
+    set_parent_death_signal()
+    release_signals()  # the tool's handlers, inherited, turn SIGINT/SIGTERM into Interrupted here too
+    try:
+        code = _guarded(process, rec)
+    except Interrupted as stop:
+        code = stop.code
+    except Exception as err:  # a bug: one line, and the code that says so
+        sys.stderr.write(f"{stem(rec)}: internal error: {type(err).__name__}: {err}\n"[:500])
+        code = exitcodes.INTERNAL_ERROR
+    sys.stdout.flush()
+    sys.stderr.flush()
+    os._exit(code)

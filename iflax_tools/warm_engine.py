@@ -1,0 +1,234 @@
+"""Warm Fast Downward: the translator imported once per process, the search binary run on each SAS task.
+
+Per call: the problem is translated in a forked child of this process (so the wall-clock deadline covers
+translation too: a slow translation is killed like a slow search), then the `downward` search binary runs
+lama-first (its configuration read from the driver's own alias table) on the SAS file, in its own process
+group. No Python interpreter starts per call.
+
+A task given as a `Task` (every sub-task) is first checked for relaxed reachability in this process
+(`reachability`): a goal unreachable without delete effects proves the sub-task unsolvable, with no fork,
+translation or search. When the translator itself finds the task unsolvable (its own relaxed exploration
+or a trivially false goal), the child says so and no search runs either.
+"""
+
+from __future__ import annotations
+
+import importlib.util
+import json
+import math
+import os
+import resource
+import select
+import signal
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+from . import planner, reachability
+from .files import package_file
+from .planner import ERROR, MEMOUT, SOLVED, TIMEOUT, UNSOLVABLE, PlanResult
+
+ALIAS = planner.ALIAS
+REACHABILITY = "reachability"  # PlanResult.proof when relaxed reachability refuted the goal
+
+_domains: dict = {}  # (path, mtime) -> the translator's parsed domain (nested lists), read once per process
+_search_options: list | None = None
+
+
+def search_binary() -> str:
+    """Return the path of Fast Downward's `downward` search binary inside the installed wheel."""
+    return package_file("up_fast_downward", "downward/builds/release/bin/downward", "Fast Downward", "search binary")
+
+
+def search_options(alias: str = ALIAS) -> list:
+    """Return the search component's arguments for a driver alias, read from the driver's alias table."""
+    global _search_options
+    if _search_options is None:
+        driver_dir = Path(package_file("up_fast_downward", "downward/driver/aliases.py", "Fast Downward",
+                                       "driver")).parent
+        name = "iflax_fd_driver"  # a private name: the driver package calls itself plain `driver`
+        if name not in sys.modules:
+            spec = importlib.util.spec_from_file_location(name, driver_dir / "__init__.py",
+                                                          submodule_search_locations=[str(driver_dir)])
+            sys.modules[name] = importlib.util.module_from_spec(spec)
+            spec.loader.exec_module(sys.modules[name])
+        from importlib import import_module
+
+        _search_options = list(import_module(f"{name}.aliases").ALIASES[alias])
+    return list(_search_options)
+
+
+def _parsed_domain(domain_path: str):
+    from fast_downward.translate.pddl_parser.pddl_file import parse_pddl_file
+
+    key = (os.path.abspath(domain_path), os.path.getmtime(domain_path))
+    if key not in _domains:
+        _domains[key] = parse_pddl_file("domain", key[0])
+    return _domains[key]
+
+
+def _problem_lists(task) -> list:
+    """Return a Task as the nested lists the translator's lisp parser would make of its PDDL (lower-cased)."""
+    low = str.lower
+    objects = []
+    for name, typ in task.objects.items():
+        objects += [low(name), "-", low(typ)] if task.domain.typed else [low(name)]
+    return [
+        "define", ["problem", low(task.name)], [":domain", low(task.domain.name)],
+        [":objects", *objects],
+        [":init", *[[low(x) for x in atom] for atom in sorted(task.init)]],
+        [":goal", ["and", *[[low(x) for x in atom] for atom in task.goal]]],
+    ]
+
+
+def _translate_child(domain_path: str, problem, sas_file: str, log_file: str, conn: int) -> None:
+    """In the forked child: translate, write the SAS file, send one JSON verdict line, never return."""
+    code = 0
+    try:
+        planner.set_parent_death_signal()
+        signal.signal(signal.SIGINT, signal.SIG_IGN)  # the parent decides, and kills this child
+        signal.signal(signal.SIGTERM, signal.SIG_DFL)
+        planner.release_signals()
+        out = os.open(log_file, os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o644)
+        os.dup2(out, 1)
+        os.dup2(out, 2)
+        verdict = _translate(domain_path, problem, sas_file)
+    except MemoryError:
+        verdict = {"status": MEMOUT, "message": "the translator ran out of memory"}
+    except BaseException as err:  # noqa: BLE001 - anything else is the translator's error, reported as such
+        verdict = {"status": ERROR, "message": f"translator: {type(err).__name__}: {str(err)[:200]}"}
+    try:
+        os.write(conn, (json.dumps(verdict) + "\n").encode())
+    except BaseException:  # noqa: BLE001 - the parent is gone or stopped listening
+        code = 1
+    os._exit(code)
+
+
+class _Refuted(Exception):
+    pass
+
+
+def _translate(domain_path: str, problem, sas_file: str) -> dict:
+    from fast_downward.translate import main as translator, normalize, options
+    from fast_downward.translate.pddl_parser import parsing_functions
+    from fast_downward.translate.pddl_parser.pddl_file import parse_pddl_file
+
+    start = time.monotonic()
+    options.set_options([domain_path, "problem.pddl", "--sas-file", sas_file])
+    if isinstance(problem, str):
+        problem_lists = parse_pddl_file("problem", problem)
+    else:
+        problem_lists = _problem_lists(problem)
+    task = parsing_functions.parse_task(_parsed_domain(domain_path), problem_lists)
+    normalize.normalize(task)
+
+    def refuted(message):
+        raise _Refuted(message)
+
+    translator.unsolvable_sas_task = refuted  # only in this child: stop at the translator's "no plan" verdict
+    try:
+        sas_task = translator.pddl_to_sas(task)
+    except _Refuted as verdict:
+        return {"status": UNSOLVABLE, "proof": "translator", "message": str(verdict),
+                "translate_time": round(time.monotonic() - start, 4)}
+    with open(sas_file, "w") as f:
+        sas_task.output(f)
+    return {"status": "translated", "translate_time": round(time.monotonic() - start, 4)}
+
+
+def _wait_translation(pid: int, conn: int, deadline: float) -> dict | None:
+    """Return the child's verdict, or None when the deadline came first (the child is killed then)."""
+    data = b""
+    try:
+        while b"\n" not in data:
+            left = deadline - time.monotonic()
+            if left <= 0 or not select.select([conn], [], [], left)[0]:
+                return None
+            chunk = os.read(conn, 65536)
+            if not chunk:
+                break
+            data += chunk
+    finally:
+        os.close(conn)
+        try:
+            os.kill(pid, signal.SIGKILL)
+        except ProcessLookupError:
+            pass
+        os.waitpid(pid, 0)
+    try:
+        return json.loads(data.decode())
+    except ValueError:
+        return {"status": ERROR, "message": "the translator process died without a verdict"}
+
+
+def translate(domain_path: str, problem, sas_file: str, deadline: float) -> dict | None:
+    """Return the translation verdict of a problem (path, or Task) written to ``sas_file``; None on timeout.
+
+    A verdict is {"status": "translated" | "unsolvable" | "memout" | "error", "translate_time", ...}."""
+    _parsed_domain(domain_path)  # parsed here, before the fork, so every later call finds it parsed
+    from fast_downward.translate import main as _  # noqa: F401 - imported once, inherited by each child
+
+    reader, writer = os.pipe()
+    log = os.path.join(os.path.dirname(sas_file), "translate.log")
+    sys.stdout.flush()
+    sys.stderr.flush()
+    with planner.signals_held():
+        pid = os.fork()
+        if pid == 0:
+            os.close(reader)
+            _translate_child(domain_path, problem, sas_file, log, writer)
+        os.close(writer)
+    return _wait_translation(pid, reader, deadline)
+
+
+def plan(domain_path, problem, time_limit: float, memory_limit_mb: int | None = None) -> PlanResult:
+    """Return the result of lama-first on a problem (path, PDDL text or Task) within ``time_limit`` wall seconds."""
+    start = time.monotonic()
+    if time_limit <= 0:
+        return PlanResult(TIMEOUT, message="no time left")
+    deadline = start + time_limit
+    domain_path = os.path.abspath(str(domain_path))
+    with tempfile.TemporaryDirectory(prefix="iflax-fd-") as tmp:
+        if isinstance(problem, (str, Path)):
+            problem = planner.problem_file(str(problem), tmp)
+        elif reachability.goal_reachable(problem, deadline) is reachability.UNREACHABLE:
+            return PlanResult(UNSOLVABLE, evaluated=0, wall_time=time.monotonic() - start, proof=REACHABILITY,
+                              message="the goal is unreachable in the delete relaxation")
+        sas_file = os.path.join(tmp, "output.sas")
+        try:
+            verdict = translate(domain_path, problem, sas_file, deadline)
+        except OSError as err:
+            return PlanResult(ERROR, wall_time=time.monotonic() - start, message=f"cannot translate: {err}")
+        if verdict is None:
+            return PlanResult(TIMEOUT, wall_time=time.monotonic() - start,
+                              message=f"killed at the {time_limit:g} s deadline (translating)")
+        translated = time.monotonic()
+        if verdict["status"] != "translated":
+            return PlanResult(verdict["status"], evaluated=0 if verdict["status"] == UNSOLVABLE else None,
+                              wall_time=translated - start, translate_time=verdict.get("translate_time"),
+                              fd_exit_code=10 if verdict["status"] == UNSOLVABLE else None,
+                              message=verdict.get("message", ""), proof=verdict.get("proof"))
+        return _search(tmp, sas_file, deadline, start, verdict, time_limit, memory_limit_mb)
+
+
+def _search(tmp, sas_file, deadline, start, verdict, time_limit, memory_limit_mb) -> PlanResult:
+    plan_file = os.path.join(tmp, "sas_plan")
+    cmd = [search_binary(), *search_options(), "--internal-plan-file", plan_file]
+    cpu_backstop = max(1, math.ceil(time_limit) + 1)  # the wall deadline rules; this only guards a lost parent
+
+    def limits():
+        resource.setrlimit(resource.RLIMIT_CPU, (cpu_backstop, cpu_backstop + 1))
+        if memory_limit_mb:
+            size = memory_limit_mb * 1024 * 1024
+            resource.setrlimit(resource.RLIMIT_AS, (size, size))
+
+    with open(sas_file) as sas:
+        code, out, _ = planner.run_killable(cmd, deadline - time.monotonic(), cwd=tmp, stdin=sas, setup=limits)
+    wall = time.monotonic() - start
+    if code is None:
+        return PlanResult(TIMEOUT, wall_time=wall, translate_time=verdict.get("translate_time"),
+                          message=f"killed at the {time_limit:g} s deadline (searching)")
+    if code == -signal.SIGXCPU or code == 128 + signal.SIGXCPU:
+        code = 23  # the CPU backstop: FD's own "search out of time"
+    return planner.result_from_output(code, out, plan_file, wall, verdict.get("translate_time"))

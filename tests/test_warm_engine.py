@@ -1,0 +1,130 @@
+"""The warm engine against the driver: same verdicts on real expansion sub-tasks, sound reachability, deadlines."""
+
+import json
+import time
+from concurrent.futures import ThreadPoolExecutor
+
+import pytest
+
+from conftest import ROOT, run_tool
+from iflax_tools import planner, reachability, warm_engine
+from iflax_tools.expansion import threshold_schedule
+from iflax_tools.pddl_task import load_task
+from iflax_tools.validator import validate
+
+# (training set, problems taken, schedule steps taken per problem): every domain, small tasks, >= 200 sub-tasks
+CORPUS = (("mazenamo/train", 12, 8), ("sokomindplus/train", 8, 8), ("logisticsplus/train", 6, 7))
+BUDGET = 20.0
+
+
+def _problems(split: str, count: int) -> list:
+    files = sorted((ROOT / "data" / split).glob("*.pddl"), key=lambda p: int(p.stem.rsplit("_", 1)[-1]))
+    return files[:count]
+
+
+@pytest.fixture(scope="module")
+def corpus():
+    """Return [(full task, sub-task)]: the first threshold-schedule steps of every problem, scored by the
+    shipped model of its domain, i.e. the sub-tasks expansion plans in a real run, in its order."""
+    out = []
+    for split, count, steps in CORPUS:
+        files = _problems(split, count)
+        graphs = run_tool("pddl2graph", *files)
+        assert graphs.returncode == 0, graphs.stderr
+        scored = run_tool("score", "-", input=graphs.stdout)
+        assert scored.returncode == 0, scored.stderr
+        for line in scored.stdout.splitlines():
+            rec = json.loads(line)
+            task = load_task(rec["problem"])
+            scores = dict(zip(rec["objects"], rec["scores"]))
+            for _, objs in threshold_schedule(scores, task.goal_objects(), task.objects)[:steps]:
+                out.append((task, task.restrict(objs)))
+    return out
+
+
+@pytest.fixture(scope="module")
+def verdicts(corpus):
+    """Return [(task, sub, driver result, warm result)]; driver calls two at a time (subprocesses only),
+    warm calls here one after the other (the engine forks)."""
+    with ThreadPoolExecutor(2) as pool:
+        driver = list(pool.map(lambda c: planner.plan(c[0].domain.path, c[1], BUDGET, engine="driver"), corpus))
+    warm = [planner.plan(task.domain.path, sub, BUDGET, engine="warm") for task, sub in corpus]
+    return [(t, s, d, w) for (t, s), d, w in zip(corpus, driver, warm)]
+
+
+def test_corpus_covers_every_domain_and_both_verdicts(verdicts):
+    assert len(verdicts) >= 200
+    domains = {t.domain.name for t, *_ in verdicts}
+    assert domains == {"mazenamo", "sokomindplus", "difficultlogistics"}
+    statuses = {d.status for *_, d, _ in verdicts}
+    assert {"solved", "unsolvable"} <= statuses
+
+
+def test_warm_and_driver_agree_on_solvability(verdicts):
+    disagree = [(s.name, len(s.objects), d.status, w.status, w.message)
+                for _, s, d, w in verdicts if d.solved != w.solved or d.status != w.status]
+    assert not disagree, disagree[:5]
+
+
+def test_every_warm_plan_is_valid_on_the_full_problem(verdicts):
+    solved = [(t, w) for t, _, _, w in verdicts if w.solved]
+    assert len(solved) >= 50
+    for task, result in solved:
+        verdict = validate(task.domain.path, task.path, result.plan)
+        assert verdict.valid, (task.path, verdict.reason)
+
+
+def test_reachability_never_refutes_a_task_fast_downward_solves(verdicts):
+    refuted = 0
+    for _, sub, driver, warm in verdicts:
+        reachable = reachability.goal_reachable(sub)
+        assert reachable is not None, sub.domain.name  # every shipped domain is within the check's reach
+        if not reachable:
+            refuted += 1
+            assert not driver.solved, (sub.name, len(sub.objects))
+            assert warm.proof == warm_engine.REACHABILITY
+    assert refuted >= 25  # unsolvable sub-tasks are decided without a planner call
+
+
+def test_reachability_ignores_negative_preconditions():
+    """LogisticsPlus drives only into unlocked locations, `(not (locked ?l))`: a locked goal hub stays
+    reachable in the relaxation (unlocking deletes `locked`, which the relaxation cannot express)."""
+    task = load_task(ROOT / "data" / "logisticsplus" / "train" / "difficultlogistics_problem_3.pddl")
+    locked = {a for a in task.init if a[0] == "locked"}
+    assert locked
+    assert reachability.goal_reachable(task) is True
+    result = planner.plan(task.domain.path, task, BUDGET, engine="warm")
+    assert result.solved
+
+
+def test_reachability_refutes_a_maze_cut_off_from_its_goal():
+    task = load_task(_problems("mazenamo/train", 1)[0])
+    goal_cells = {x for atom in task.goal for x in atom[1:] if task.objects.get(x) == "pos"}
+    sub = task.restrict(task.goal_objects() | {o for o, t in task.objects.items() if t == "robot"})
+    assert goal_cells and reachability.goal_reachable(sub) is False
+    result = planner.plan(task.domain.path, sub, BUDGET, engine="warm")
+    assert result.status == "unsolvable" and result.proof == warm_engine.REACHABILITY
+    assert planner.plan(task.domain.path, sub, BUDGET, engine="driver").status == "unsolvable"
+
+
+def test_search_options_come_from_the_driver_alias_table():
+    options = warm_engine.search_options("lama-first")
+    assert options[0] == "--search" and "lazy_greedy" in options[1]
+
+
+def test_a_slow_translation_is_stopped_at_the_deadline():
+    problem = ROOT / "data" / "mazenamo" / "test" / "12x12-medium" / "mazenamo_problem_0.pddl"
+    task = load_task(problem)
+    start = time.monotonic()
+    result = planner.plan(task.domain.path, str(problem), 1.0, engine="warm")
+    elapsed = time.monotonic() - start
+    assert result.status == "timeout" and "translating" in result.message
+    assert elapsed < 1.5
+
+
+def test_a_bad_problem_is_a_planner_error_not_a_crash(tmp_path):
+    domain = ROOT / "domains" / "mazenamo" / "domain.pddl"
+    bad = tmp_path / "bad.pddl"
+    bad.write_text("(define (problem x) (:domain mazenamo) (:objects r - robot) (:init (nosuch r)) (:goal (and)))")
+    result = planner.plan(domain, str(bad), 10, engine="warm")
+    assert result.status == "error" and "translator" in result.message
