@@ -10,7 +10,7 @@ export PATH := $(CURDIR)/bin:$(PATH)
 # Keep every intermediate artifact (graphs, scores, reports): they are what a user opens to inspect a run.
 .SECONDARY:
 
-.PHONY: install test test-all bench clean data epoch one-epoch train offline ship eval eval-scores eval-reports \
+.PHONY: install test test-all bench bench-warm clean data epoch one-epoch train offline ship eval eval-scores eval-reports \
         eval-rules results curves val-curves demo
 
 install: $(VENV)/.installed
@@ -35,6 +35,14 @@ bench: install
 	mkdir -p bench/results
 	$(PY) bench/bench_upper.py | tee bench/results/upper.md
 	$(PY) bench/bench_plan3r.py $(BENCH_ARGS) | tee bench/results/plan3r.md
+	$(MAKE) bench-warm
+
+# Warm vs driver engine on 20 published 10x10 easy and 20 12x12 medium dev mazes; resumes from bench/results/warm.jsonl.
+WARM_ARGS ?= --count 20 --steps 8
+bench-warm: install
+	mkdir -p bench/results
+	$(PY) bench/bench_warm.py $(WARM_ARGS) > bench/results/warm.md.tmp && mv bench/results/warm.md.tmp bench/results/warm.md
+	cat bench/results/warm.md
 
 clean:
 	rm -rf $(VENV) build *.egg-info .pytest_cache

@@ -1,14 +1,16 @@
 """PDDL tasks: load a domain and problem, restrict a task to an object subset, write canonical PDDL.
 
 This layer knows nothing of the planner, torch or click. Atoms are plain tuples
-``(predicate, arg1, ...)`` with names as written in the files.
+``(predicate, arg1, ...)``: predicates as written in the files, arguments as their objects are declared
+(PDDL names ignore case). Files are read by a small s-expression reader of our own, not a PDDL library
+(importing one and building its parser cost more than the parse); of a domain it reads the vocabulary
+and skips the actions.
 """
 
 from __future__ import annotations
 
 import os
 import re
-import threading
 from dataclasses import dataclass, field
 from functools import lru_cache
 from pathlib import Path
@@ -121,23 +123,141 @@ def format_atom(atom: Atom) -> str:
     return "(" + " ".join(atom) + ")"
 
 
-def _parse_error(what: str, path: str, err: Exception) -> ToolError:
-    first = str(err).strip().splitlines()[0] if str(err).strip() else type(err).__name__
-    return ToolError(f"malformed {what} {path}: {first[:200]}", BAD_INPUT)
+_COMMENT_RE = re.compile(r";[^\n]*")
+_TOKEN_RE = re.compile(r"[()]|[^\s();]+")
+_NAME_RE = re.compile(r"[A-Za-z][-_A-Za-z0-9]*\Z")
+_VARIABLE_RE = re.compile(r"\?[A-Za-z][-_A-Za-z0-9]*\Z")
+# Heads of goal formulas other than ``and``: words, not predicates, so the goal is not a conjunction of atoms.
+_LOGIC_WORDS = {"not", "or", "imply", "exists", "forall", "when", "either", "oneof"}
+_DOMAIN_SECTIONS = {":requirements", ":types", ":constants", ":predicates", ":functions", ":action", ":derived"}
+_PROBLEM_SECTIONS = {":domain", ":requirements", ":objects", ":init", ":goal", ":metric"}
+_IGNORED_SECTIONS = {":requirements", ":functions", ":action", ":derived", ":metric"}
+
+
+def _parse_error(what: str, path: str, reason: str) -> ToolError:
+    """Return the BAD_INPUT error for a malformed ``what`` (domain or problem) at ``path``."""
+    return ToolError(f"malformed {what} {path}: {reason[:200]}", BAD_INPUT)
+
+
+def _show(form) -> str:
+    """Return a form as PDDL text for an error message, cut to 60 characters."""
+    text = form if isinstance(form, str) else "(" + " ".join(map(_show, form)) + ")"
+    return text if len(text) <= 60 else text[:57] + "..."
+
+
+def _read_form(text: str, what: str, path: str) -> list:
+    """Return the one top-level form of ``text`` as nested lists of atoms, ``;`` comments dropped."""
+    stack = [[]]
+    for token in _TOKEN_RE.findall(_COMMENT_RE.sub("", text)):
+        if token == "(":
+            stack.append([])
+        elif token == ")":
+            if len(stack) == 1:
+                raise _parse_error(what, path, "unbalanced parentheses: a ')' closes nothing")
+            done = stack.pop()
+            stack[-1].append(done)
+        else:
+            stack[-1].append(token)
+    if len(stack) > 1:
+        raise _parse_error(what, path, f"unbalanced parentheses: {len(stack) - 1} '(' never closed")
+    forms = stack[0]
+    if len(forms) != 1 or not isinstance(forms[0], list):
+        raise _parse_error(what, path, "expected one (define ...) form and nothing else")
+    return forms[0]
+
+
+def _head(form):
+    """Return a list form's first atom lowercased (keywords are case-insensitive); None for anything else."""
+    return form[0].lower() if isinstance(form, list) and form and isinstance(form[0], str) else None
+
+
+def _name(token, what: str, path: str, role: str, pattern=_NAME_RE) -> str:
+    """Return ``token`` when it is a name (or, with ``_VARIABLE_RE``, a ``?variable``), as written."""
+    if not isinstance(token, str) or not pattern.match(token):
+        raise _parse_error(what, path, f"{role} '{_show(token)}' is not a name")
+    return token
+
+
+def _define(form: list, kind: str, known: set, path: str) -> tuple:
+    """Return the name in ``(define (KIND name) ...)`` and its sections, keyword -> body (ignored ones dropped)."""
+    if _head(form) != "define" or len(form) < 2 or _head(form[1]) != kind or len(form[1]) != 2:
+        raise _parse_error(kind, path, f"expected (define ({kind} NAME) ...)")
+    name = _name(form[1][1], kind, path, f"{kind} name")
+    sections: dict = {}
+    for section in form[2:]:
+        key = _head(section)
+        if key not in known:
+            raise _parse_error(kind, path, f"unknown section '{_show(section)}'")
+        if key in sections:
+            raise _parse_error(kind, path, f"repeated section ({key} ...)")
+        if key not in _IGNORED_SECTIONS:
+            sections[key] = section[1:]
+    return name, sections
+
+
+def _type_tag(token, what: str, path: str) -> str:
+    """Return the type after a ``-``: the name, or the first sorted tag of ``(either t ...)``."""
+    if _head(token) == "either" and len(token) > 1:
+        return sorted(_name(t, what, path, "type") for t in token[1:])[0]
+    return _name(token, what, path, "type")
+
+
+def _typed_list(items: list, what: str, path: str, role: str, pattern=_NAME_RE) -> list:
+    """Return ``[(name, type), ...]`` for ``a b - t c``; names left untyped get "object"."""
+    pairs, pending = [], []
+    tokens = iter(items)
+    for token in tokens:
+        if token != "-":
+            pending.append(_name(token, what, path, role, pattern))
+            continue
+        if not pending:
+            raise _parse_error(what, path, f"'-' with no {role} before it")
+        tag = next(tokens, None)
+        if tag is None:
+            raise _parse_error(what, path, f"'-' with no type after it in the {role}s")
+        typ = _type_tag(tag, what, path)
+        pairs.extend((n, typ) for n in pending)
+        pending = []
+    return pairs + [(n, "object") for n in pending]
+
+
+def _unique(pairs: list, what: str, path: str, role: str) -> dict:
+    """Return the pairs as a dict, in order; a ToolError when two names differ at most by case."""
+    seen = set()
+    for name, _ in pairs:
+        if name.lower() in seen:
+            raise _parse_error(what, path, f"duplicate {role} {name!r}")
+        seen.add(name.lower())
+    return dict(pairs)
+
+
+def _predicate(form, path: str) -> tuple:
+    """Return ``(name, arity)`` for a skeleton ``(name ?x ?y - t ...)``."""
+    if not isinstance(form, list) or not form:
+        raise _parse_error("domain", path, f"predicate '{_show(form)}' is not (name ?var ...)")
+    name = _name(form[0], "domain", path, "predicate")
+    return name, len(_typed_list(form[1:], "domain", path, "parameter", _VARIABLE_RE))
+
+
+def _parse_domain(text: str, path: str) -> Domain:
+    """Return the domain that ``text`` (the file at ``path``) declares; a ToolError when malformed."""
+    name, sections = _define(_read_form(text, "domain", path), "domain", _DOMAIN_SECTIONS, path)
+    types = _typed_list(sections.get(":types", []), "domain", path, "type")
+    constants = _typed_list(sections.get(":constants", []), "domain", path, "constant")
+    predicates = [_predicate(form, path) for form in sections.get(":predicates", [])]
+    return Domain(
+        name,
+        path,
+        tuple(sorted(_unique(types, "domain", path, "type"))) or ("object",),
+        _unique(predicates, "domain", path, "predicate"),
+        _unique(constants, "domain", path, "constant"),
+    )
 
 
 @lru_cache(maxsize=32)
 def _load_domain_cached(path: str, mtime: float) -> Domain:
-    from pddl import parse_domain  # imported lazily: it builds a lark parser
-
-    try:
-        d = parse_domain(path)
-    except Exception as err:  # the parser raises lark and pddl errors of many kinds
-        raise _parse_error("domain", path, err) from None
-    types = tuple(sorted(str(t) for t in d.types)) or ("object",)
-    predicates = {str(p.name): p.arity for p in d.predicates}
-    constants = {str(c.name): _type_of(c) for c in d.constants}
-    return Domain(str(d.name), path, types, predicates, constants)
+    """Return the parsed domain file at absolute ``path`` (``mtime`` keys the cache)."""
+    return _parse_domain(read_text(path), path)
 
 
 def load_domain(path) -> Domain:
@@ -146,24 +266,6 @@ def load_domain(path) -> Domain:
     if not os.path.isfile(path):
         raise ToolError(f"domain file not found: {path}", DOMAIN_NOT_FOUND)
     return _load_domain_cached(os.path.abspath(path), os.path.getmtime(path))
-
-
-def _type_of(term) -> str:
-    tags = sorted(str(t) for t in term.type_tags)
-    return tags[0] if tags else "object"
-
-
-def _goal_atoms(goal, path: str) -> tuple:
-    from pddl.logic.base import And
-    from pddl.logic.predicates import Predicate
-
-    parts = goal.operands if isinstance(goal, And) else (goal,)
-    atoms = []
-    for part in parts:
-        if not isinstance(part, Predicate):
-            raise ToolError(f"unsupported goal in {path}: only conjunctions of atoms", BAD_INPUT)
-        atoms.append((str(part.name),) + tuple(str(t.name) for t in part.terms))
-    return tuple(atoms)
 
 
 def domain_name_of(problem_text: str) -> str:
@@ -199,36 +301,62 @@ def find_domain(problem_path, problem_text: str, domain=None) -> str:
     )
 
 
-# Building the pddl problem parser compiles a lark grammar (~40 ms, as long as parsing a 10x10 maze): one per
-# thread, not one per problem. Per thread because its transformer holds state during a parse; between parses
-# that state is only the last problem's objects, replaced by the next problem's (:objects ...).
-_parsers = threading.local()
+def _atom(form, path: str, role: str) -> Atom:
+    """Return ``(pred a b)`` as the tuple of its names; a ToolError when it is not a list of names."""
+    if not isinstance(form, list) or not form or not all(isinstance(x, str) and _NAME_RE.match(x) for x in form):
+        raise _parse_error("problem", path, f"{role} '{_show(form)}' is not an atom (a list of names)")
+    return tuple(form)
 
 
-def _problem_parser():
-    parser = getattr(_parsers, "problem", None)
-    if parser is None:
-        from pddl.parser.problem import ProblemParser
+def _declared(atom: Atom, spelling: dict) -> Atom:
+    """Return the atom with each argument spelled as its object or constant is declared (names ignore case)."""
+    return atom[:1] + tuple(spelling.get(a.lower(), a) for a in atom[1:])
 
-        parser = _parsers.problem = ProblemParser()
-    return parser
+
+def _conjuncts(goal, path: str):
+    """Yield the atoms of a goal conjunction, nested ``and`` flattened; a ToolError for any other formula."""
+    head = _head(goal)
+    if head == "and":
+        for part in goal[1:]:
+            yield from _conjuncts(part, path)
+    elif head is None or head in _LOGIC_WORDS or not _NAME_RE.match(goal[0]):
+        raise ToolError(f"unsupported goal in {path}: only conjunctions of atoms", BAD_INPUT)
+    else:
+        yield _atom(goal, path, "goal atom")
+
+
+def _section(sections: dict, key: str, path: str) -> list:
+    """Return the body of a required problem section; a ToolError when the problem lacks it."""
+    if key not in sections:
+        raise _parse_error("problem", path, f"no ({key} ...) section")
+    return sections[key]
+
+
+def _check_domain(sections: dict, domain: Domain, path: str) -> None:
+    """Raise a ToolError unless the problem's ``(:domain name)`` names ``domain`` (ignoring case)."""
+    declared = _section(sections, ":domain", path)
+    if len(declared) != 1:
+        raise _parse_error("problem", path, "(:domain ...) takes one name")
+    name = _name(declared[0], "problem", path, "domain name")
+    if name.lower() != domain.name.lower():
+        raise ToolError(f"problem {path} is for domain '{name}', not '{domain.name}'", DOMAIN_NOT_FOUND)
 
 
 def parse_task(problem_text: str, domain: Domain, path: str = "<stdin>") -> Task:
     """Return the task that ``problem_text`` states over ``domain``; a ToolError when malformed."""
     if not problem_text.strip():
         raise ToolError(f"empty problem: {path}", BAD_INPUT)
-    try:
-        p = _problem_parser()(problem_text)
-    except Exception as err:
-        raise _parse_error("problem", path, err) from None
-    if str(p.domain_name).lower() != domain.name.lower():
-        raise ToolError(
-            f"problem {path} is for domain '{p.domain_name}', not '{domain.name}'", DOMAIN_NOT_FOUND
-        )
-    objects = {str(o.name): _type_of(o) for o in sorted(p.objects, key=lambda o: natural_key(str(o.name)))}
-    init = frozenset((str(a.name),) + tuple(str(t.name) for t in a.terms) for a in p.init)
-    return Task(domain, str(p.name), objects, init, _goal_atoms(p.goal, path), path)
+    name, sections = _define(_read_form(problem_text, "problem", path), "problem", _PROBLEM_SECTIONS, path)
+    _check_domain(sections, domain, path)
+    pairs = _typed_list(sections.get(":objects", []), "problem", path, "object")
+    objects = _unique(sorted(pairs, key=lambda pair: natural_key(pair[0])), "problem", path, "object")
+    spelling = {n.lower(): n for n in (*domain.constants, *objects)}
+    init = frozenset(_declared(_atom(f, path, "init atom"), spelling) for f in _section(sections, ":init", path))
+    formulas = _section(sections, ":goal", path)
+    if len(formulas) != 1:
+        raise _parse_error("problem", path, f"(:goal ...) takes one formula, got {len(formulas)}")
+    goal = tuple(dict.fromkeys(_declared(a, spelling) for a in _conjuncts(formulas[0], path)))
+    return Task(domain, name, objects, init, goal, path)
 
 
 def read_text(path) -> str:

@@ -33,14 +33,12 @@ def test_vocabulary_matches_the_issue():
 
 @requires_shared
 def test_signatures_match_the_published_domain():
-    from pddl import parse_domain
+    from iflax_tools.reachability import domain_relaxation  # reads the action schemas (FD's lisp reader)
 
-    ours, theirs = parse_domain(str(OURS)), parse_domain(str(published_domain("mazenamo")))
+    def signatures(path):
+        return {a.name: [t for _, t in a.params] for a in domain_relaxation(str(path)).schemas}
 
-    def signatures(d):
-        return {str(a.name): [sorted(map(str, p.type_tags)) for p in a.parameters] for a in d.actions}
-
-    assert signatures(ours) == signatures(theirs)
+    assert signatures(OURS) == signatures(published_domain("mazenamo"))
     assert load_domain(OURS).predicates == load_domain(published_domain("mazenamo")).predicates
 
 

@@ -1,10 +1,12 @@
 """The task layer: loading, domain lookup, restriction and canonical PDDL, on tiny and published files."""
 
 import random
+import subprocess
+import sys
 
 import pytest
 
-from conftest import TEST_DATA, published_domain, published_problems, requires_shared
+from conftest import ROOT, TEST_DATA, published_domain, published_problems, requires_shared
 from iflax_tools import exitcodes
 from iflax_tools.exitcodes import ToolError
 from iflax_tools.pddl_task import find_domain, load_domain, load_task, natural_key, parse_task
@@ -72,6 +74,143 @@ def test_missing_domain_file_is_domain_not_found():
     with pytest.raises(ToolError) as err:
         load_domain("/nonexistent/domain.pddl")
     assert err.value.code == exitcodes.DOMAIN_NOT_FOUND
+
+
+# The reader: our own s-expression parser, no PDDL library.
+
+NESTED_DOMAIN = """; types under types, constants of every kind, parameters of (either ...) types
+(DEFINE (DOMAIN Nested)   ; keywords in any case, names as written
+  (:requirements :strips :typing)
+  (:types rover lander - vehicle vehicle Cell - object)
+  (:constants base - Cell HQ - (either vehicle Cell) free-k)
+  (:predicates (rAt ?v - vehicle ?c - Cell) (linked ?a ?b - Cell) (busy ?x - (either rover lander) ?y) (noon))
+  (:action go :parameters (?v - vehicle ?a ?b - Cell)
+    :precondition (and (rAt ?v ?a) (linked ?a ?b)) :effect (and (rAt ?v ?b) (not (rAt ?v ?a)))))
+"""
+
+
+def write_domain(tmp_path, text=NESTED_DOMAIN):
+    """Return the path of a domain file holding ``text``."""
+    path = tmp_path / "domain.pddl"
+    path.write_text(text)
+    return path
+
+
+def test_reader_reads_nested_typed_lists_and_keeps_case(tmp_path):
+    dom = load_domain(write_domain(tmp_path))
+    assert dom.name == "Nested" and dom.typed
+    assert dom.types == ("Cell", "lander", "rover", "vehicle")  # declared names; the parent "object" is not one
+    assert list(dom.predicates.items()) == [("rAt", 2), ("linked", 2), ("busy", 2), ("noon", 0)]
+    assert dom.constants == {"base": "Cell", "HQ": "Cell", "free-k": "object"}  # (either ...): first sorted tag
+
+
+def test_untyped_domain_has_the_object_type(tmp_path):
+    dom = load_domain(write_domain(tmp_path, "(define (domain flat) (:predicates (On ?x ?y) (clear ?x)))"))
+    assert dom.types == ("object",) and not dom.typed and dom.predicates == {"On": 2, "clear": 1}
+
+
+def test_reader_drops_comments_keeps_case_and_ignores_requirements_and_metric():
+    text = """; a ( paren in a comment
+(define (problem Mixed-1) ;; trailing comment )
+  (:DOMAIN PIGEONS)
+  (:requirements :strips)
+  (:objects b10 B2 - pigeon h0 - hole);no space before the comment
+  (:INIT (unplaced b10) (unplaced B2) (free h0)) ; (free h1)
+  (:goal (placed b10))
+  (:metric minimize (total-cost)))
+"""
+    task = parse_task(text, load_domain(PIGEONS))
+    assert task.name == "Mixed-1"
+    assert list(task.objects.items()) == [("B2", "pigeon"), ("b10", "pigeon"), ("h0", "hole")]
+    assert task.init == {("unplaced", "b10"), ("unplaced", "B2"), ("free", "h0")}
+    assert task.goal == (("placed", "b10"),)
+
+
+def test_atom_arguments_take_the_declared_spelling_of_their_object():
+    text = ("(define (problem c) (:domain pigeons) (:objects Bird - pigeon h0 - hole)"
+            " (:init (unplaced BIRD) (free H0)) (:goal (and (placed bird) (placed Bird))))")
+    task = parse_task(text, load_domain(PIGEONS))
+    assert task.init == {("unplaced", "Bird"), ("free", "h0")}
+    assert task.goal == (("placed", "Bird"),) and task.goal_objects() == {"Bird"}
+
+
+def test_goal_conjunctions_are_flattened_in_order_without_repeats():
+    text = ("(define (problem g) (:domain pigeons) (:objects a b c - pigeon) (:init)"
+            " (:goal (and (placed c) (and (placed a) (and)) (placed c) (placed b))))")
+    assert parse_task(text, load_domain(PIGEONS)).goal == (("placed", "c"), ("placed", "a"), ("placed", "b"))
+
+
+def problem(objects="a - pigeon h - hole", init="(free h)", goal="(and (placed a))", extra=""):
+    """Return a pigeons problem text made of the given section bodies."""
+    return (f"(define (problem x) (:domain pigeons) (:objects {objects}) (:init {init}) (:goal {goal}){extra})")
+
+
+@pytest.mark.parametrize(
+    "text,words",
+    [
+        (problem()[:-1], "'(' never closed"),
+        (problem() + ")", "closes nothing"),
+        (problem() + " (define (problem y))", "one (define ...) form"),
+        ("(define (domain x) (:objects) (:init) (:goal (and)))", "expected (define (problem NAME)"),
+        ("(define (problem x) (:objects) (:init) (:goal (and)))", "no (:domain ...)"),
+        ("(define (problem x) (:domain) (:objects) (:init) (:goal (and)))", "(:domain ...) takes one name"),
+        ("(define (problem x) (:domain pigeons) :objects a (:init) (:goal (and)))", "unknown section ':objects'"),
+        (problem(extra=" (:constraints (placed a))"), "unknown section '(:constraints (placed a))'"),
+        (problem(extra=" (:init)"), "repeated section (:init ...)"),
+        (problem(objects="a - "), "'-' with no type after it"),
+        (problem(objects="- pigeon"), "'-' with no object before it"),
+        (problem(objects="a (b) - pigeon"), "object '(b)' is not a name"),
+        (problem(objects="a - pigeon A - pigeon"), "duplicate object 'a'"),
+        (problem(objects="a - pigeon 7h - hole"), "object '7h' is not a name"),
+        ("(define (problem x) (:domain pigeons) (:objects a - pigeon) (:goal (and)))", "no (:init ...)"),
+        (problem(init="free h"), "init atom 'free' is not an atom"),
+        (problem(init="(not (free h))"), "init atom '(not (free h))' is not an atom"),
+        (problem(init="(= (total-cost) 0)"), "init atom '(= (total-cost) 0)' is not an atom"),
+        (problem(init="()"), "init atom '()' is not an atom"),
+        (problem(goal="(and (placed ?a))"), "goal atom '(placed ?a)' is not an atom"),
+        (problem(goal="(placed a) (placed b)"), "(:goal ...) takes one formula, got 2"),
+        (problem(goal="(and (not (placed a)))"), "unsupported goal"),
+        (problem(goal="(or (placed a))"), "unsupported goal"),
+        (problem(goal="(and (= a a))"), "unsupported goal"),
+        (problem(goal="placed"), "unsupported goal"),
+    ],
+)
+def test_malformed_problems_are_one_line_bad_input(text, words):
+    with pytest.raises(ToolError) as err:
+        parse_task(text, load_domain(PIGEONS), "p.pddl")
+    message = str(err.value)
+    assert err.value.code == exitcodes.BAD_INPUT and "\n" not in message, message
+    assert words in message, message
+
+
+@pytest.mark.parametrize(
+    "text,words",
+    [
+        ("(define (domain d) (:predicates (p ?x))", "'(' never closed"),
+        ("(define (domain d) (:predicates p))", "predicate 'p' is not (name ?var ...)"),
+        ("(define (domain d) (:predicates (p x)))", "parameter 'x' is not a name"),
+        ("(define (domain d) (:predicates (p ?x -)))", "'-' with no type after it"),
+        ("(define (domain d) (:predicates (p ?x) (p ?y ?z)))", "duplicate predicate 'p'"),
+        ("(define (domain d) (:types a A))", "duplicate type 'A'"),
+        ("(define (domain d) (:constants k - (either)))", "type '(either)' is not a name"),
+        ("(define (domain d) (:axiom x))", "unknown section '(:axiom x)'"),
+        ("(define (problem d) (:predicates))", "expected (define (domain NAME)"),
+    ],
+)
+def test_malformed_domains_are_one_line_bad_input(tmp_path, text, words):
+    with pytest.raises(ToolError) as err:
+        load_domain(write_domain(tmp_path, text))
+    message = str(err.value)
+    assert err.value.code == exitcodes.BAD_INPUT and "\n" not in message, message
+    assert words in message and message.startswith("malformed domain "), message
+
+
+def test_loading_a_task_imports_no_pddl_library():
+    code = ("import sys; from iflax_tools.pddl_task import load_task; load_task(sys.argv[1], sys.argv[2]);"
+            " print(sorted(m for m in ('pddl', 'lark') if m in sys.modules))")
+    out = subprocess.run([sys.executable, "-c", code, str(TEST_DATA / "pigeons-3.pddl"), str(PIGEONS)],
+                         capture_output=True, text=True, cwd=ROOT, check=True)
+    assert out.stdout.strip() == "[]"
 
 
 @requires_shared

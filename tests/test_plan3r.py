@@ -54,11 +54,13 @@ def test_scores_omitting_a_critical_obstacle_are_recovered_by_a_named_branch(tmp
     rec = tmp_path / "rec.json"
     _, used = plan_based_record(maze(0), hit=1.0, miss=0.0, path=rec, omit=("o42",))
     assert "o42" in used  # the lama plan pushes and lifts o42
-    proc, info = plan3r(rec, "--budget", "40", "--t1", "0.05", tmp_path=tmp_path)
+    # the driver engine: its ~0.15 s per call makes the 0.05 s T1 run out on the first set, before o42's
+    # (the warm engine refutes the small sets at once and reaches the full set, o42 included, in time)
+    proc, info = plan3r(rec, "--budget", "40", "--t1", "0.05", "--engine", "driver", tmp_path=tmp_path)
     assert_valid(info, proc)
     assert info["stage"] in ("repair", "restart", "rollback")
     assert info["branches"][info["stage"]]["winner"] is True
-    assert "o42" not in info["stuck"]["current"]  # stuck before the set that holds it (score 0: the full set)
+    assert info["stuck"]["n"] == 0 and "o42" not in info["stuck"]["current"]
     assert "o42" in info["objects"]  # Comp brought it back through its cell
     assert {c["branch"] for c in info["calls"]} >= {"expansion", "relax", info["stage"]}
 

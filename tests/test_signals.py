@@ -11,6 +11,7 @@ from pathlib import Path
 import pytest
 
 from conftest import BIN, ROOT
+from lower_records import uniform_record
 
 HARD = ROOT / "data" / "mazenamo" / "test" / "10x10-expert" / "mazenamo_problem_2.pddl"  # ~29 s of search
 SLOW_TRANSLATION = ROOT / "data" / "mazenamo" / "test" / "12x12-medium" / "mazenamo_problem_0.pddl"
@@ -105,10 +106,10 @@ def test_plan_leaves_no_planner_behind(tmp_path, phase, signum):
 
 @pytest.fixture(scope="module")
 def scored_hard(tmp_path_factory):
+    """Every object scored 0.99: each expansion set is the full problem, and so are Repair's and Restart's,
+    so 3R runs for many seconds."""
     path = tmp_path_factory.mktemp("scored") / "hard.json"
-    graph = subprocess.run([str(BIN / "pddl2graph"), str(HARD)], capture_output=True, text=True, check=True)
-    scored = subprocess.run([str(BIN / "score")], input=graph.stdout, capture_output=True, text=True, check=True)
-    path.write_text(scored.stdout)
+    uniform_record(HARD, 0.99, path)
     return path
 
 

@@ -12,9 +12,11 @@ from iflax_tools.expansion import threshold_schedule
 from iflax_tools.pddl_task import load_task
 from iflax_tools.validator import validate
 
-# (training set, problems taken, schedule steps taken per problem): every domain, small tasks, >= 200 sub-tasks
-CORPUS = (("mazenamo/train", 12, 8), ("sokomindplus/train", 8, 8), ("logisticsplus/train", 6, 7))
-BUDGET = 20.0
+# (training set, problems taken, schedule steps taken per problem): every domain, small tasks, >= 200 sub-tasks.
+# SokoMindPlus's first two sets are often unsolvable with a search that runs for many seconds: its steps 2-3.
+CORPUS = (("mazenamo/train", 20, slice(0, 6)), ("sokomindplus/train", 12, slice(2, 4)),
+          ("logisticsplus/train", 10, slice(0, 6)))
+BUDGET = 5.0  # a call that runs out of it on either engine is left out of the comparison
 
 
 def _problems(split: str, count: int) -> list:
@@ -37,7 +39,7 @@ def corpus():
             rec = json.loads(line)
             task = load_task(rec["problem"])
             scores = dict(zip(rec["objects"], rec["scores"]))
-            for _, objs in threshold_schedule(scores, task.goal_objects(), task.objects)[:steps]:
+            for _, objs in threshold_schedule(scores, task.goal_objects(), task.objects)[steps]:
                 out.append((task, task.restrict(objs)))
     return out
 
@@ -52,8 +54,13 @@ def verdicts(corpus):
     return [(t, s, d, w) for (t, s), d, w in zip(corpus, driver, warm)]
 
 
+def decided(verdicts) -> list:
+    """Return the verdicts where both engines finished (solved or unsolvable) within the budget."""
+    return [v for v in verdicts if {v[2].status, v[3].status} <= {"solved", "unsolvable"}]
+
+
 def test_corpus_covers_every_domain_and_both_verdicts(verdicts):
-    assert len(verdicts) >= 200
+    assert len(decided(verdicts)) >= 200
     domains = {t.domain.name for t, *_ in verdicts}
     assert domains == {"mazenamo", "sokomindplus", "difficultlogistics"}
     statuses = {d.status for *_, d, _ in verdicts}
@@ -62,7 +69,7 @@ def test_corpus_covers_every_domain_and_both_verdicts(verdicts):
 
 def test_warm_and_driver_agree_on_solvability(verdicts):
     disagree = [(s.name, len(s.objects), d.status, w.status, w.message)
-                for _, s, d, w in verdicts if d.solved != w.solved or d.status != w.status]
+                for _, s, d, w in decided(verdicts) if d.status != w.status]
     assert not disagree, disagree[:5]
 
 
