@@ -14,6 +14,7 @@ from conftest import BIN, ROOT
 from lower_records import uniform_record
 
 HARD = ROOT / "data" / "mazenamo" / "test" / "10x10-expert" / "mazenamo_problem_2.pddl"  # ~29 s of search
+LONG_SEARCH = ROOT / "data" / "sokomindplus" / "test" / "15x15-hard" / "sokomindplus_problem_0.pddl"  # ~1 s + ~6 s
 SLOW_TRANSLATION = ROOT / "data" / "mazenamo" / "test" / "12x12-medium" / "mazenamo_problem_0.pddl"
 EXPECTED = {signal.SIGINT: 130, signal.SIGTERM: 143, signal.SIGKILL: -signal.SIGKILL}
 
@@ -98,7 +99,7 @@ SIGNALS = [signal.SIGINT, signal.SIGTERM, signal.SIGKILL]
 @pytest.mark.parametrize("signum", SIGNALS, ids=lambda s: signal.Signals(s).name)
 @pytest.mark.parametrize("phase", ["translation", "search"])
 def test_plan_leaves_no_planner_behind(tmp_path, phase, signum):
-    problem = SLOW_TRANSLATION if phase == "translation" else HARD
+    problem = SLOW_TRANSLATION if phase == "translation" else LONG_SEARCH
     proc, mark, out = start("plan", problem, "--time-limit", "60", tmp_path=tmp_path)
     wait_for(translating if phase == "translation" else searching, mark)
     interrupt_and_check(proc, mark, out, signum)
@@ -123,7 +124,7 @@ def test_plan3r_in_3r_leaves_no_planner_behind(tmp_path, scored_hard, signum):
 @pytest.mark.parametrize("signum", [signal.SIGTERM, signal.SIGKILL], ids=lambda s: signal.Signals(s).name)
 def test_plan3r_in_search_leaves_no_planner_behind(tmp_path, signum):
     """A plain problem: plan3r plans the full task (method lama), so the search phase is reached at once."""
-    proc, mark, out = start("plan3r", HARD, "--budget", "60", tmp_path=tmp_path)
+    proc, mark, out = start("plan3r", LONG_SEARCH, "--budget", "60", tmp_path=tmp_path)
     wait_for(searching, mark)
     interrupt_and_check(proc, mark, out, signum)
 

@@ -1,6 +1,7 @@
 """The warm engine against the driver: same verdicts on real expansion sub-tasks, sound reachability, deadlines."""
 
 import json
+import multiprocessing
 import time
 from concurrent.futures import ThreadPoolExecutor
 
@@ -44,13 +45,24 @@ def corpus():
     return out
 
 
+def _warm_verdicts(corpus, conn):
+    conn.send([planner.plan(task.domain.path, sub, BUDGET, engine="warm") for task, sub in corpus])
+    conn.close()
+
+
 @pytest.fixture(scope="module")
 def verdicts(corpus):
-    """Return [(task, sub, driver result, warm result)]; driver calls two at a time (subprocesses only),
-    warm calls here one after the other (the engine forks)."""
+    """Return [(task, sub, driver result, warm result)]. The warm calls run one after the other in a forked
+    process (the engine forks: no threads there), meanwhile the driver calls two at a time in threads here."""
+    ctx = multiprocessing.get_context("fork")
+    reader, writer = ctx.Pipe(duplex=False)
+    warm_process = ctx.Process(target=_warm_verdicts, args=(corpus, writer))
+    warm_process.start()
+    writer.close()
     with ThreadPoolExecutor(2) as pool:
         driver = list(pool.map(lambda c: planner.plan(c[0].domain.path, c[1], BUDGET, engine="driver"), corpus))
-    warm = [planner.plan(task.domain.path, sub, BUDGET, engine="warm") for task, sub in corpus]
+    warm = reader.recv()
+    warm_process.join()
     return [(t, s, d, w) for (t, s), d, w in zip(corpus, driver, warm)]
 
 
