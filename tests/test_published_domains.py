@@ -13,7 +13,7 @@ OURS = {name: DOMAINS_DIR / folder / "domain.pddl"
         for name, folder in (("mazenamo", "mazenamo"), ("sokomindplus", "sokomindplus"),
                              ("difficultlogistics", "logisticsplus"))}
 SAMPLE = ([("mazenamo", "mazenamo/8x8_train", i) for i in (0, 61, 133, 199)]
-          + [("mazenamo", "mazenamo/10x10_train", 42)]
+          + [("mazenamo", "mazenamo/10x10_train", 3)]
           + [("sokomindplus", "sokomindplus/train", i) for i in (0, 57, 123, 199)]
           # 10 and 107 have a locked hub
           + [("difficultlogistics", "difficultlogistics/train", i) for i in (0, 10, 107, 199)])
