@@ -17,6 +17,7 @@ import ctypes
 import math
 import os
 import re
+import shutil
 import signal
 import subprocess
 import sys
@@ -42,6 +43,7 @@ ALIAS = "lama-first"
 ENGINES = ("warm", "driver")
 DEFAULT_ENGINE = os.environ.get("IFLAX_ENGINE", "warm")
 _PR_SET_PDEATHSIG = 1  # <linux/prctl.h>
+_SETPRIV = shutil.which("setpriv")  # util-linux: sets the parent-death signal of a command it then execs
 
 
 @dataclass
@@ -128,21 +130,26 @@ def release_signals() -> None:
 def run_killable(cmd: list, timeout: float, cwd: str | None = None, stdin=None, setup=None) -> tuple:
     """Run ``cmd`` in its own process group; return (exit code or None on timeout, stdout, elapsed).
 
-    The child dies with this process (parent-death signal); ``setup`` runs in the child before exec."""
+    The child dies with this process (parent-death signal). With ``setup`` (run in the child before exec) the
+    child is forked with Python code in it; without, it is spawned directly (vfork: nothing of a large parent is
+    copied into the child's CPU time, which the generators measure) and `setpriv` sets the signal, when present."""
     start = time.monotonic()
-
-    def prepare():
-        set_parent_death_signal()
-        release_signals()
-        if setup:
+    preexec, held = None, contextlib.nullcontext()
+    if setup is not None:
+        def preexec():
+            set_parent_death_signal()
+            release_signals()
             setup()
 
+        held = signals_held()  # Python's fork hooks run only on this path
+    elif _SETPRIV:
+        cmd = [_SETPRIV, "--pdeathsig", "KILL", "--", *cmd]
     proc = None
     try:
-        with signals_held():
+        with held:
             proc = subprocess.Popen(
                 cmd, cwd=cwd, stdin=stdin if stdin is not None else subprocess.DEVNULL, stdout=subprocess.PIPE,
-                stderr=subprocess.STDOUT, text=True, start_new_session=True, preexec_fn=prepare,
+                stderr=subprocess.STDOUT, text=True, start_new_session=True, preexec_fn=preexec,
             )
         out, _ = proc.communicate(timeout=max(timeout, 0.01))
         _kill_stragglers(proc)  # a driver that died (or was killed) may leave its search process behind

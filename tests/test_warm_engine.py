@@ -13,10 +13,16 @@ from iflax_tools.expansion import threshold_schedule
 from iflax_tools.pddl_task import load_task
 from iflax_tools.validator import validate
 
-# (training set, problems taken, schedule steps taken per problem): every domain, small tasks, >= 200 sub-tasks.
+# Corpora: (training set, problems taken, threshold-schedule steps taken per problem) for every domain, and
+# the least number of sub-tasks decided by both engines, solved, and refuted by reachability that a corpus must
+# hold. "full" (>= 200 sub-tasks, ~45 s) runs with `make test-all`; "quick" (~50) with `make test`.
 # SokoMindPlus's first two sets are often unsolvable with a search that runs for many seconds: its steps 2-3.
-CORPUS = (("mazenamo/train", 20, slice(0, 6)), ("sokomindplus/train", 12, slice(2, 4)),
-          ("logisticsplus/train", 10, slice(0, 6)))
+CORPORA = {
+    "quick": ((("mazenamo/train", 6, slice(0, 5)), ("sokomindplus/train", 3, slice(2, 4)),
+               ("logisticsplus/train", 3, slice(0, 5))), {"decided": 45, "solved": 10, "refuted": 6}),
+    "full": ((("mazenamo/train", 20, slice(0, 6)), ("sokomindplus/train", 12, slice(2, 4)),
+              ("logisticsplus/train", 10, slice(0, 6))), {"decided": 200, "solved": 50, "refuted": 25}),
+}
 BUDGET = 5.0  # a call that runs out of it on either engine is left out of the comparison
 
 
@@ -25,12 +31,13 @@ def _problems(split: str, count: int) -> list:
     return files[:count]
 
 
-@pytest.fixture(scope="module")
-def corpus():
-    """Return [(full task, sub-task)]: the first threshold-schedule steps of every problem, scored by the
-    shipped model of its domain, i.e. the sub-tasks expansion plans in a real run, in its order."""
+@pytest.fixture(scope="module", params=["quick", pytest.param("full", marks=pytest.mark.slow)])
+def corpus(request):
+    """Return (the corpus's minimum counts, [(full task, sub-task)]): the first threshold-schedule steps of every
+    problem, scored by the shipped model of its domain, i.e. the sub-tasks expansion plans in a real run."""
+    spec, least = CORPORA[request.param]
     out = []
-    for split, count, steps in CORPUS:
+    for split, count, steps in spec:
         files = _problems(split, count)
         graphs = run_tool("pddl2graph", *files)
         assert graphs.returncode == 0, graphs.stderr
@@ -42,7 +49,7 @@ def corpus():
             scores = dict(zip(rec["objects"], rec["scores"]))
             for _, objs in threshold_schedule(scores, task.goal_objects(), task.objects)[steps]:
                 out.append((task, task.restrict(objs)))
-    return out
+    return least, out
 
 
 def _warm_verdicts(corpus, conn):
@@ -52,8 +59,9 @@ def _warm_verdicts(corpus, conn):
 
 @pytest.fixture(scope="module")
 def verdicts(corpus):
-    """Return [(task, sub, driver result, warm result)]. The warm calls run one after the other in a forked
-    process (the engine forks: no threads there), meanwhile the driver calls two at a time in threads here."""
+    """Return (minimum counts, [(task, sub, driver result, warm result)]). The warm calls run one after the other
+    in a forked process (the engine forks: no threads there), meanwhile the driver calls two at a time here."""
+    least, corpus = corpus
     ctx = multiprocessing.get_context("fork")
     reader, writer = ctx.Pipe(duplex=False)
     warm_process = ctx.Process(target=_warm_verdicts, args=(corpus, writer))
@@ -63,7 +71,7 @@ def verdicts(corpus):
         driver = list(pool.map(lambda c: planner.plan(c[0].domain.path, c[1], BUDGET, engine="driver"), corpus))
     warm = reader.recv()
     warm_process.join()
-    return [(t, s, d, w) for (t, s), d, w in zip(corpus, driver, warm)]
+    return least, [(t, s, d, w) for (t, s), d, w in zip(corpus, driver, warm)]
 
 
 def decided(verdicts) -> list:
@@ -72,7 +80,8 @@ def decided(verdicts) -> list:
 
 
 def test_corpus_covers_every_domain_and_both_verdicts(verdicts):
-    assert len(decided(verdicts)) >= 200
+    least, verdicts = verdicts
+    assert len(decided(verdicts)) >= least["decided"]
     domains = {t.domain.name for t, *_ in verdicts}
     assert domains == {"mazenamo", "sokomindplus", "difficultlogistics"}
     statuses = {d.status for *_, d, _ in verdicts}
@@ -80,20 +89,23 @@ def test_corpus_covers_every_domain_and_both_verdicts(verdicts):
 
 
 def test_warm_and_driver_agree_on_solvability(verdicts):
+    _, verdicts = verdicts
     disagree = [(s.name, len(s.objects), d.status, w.status, w.message)
                 for _, s, d, w in decided(verdicts) if d.status != w.status]
     assert not disagree, disagree[:5]
 
 
 def test_every_warm_plan_is_valid_on_the_full_problem(verdicts):
+    least, verdicts = verdicts
     solved = [(t, w) for t, _, _, w in verdicts if w.solved]
-    assert len(solved) >= 50
+    assert len(solved) >= least["solved"]
     for task, result in solved:
         verdict = validate(task.domain.path, task.path, result.plan)
         assert verdict.valid, (task.path, verdict.reason)
 
 
 def test_reachability_never_refutes_a_task_fast_downward_solves(verdicts):
+    least, verdicts = verdicts
     refuted = 0
     for _, sub, driver, warm in verdicts:
         reachable = reachability.goal_reachable(sub)
@@ -102,7 +114,7 @@ def test_reachability_never_refutes_a_task_fast_downward_solves(verdicts):
             refuted += 1
             assert not driver.solved, (sub.name, len(sub.objects))
             assert warm.proof == warm_engine.REACHABILITY
-    assert refuted >= 25  # unsolvable sub-tasks are decided without a planner call
+    assert refuted >= least["refuted"]  # unsolvable sub-tasks are decided without a planner call
 
 
 def test_reachability_ignores_negative_preconditions():
