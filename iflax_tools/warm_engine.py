@@ -13,6 +13,7 @@ or a trivially false goal), the child says so and no search runs either.
 
 from __future__ import annotations
 
+import gc
 import importlib.util
 import json
 import math
@@ -85,6 +86,7 @@ def _problem_lists(task) -> list:
 def _translate_child(domain_path: str, problem, sas_file: str, log_file: str, conn: int) -> None:
     """In the forked child: translate, write the SAS file, send one JSON verdict line, never return."""
     code = 0
+    gc.freeze()  # the inherited heap (a whole tool, a test runner) is not the translator's: keep GC off it
     try:
         planner.set_parent_death_signal()
         signal.signal(signal.SIGINT, signal.SIG_IGN)  # the parent decides, and kills this child
