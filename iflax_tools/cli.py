@@ -116,6 +116,7 @@ domain_option = click.option(
     "--domain", "domain", type=click.Path(dir_okay=False), default=None,
     help="Domain file; default: domains/<name>/ by the problem's (:domain), else domain.pddl beside it.",
 )
+# The choices are planner.ENGINES, spelled out: importing the planner here would cost every tool ~14 ms.
 engine_option = click.option(
     "--engine", type=click.Choice(["warm", "driver"]), default=None,
     help="Planner engine: warm (translator in this process, search binary per task; the default, "

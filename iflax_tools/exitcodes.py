@@ -5,6 +5,8 @@ Blocks follow Fast Downward's driver/returncodes.py: 0-9 success, 10-19 no plan,
 The README table is generated from EXIT_CODES (see `tests/test_exitcodes.py`).
 """
 
+import signal
+
 OK = 0
 INTERNAL_ERROR = 1
 USAGE_ERROR = 2  # click's own code for bad options
@@ -45,8 +47,8 @@ class Interrupted(BaseException):
 
     def __init__(self, signum: int):
         super().__init__(signum)
-        self.code = INTERRUPTED if signum == 2 else TERMINATED
-        self.signal_name = "SIGINT" if signum == 2 else "SIGTERM"
+        self.code = INTERRUPTED if signum == signal.SIGINT else TERMINATED
+        self.signal_name = signal.Signals(signum).name
 
 
 class ToolError(Exception):

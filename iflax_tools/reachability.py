@@ -125,16 +125,27 @@ def relaxed_domain(domain_lists: list) -> RelaxedDomain | None:
 
 
 @lru_cache(maxsize=32)
-def _cached(path: str, mtime: float) -> RelaxedDomain | None:
+def _parsed(path: str, mtime: float) -> list:
     from fast_downward.translate.pddl_parser.pddl_file import parse_pddl_file
 
-    return relaxed_domain(parse_pddl_file("domain", path))
+    return parse_pddl_file("domain", path)
+
+
+@lru_cache(maxsize=32)
+def _relaxed(path: str, mtime: float) -> RelaxedDomain | None:
+    return relaxed_domain(_parsed(path, mtime))
+
+
+def parsed_domain(domain_path: str) -> list:
+    """Return a domain file as the translator's lisp reader gives it (nested lists), read once per process."""
+    path = os.path.abspath(domain_path)
+    return _parsed(path, os.path.getmtime(path))
 
 
 def domain_relaxation(domain_path: str) -> RelaxedDomain | None:
     """Return the relaxation of a domain file (parsed once per process), or None when unsupported."""
     path = os.path.abspath(domain_path)
-    return _cached(path, os.path.getmtime(path))
+    return _relaxed(path, os.path.getmtime(path))
 
 
 def goal_reachable(task, deadline: float | None = None) -> bool | None:

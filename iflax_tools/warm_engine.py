@@ -13,7 +13,9 @@ or a trivially false goal), the child says so and no search runs either.
 
 from __future__ import annotations
 
+import functools
 import gc
+import importlib
 import importlib.util
 import json
 import math
@@ -30,11 +32,7 @@ from . import planner, reachability
 from .files import package_file
 from .planner import ERROR, MEMOUT, SOLVED, TIMEOUT, UNSOLVABLE, PlanResult
 
-ALIAS = planner.ALIAS
 REACHABILITY = "reachability"  # PlanResult.proof when relaxed reachability refuted the goal
-
-_domains: dict = {}  # (path, mtime) -> the translator's parsed domain (nested lists), read once per process
-_search_options: list | None = None
 
 
 def search_binary() -> str:
@@ -42,31 +40,18 @@ def search_binary() -> str:
     return package_file("up_fast_downward", "downward/builds/release/bin/downward", "Fast Downward", "search binary")
 
 
-def search_options(alias: str = ALIAS) -> list:
+@functools.lru_cache(maxsize=None)
+def search_options(alias: str = planner.ALIAS) -> tuple:
     """Return the search component's arguments for a driver alias, read from the driver's alias table."""
-    global _search_options
-    if _search_options is None:
-        driver_dir = Path(package_file("up_fast_downward", "downward/driver/aliases.py", "Fast Downward",
-                                       "driver")).parent
-        name = "iflax_fd_driver"  # a private name: the driver package calls itself plain `driver`
-        if name not in sys.modules:
-            spec = importlib.util.spec_from_file_location(name, driver_dir / "__init__.py",
-                                                          submodule_search_locations=[str(driver_dir)])
-            sys.modules[name] = importlib.util.module_from_spec(spec)
-            spec.loader.exec_module(sys.modules[name])
-        from importlib import import_module
-
-        _search_options = list(import_module(f"{name}.aliases").ALIASES[alias])
-    return list(_search_options)
-
-
-def _parsed_domain(domain_path: str):
-    from fast_downward.translate.pddl_parser.pddl_file import parse_pddl_file
-
-    key = (os.path.abspath(domain_path), os.path.getmtime(domain_path))
-    if key not in _domains:
-        _domains[key] = parse_pddl_file("domain", key[0])
-    return _domains[key]
+    driver_dir = Path(package_file("up_fast_downward", "downward/driver/aliases.py", "Fast Downward",
+                                   "driver")).parent
+    name = "iflax_fd_driver"  # a private name: the driver package calls itself plain `driver`
+    if name not in sys.modules:
+        spec = importlib.util.spec_from_file_location(name, driver_dir / "__init__.py",
+                                                      submodule_search_locations=[str(driver_dir)])
+        sys.modules[name] = importlib.util.module_from_spec(spec)
+        spec.loader.exec_module(sys.modules[name])
+    return tuple(importlib.import_module(f"{name}.aliases").ALIASES[alias])
 
 
 def _problem_lists(task) -> list:
@@ -122,7 +107,7 @@ def _translate(domain_path: str, problem, sas_file: str) -> dict:
         problem_lists = parse_pddl_file("problem", problem)
     else:
         problem_lists = _problem_lists(problem)
-    task = parsing_functions.parse_task(_parsed_domain(domain_path), problem_lists)
+    task = parsing_functions.parse_task(reachability.parsed_domain(domain_path), problem_lists)
     normalize.normalize(task)
 
     def refuted(message):
@@ -168,7 +153,7 @@ def translate(domain_path: str, problem, sas_file: str, deadline: float) -> dict
     """Return the translation verdict of a problem (path, or Task) written to ``sas_file``; None on timeout.
 
     A verdict is {"status": "translated" | "unsolvable" | "memout" | "error", "translate_time", ...}."""
-    _parsed_domain(domain_path)  # parsed here, before the fork, so every later call finds it parsed
+    reachability.parsed_domain(domain_path)  # parsed here, before the fork, so every later call finds it parsed
     from fast_downward.translate import main as _  # noqa: F401 - imported once, inherited by each child
 
     reader, writer = os.pipe()

@@ -69,7 +69,8 @@ def main(records, domain, method, budget, t1, t2, q_max, gamma, rule, mode, fall
     settings = Settings(method, budget, t1, t2, q_max, gamma, rule, mode, fallback_full, ssp, engine)
     log = lambda msg: click.echo(f"plan3r: {msg}", err=True)  # noqa: E731
     if out_dir is None:
-        if not is_record(text) or len(text.strip().splitlines()) == 1:
+        lines = len(text.strip().splitlines())
+        if not is_record(text) or lines == 1:
             info, code, problem = plan_one(from_text(text, records, domain), settings, started, log)
             if info["status"] == "solved":
                 emit(format_plan(info["plan"]), output)
@@ -78,8 +79,7 @@ def main(records, domain, method, budget, t1, t2, q_max, gamma, rule, mode, fall
             if code != exitcodes.OK:
                 raise ToolError(f"{info['status']} (method {info['method']}, stage {info['stage']}): {problem}", code)
             return
-        raise ToolError(f"{records}: {len(text.strip().splitlines())} records; plan a stream with --out-dir DIR",
-                        BAD_INPUT)
+        raise ToolError(f"{records}: {lines} records; plan a stream with --out-dir DIR", BAD_INPUT)
     if output or report:
         raise ToolError("--out-dir writes DIR/<stem>.plan and .json: drop -o and --report", BAD_INPUT)
     batch = stream.Batch(parse_records(text, records), out_dir, jobs)
