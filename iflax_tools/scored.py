@@ -48,8 +48,8 @@ def from_text(text: str, where: str, domain=None, require_scores: bool = False) 
 
 def from_record(rec: dict, domain=None, require_scores: bool = False) -> Scored:
     """Return the scored task of a graph record; a ToolError for a malformed or score-less one."""
-    if not isinstance(rec, dict) or "problem" not in rec:
-        raise ToolError('record has no "problem" field', BAD_INPUT)
+    if not isinstance(rec, dict) or not isinstance(rec.get("problem"), str) or not rec["problem"]:
+        raise ToolError('record has no "problem" field naming a file', BAD_INPUT)
     task = load_task(rec["problem"], domain or rec.get("domain"))
     if "scores" not in rec:
         if require_scores:

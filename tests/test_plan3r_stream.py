@@ -62,3 +62,9 @@ def test_a_bad_record_gives_its_code_and_the_others_are_planned(tmp_path):
     assert proc.returncode == exitcodes.BAD_INPUT, proc.stderr
     assert sorted(p.name for p in out.glob("*.json")) == [f"{PROBLEMS[0].stem}.json", f"{PROBLEMS[2].stem}.json"]
     assert "missing_problem" in proc.stderr
+
+
+def test_a_record_whose_problem_is_not_a_path_is_bad_input(tmp_path):
+    proc = run_tool("plan3r", "--budget", "5", "--out-dir", tmp_path / "plans", "-", input='{"problem": 1}\n')
+    assert proc.returncode == exitcodes.BAD_INPUT and proc.stdout == ""
+    assert 'no "problem" field naming a file' in proc.stderr
