@@ -11,7 +11,7 @@ export PATH := $(CURDIR)/bin:$(PATH)
 .SECONDARY:
 
 .PHONY: install test test-all bench bench-warm clean data epoch one-epoch train offline ship eval eval-scores eval-reports \
-        eval-rules results curves val-curves demo
+        eval-rules results curves val-curves demo coverage val-fr
 
 install: $(VENV)/.installed
 
@@ -246,6 +246,84 @@ $(VAL_DIR)/reports/%.json: $(VAL_DIR)/scores.jsonl
 $(VAL_DIR)/summary.json: $(VAL_TASKS:%=$(VAL_DIR)/reports/%.json)
 	epoch-metrics --reports $(VAL_DIR)/reports --budget $(call scaled,$(VAL_BUDGET)) -o $@
 endif
+
+# --- scorer levers on validation data: labels of training sets, models, coverage and validation FR
+# A training set is `ours` ($(DATA)/train) or one of the release's splits (PUB_SETS, read in place from ../shared,
+# nothing copied); PUB_VAL_TASKS (set/stem) are held out of every training set. A lever is a name with
+# LEVER_DATA_<name> (label files kind-set: lama, opt = seq-opt-lmcut, need = lama shrunk by `label --needed`),
+# LEVER_NET_<name> (hHIDDEN-kSTEPS) and LEVER_TRAIN_<name> (train-step arguments); see experiment.mk.
+PUBLISHED ?= ../shared/benchmarks/flax
+PUB ?= $(RUNS)/$(DOMAIN)-levers
+LABEL_LIMIT ?= 60
+OPT_LIMIT ?= 60
+LEVER_DATA_DEFAULT ?= lama-ours
+LEVER_NET_DEFAULT ?= h16-k3
+LEVER_TRAIN_DEFAULT ?= $(TRAIN_ARGS) --epochs $(OFFLINE_EPOCHS) --seed $(SEED)
+VAL_METHODS ?= iflax flax
+set_dir = $(if $(filter ours,$(1)),$(DATA)/train,$(PUBLISHED)/train/$(PUB_FAMILY)/$(1))
+set_tasks = $(sort $(basename $(notdir $(wildcard $(call set_dir,$(1))/*.pddl))))
+train_tasks = $(filter-out $(notdir $(filter $(1)/%,$(PUB_VAL_TASKS))),$(call set_tasks,$(1)))
+first_part = $(firstword $(subst $(2), ,$(1)))
+rest_part = $(patsubst $(call first_part,$(1),$(2))$(2)%,%,$(1))
+label_kind_dir = $(if $(filter need,$(1)),lama,$(1))
+lever_data = $(or $(LEVER_DATA_$(1)),$(LEVER_DATA_DEFAULT))
+lever_net = $(or $(LEVER_NET_$(1)),$(LEVER_NET_DEFAULT))
+lever_train = $(or $(LEVER_TRAIN_$(1)),$(LEVER_TRAIN_DEFAULT))
+lever_model = $(if $(filter shipped,$(1)),$(SHIPPED),$(PUB)/models/$(1).npz)
+lever_sets = $(sort $(foreach d,$(call lever_data,$(1)),$(call rest_part,$(d),-)))
+net_hidden = $(patsubst h%,%,$(call first_part,$(1),-))
+net_steps = $(patsubst k%,%,$(call rest_part,$(1),-))
+
+.SECONDEXPANSION:
+# One report per training task: lama = the full problem's lama-first plan, opt = seq-opt-lmcut's (the labels of
+# the Flax release). A task not solved within the limit keeps its report (status timeout) and gives no label.
+$(PUB)/lama/%.json: $$(call set_dir,$$(call first_part,$$*,/))/$$(notdir $$*).pddl
+	@mkdir -p $(@D)
+	plan $< --time-limit $(LABEL_LIMIT) --report $@ -o $(@:.json=.plan) 2>/dev/null || [ -f $@ ]
+$(PUB)/opt/%.json: $$(call set_dir,$$(call first_part,$$*,/))/$$(notdir $$*).pddl
+	@mkdir -p $(@D)
+	plan $< --alias seq-opt-lmcut --memory-limit 4000 --time-limit $(OPT_LIMIT) --report $@ \
+	  -o $(@:.json=.plan) 2>/dev/null || [ -f $@ ]
+
+$(PUB)/graphs/val.jsonl: $$(foreach t,$$(PUB_VAL_TASKS),$$(call set_dir,$$(call first_part,$$(t),/))/$$(notdir $$(t)).pddl)
+	@mkdir -p $(@D)
+	pddl2graph $^ -o $@
+$(PUB)/graphs/%.jsonl:
+	@mkdir -p $(@D)
+	pddl2graph $(foreach t,$(call set_tasks,$*),$(call set_dir,$*)/$(t).pddl) -o $@
+$(PUB)/labels/val.jsonl: $$(foreach t,$$(PUB_VAL_TASKS),$$(PUB)/lama/$$(t).json)
+	@mkdir -p $(@D)
+	label --skip-unsolved $^ -o $@
+# labels/KIND-SET.jsonl: the set's training tasks (validation tasks left out).
+$(PUB)/labels/%.jsonl: $$(foreach t,$$(call train_tasks,$$(call rest_part,$$*,-)),$$(PUB)/$$(call label_kind_dir,$$(call first_part,$$*,-))/$$(call rest_part,$$*,-)/$$(t).json)
+	@mkdir -p $(@D)
+	label --skip-unsolved $(if $(filter need-%,$*),--needed) $^ -o $@
+
+$(PUB)/init/%.npz:
+	@mkdir -p $(@D)
+	score --init --domain $(DOMAIN) --hidden $(call net_hidden,$*) --steps $(call net_steps,$*) --seed $(SEED) -o $@
+$(PUB)/models/%.npz: $$(PUB)/init/$$(call lever_net,$$*).npz $$(foreach d,$$(call lever_data,$$*),$$(PUB)/labels/$$(d).jsonl) \
+                     $$(foreach s,$$(call lever_sets,$$*),$$(PUB)/graphs/$$(s).jsonl)
+	@mkdir -p $(@D)
+	train-step -m $< -o $@ $(call lever_train,$*) --metrics $(@:.npz=.metrics.json) $(filter %.jsonl,$^)
+$(PUB)/val/%.jsonl: $$(call lever_model,$$*) $(PUB)/graphs/val.jsonl
+	@mkdir -p $(@D)
+	score -m $< $(PUB)/graphs/val.jsonl -o $@
+
+# make coverage LEVERS="shipped base pub8": the diagnostics table, curves and per-problem rows for each lever.
+coverage: $$(foreach l,$$(LEVERS),$$(PUB)/val/$$(l).jsonl) $(PUB)/labels/val.jsonl
+	@mkdir -p $(RESULTS)
+	coverage $(foreach l,$(LEVERS),$(l)=$(PUB)/val/$(l).jsonl) --labels $(PUB)/labels/val.jsonl \
+	  --svg $(RESULTS)/$(DOMAIN)-coverage.svg --markdown $(RESULTS)/$(DOMAIN)-coverage.md -o $(RESULTS)/$(DOMAIN)-coverage.jsonl
+	cat $(RESULTS)/$(DOMAIN)-coverage.md
+
+# make val-fr LEVERS="...": every VAL_METHODS method with each lever's scores on the validation set (VAL_BUDGET).
+val-fr: $$(foreach l,$$(LEVERS),$$(PUB)/val/$$(l).jsonl)
+	@for l in $(LEVERS); do for m in $(VAL_METHODS); do d=$(PUB)/val-fr/$$l/$$m; mkdir -p $$d; \
+	  plan3r --method $$m --budget $(call scaled,$(VAL_BUDGET)) $(VAL_PLAN3R_ARGS) --out-dir $$d $(PUB)/val/$$l.jsonl \
+	    2> $$d.log || [ $$? -eq 12 ]; epoch-metrics --reports $$d --budget $(call scaled,$(VAL_BUDGET)) -o $$d.summary.json; \
+	  python3 -c "import json,sys; d=json.load(open(sys.argv[1])); print(sys.argv[2], sys.argv[3], 'FR', d['failure_rate'], 'WPT', round(d['wpt'], 2))" \
+	    $$d.summary.json $$l $$m; done; done
 
 # --- the main job on embedded defaults: one 10x10 maze, the shipped model, a validated plan, pictures
 DEMO ?= $(RUNS)/demo

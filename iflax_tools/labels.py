@@ -18,9 +18,10 @@ def plan_arguments(steps: list) -> list:
 
 
 def source_of(report: dict) -> str:
-    """Return where a report's plan came from: 'full-lama' for the full-problem baseline, else 'plan3r:<stage>'."""
-    if report.get("method") == "lama" and report.get("stage") == "full":
-        return "full-lama"
+    """Return where a report's plan came from: 'full-<method>' for a full-problem plan (full-lama, or
+    full-seq-opt-lmcut), else 'plan3r:<stage>'."""
+    if report.get("stage") == "full" and report.get("method") in ("lama", "seq-opt-lmcut"):
+        return f"full-{report['method']}"
     return f"plan3r:{report.get('stage')}"
 
 

@@ -40,6 +40,8 @@ FD_STATUS = {
 }  # 30-37 and anything else: ERROR
 
 ALIAS = "lama-first"
+# The driver aliases a user may ask for: the satisficing default, and the optimal one the Flax release labels with.
+ALIASES = ("lama-first", "seq-opt-lmcut")
 ENGINES = ("warm", "driver")
 DEFAULT_ENGINE = os.environ.get("IFLAX_ENGINE", "warm")
 _PR_SET_PDEATHSIG = 1  # <linux/prctl.h>
@@ -173,22 +175,25 @@ def problem_file(problem, tmp: str) -> str:
 
 
 def plan(domain_path, problem, time_limit: float, memory_limit_mb: int | None = None,
-         engine: str | None = None) -> PlanResult:
-    """Return the result of lama-first on a problem (path, PDDL text or Task) within ``time_limit`` wall seconds."""
+         engine: str | None = None, alias: str = ALIAS) -> PlanResult:
+    """Return the result of a driver alias (lama-first unless told) on a problem (path, PDDL text or Task)
+    within ``time_limit`` wall seconds."""
     engine = engine or DEFAULT_ENGINE
+    if alias not in ALIASES:
+        raise ToolError(f"unknown planner configuration '{alias}' (one of {', '.join(ALIASES)})")
     if engine == "warm":
         from . import warm_engine
 
-        result = warm_engine.plan(domain_path, problem, time_limit, memory_limit_mb)
+        result = warm_engine.plan(domain_path, problem, time_limit, memory_limit_mb, alias)
     elif engine == "driver":
-        result = _plan_by_driver(domain_path, problem, time_limit, memory_limit_mb)
+        result = _plan_by_driver(domain_path, problem, time_limit, memory_limit_mb, alias)
     else:
         raise ToolError(f"unknown planner engine '{engine}' (one of {', '.join(ENGINES)})")
     result.engine = engine
     return result
 
 
-def _plan_by_driver(domain_path, problem, time_limit: float, memory_limit_mb: int | None) -> PlanResult:
+def _plan_by_driver(domain_path, problem, time_limit: float, memory_limit_mb: int | None, alias: str) -> PlanResult:
     if time_limit <= 0:
         return PlanResult(TIMEOUT, message="no time left")
     if not isinstance(problem, (str, Path)):
@@ -204,7 +209,7 @@ def _plan_by_driver(domain_path, problem, time_limit: float, memory_limit_mb: in
         ]
         if memory_limit_mb:
             cmd += ["--overall-memory-limit", f"{memory_limit_mb}M"]
-        cmd += ["--alias", ALIAS, os.path.abspath(str(domain_path)), problem_path]
+        cmd += ["--alias", alias, os.path.abspath(str(domain_path)), problem_path]
         code, out, elapsed = run_killable(cmd, time_limit, cwd=tmp)
         if code is None:
             return PlanResult(TIMEOUT, wall_time=elapsed, message=f"killed at the {time_limit:g} s deadline")

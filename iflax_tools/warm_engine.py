@@ -169,8 +169,9 @@ def translate(domain_path: str, problem, sas_file: str, deadline: float) -> dict
     return _wait_translation(pid, reader, deadline)
 
 
-def plan(domain_path, problem, time_limit: float, memory_limit_mb: int | None = None) -> PlanResult:
-    """Return the result of lama-first on a problem (path, PDDL text or Task) within ``time_limit`` wall seconds."""
+def plan(domain_path, problem, time_limit: float, memory_limit_mb: int | None = None,
+         alias: str = planner.ALIAS) -> PlanResult:
+    """Return the result of a driver alias on a problem (path, PDDL text or Task) within ``time_limit`` wall seconds."""
     start = time.monotonic()
     if time_limit <= 0:
         return PlanResult(TIMEOUT, message="no time left")
@@ -196,12 +197,12 @@ def plan(domain_path, problem, time_limit: float, memory_limit_mb: int | None = 
                               wall_time=translated - start, translate_time=verdict.get("translate_time"),
                               fd_exit_code=10 if verdict["status"] == UNSOLVABLE else None,
                               message=verdict.get("message", ""), proof=verdict.get("proof"))
-        return _search(tmp, sas_file, deadline, start, verdict, time_limit, memory_limit_mb)
+        return _search(tmp, sas_file, deadline, start, verdict, time_limit, memory_limit_mb, alias)
 
 
-def _search(tmp, sas_file, deadline, start, verdict, time_limit, memory_limit_mb) -> PlanResult:
+def _search(tmp, sas_file, deadline, start, verdict, time_limit, memory_limit_mb, alias) -> PlanResult:
     plan_file = os.path.join(tmp, "sas_plan")
-    cmd = [search_binary(), *search_options(), "--internal-plan-file", plan_file]
+    cmd = [search_binary(), *search_options(alias), "--internal-plan-file", plan_file]
     cpu_backstop = max(1, math.ceil(time_limit) + 1)  # the wall deadline rules; this only guards a lost parent
 
     def limits():

@@ -106,3 +106,19 @@ def test_many_reports_skip_unsolved(tmp_path):
     assert "skipped 1 of 2" in res.stderr
     res = CliRunner().invoke(label_cmd, [str(tmp_path / "a.json"), str(tmp_path / "b.json")])
     assert res.exit_code == 12
+
+
+def test_needed_drops_an_object_the_plan_could_do_without(tmp_path):
+    """A plan that goes a -> b -> a -> c -> d names b; without b the sub-task still has a plan (a -> c -> d)."""
+    detour = TEST_DATA / "tiny" / "detour.pddl"
+    plan = tmp_path / "detour.plan"
+    plan.write_text("(move bot a b)\n(move bot b a)\n(move bot a c)\n(move bot c d)\n")
+    plain = json.loads(invoke("--problem", detour, plan).stdout)
+    needed = invoke("--needed", "--problem", detour, plan)
+    assert needed.exit_code == 0, needed.output
+    rec = json.loads(needed.stdout)
+    assert plain["objects"] == rec["objects"] == ["a", "b", "bot", "c", "d"]
+    assert plain["mask"] == [1, 1, 1, 1, 1] and rec["mask"] == [1, 0, 1, 1, 1]
+    assert rec["source"] == "full-lama+needed" and rec["plan_length"] == 2
+    assert_refused("label", invoke("--needed", "--graph", tmp_path / "none.jsonl", "-", input=plan.read_text()),
+                   BAD_INPUT, "--needed plans again, so it needs the problem file")

@@ -23,3 +23,21 @@ RULES_SET := 10x10-hard 12x12-hard 12x12-expert 10x10-medium
 RULES := RR1 RR2 RR3 RR4 RR5
 # How to generate one test set from its TEST_SETS entry (NAME:SIZE:LEVEL:BUDGET).
 test_gen = --size $(call field,2,$(1)) --level $(call field,3,$(1))
+# The release's training splits (../shared/benchmarks/flax/train/mazenamo/<set>): 8x8 is what the paper trains
+# on, 10x10 what the Flax paper trains on. Every 4th 10x10 problem is held out as the validation set.
+PUB_FAMILY := mazenamo
+PUB_SETS := 8x8_train 10x10_train
+PUB_VAL_TASKS := $(foreach i,$(shell seq 300 4 499),10x10_train/mazenamo_problem_$(i))
+# Scorer levers (make coverage / make val-fr LEVERS="..."): each changes one setting of `base`, the offline
+# scorer as it was made before (our generated 8x8, lama-first labels, K = 3, hidden 16, positive weight 10, 300
+# epochs); `shipped` is the committed model (the same settings, bilevel labels).
+LEVERS_ALL := shipped base pub8 pub10 mix opt need k8 h32 pw3 pw30
+LEVER_DATA_pub8 := lama-8x8_train
+LEVER_DATA_pub10 := lama-10x10_train
+LEVER_DATA_mix := lama-8x8_train lama-10x10_train
+LEVER_DATA_opt := opt-ours
+LEVER_DATA_need := need-ours
+LEVER_NET_k8 := h16-k8
+LEVER_NET_h32 := h32-k3
+LEVER_TRAIN_pw3 := --pos-weight 3 --lr 1e-3 --batch 16 --epochs 300 --seed 0
+LEVER_TRAIN_pw30 := --pos-weight 30 --lr 1e-3 --batch 16 --epochs 300 --seed 0

@@ -20,4 +20,5 @@ TOOLS = {
     "collect-results": "collect_results",
     "tables": "tables",
     "curves": "curves",
+    "coverage": "coverage",
 }

@@ -56,14 +56,21 @@ def _graph_for(path, problem):
               help="Label source (default: from the report; 'full-lama' for a bare plan file).")
 @click.option("--skip-unsolved", is_flag=True,
               help="Skip reports that hold no plan (counted on stderr) instead of failing.")
+@click.option("--needed", is_flag=True,
+              help="Mark only the objects the plan needs: drop each object whose removal still leaves a sub-task "
+                   "with a plan valid on the full problem (one planner call per object; source gets '+needed').")
+@click.option("--call-limit", type=float, default=5.0, show_default=True,
+              help="With --needed: wall seconds per planner call.")
 @output_option
 @tool
-def main(plans, graph, problem, domain, source, skip_unsolved, output):
+def main(plans, graph, problem, domain, source, skip_unsolved, needed, call_limit, output):
     """Write one label record per PLAN_OR_REPORT ('-' for stdin): objects used as action arguments get 1."""
+    if call_limit <= 0:
+        raise ToolError("--call-limit must be > 0", BAD_INPUT)
     lines, skipped = [], 0
     for plan in plans:
         try:
-            lines.append(_label_line(plan, graph, problem, domain, source))
+            lines.append(_label_line(plan, graph, problem, domain, source, call_limit if needed else None))
         except ToolError as err:
             if not (skip_unsolved and err.code == exitcodes.UNSOLVED):
                 raise
@@ -73,14 +80,22 @@ def main(plans, graph, problem, domain, source, skip_unsolved, output):
     emit("".join(lines), output)
 
 
-def _label_line(plan, graph, problem, domain, source) -> str:
-    """Return the label record (one JSON line) of one plan file or report."""
+def _label_line(plan, graph, problem, domain, source, call_limit=None) -> str:
+    """Return the label record (one JSON line) of one plan file or report; with ``call_limit``, of the
+    objects the plan needs (planner calls of that many seconds each)."""
     steps, report = _read_plan(plan)
     if report is not None:
         problem = report.get("problem") or problem
         domain = domain or report.get("domain")
         source = source or source_of(report)
     source = source or "full-lama"
+    if call_limit is not None:
+        if not problem or problem == "-":
+            raise ToolError("--needed plans again, so it needs the problem file (a report or --problem)", BAD_INPUT)
+        from ..needed import needed_objects
+
+        _, steps, _ = needed_objects(load_task(problem, domain), steps, call_limit)
+        source += "+needed"
     if graph:
         rec = _graph_for(graph, problem)
         problem, objects = rec["problem"], rec["objects"]
