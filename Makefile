@@ -68,6 +68,17 @@ OFFLINE ?= $(RUNS)/$(DOMAIN)-offline
 EVAL ?= $(RUNS)/$(DOMAIN)-eval
 RESULTS ?= results
 SHIPPED := data/models/$(DOMAIN).npz
+# Training sets: `ours` ($(DATA)/train, generated) or one of the release's splits, read in place from ../shared
+# (nothing is copied); the validation tasks PUB_VAL_TASKS (set/stem) are left out of every training set.
+PUBLISHED ?= ../shared/benchmarks/flax
+TRAIN_SET ?= ours
+INIT_ARGS ?=# score --init options of the bilevel loop's and the offline baseline's initial model (--hidden, --steps)
+set_dir = $(if $(filter ours,$(1)),$(DATA)/train,$(PUBLISHED)/train/$(PUB_FAMILY)/$(1))
+set_tasks = $(sort $(basename $(notdir $(wildcard $(call set_dir,$(1))/*.pddl))))
+train_tasks = $(filter-out $(notdir $(filter $(1)/%,$(PUB_VAL_TASKS))),$(call set_tasks,$(1)))
+TRAIN_DIR := $(call set_dir,$(TRAIN_SET))
+TRAIN_TASKS := $(call train_tasks,$(TRAIN_SET))
+TRAIN_INPUTS := $(if $(filter ours,$(TRAIN_SET)),$(DATA)/train/manifest.json,$(TRAIN_TASKS:%=$(TRAIN_DIR)/%.pddl))
 
 field = $(word $(1),$(subst :, ,$(2)))
 SET_NAMES := $(foreach s,$(TEST_SETS),$(call field,1,$(s)))
@@ -98,12 +109,12 @@ endef
 $(foreach g,$(TEST_GROUPS),$(eval $(call test_group_rule,$(g))))
 
 # --- the bilevel loop
-$(RUN)/graphs.jsonl: $(DATA)/train/manifest.json
+$(RUN)/graphs.jsonl: $(TRAIN_INPUTS)
 	@mkdir -p $(@D)
-	pddl2graph $(sort $(wildcard $(DATA)/train/*.pddl)) -o $@
+	pddl2graph $(TRAIN_TASKS:%=$(TRAIN_DIR)/%.pddl) -o $@
 $(RUN)/init.npz:
 	@mkdir -p $(@D)
-	score --init --domain $(DOMAIN) --seed $(SEED) -o $@
+	score --init --domain $(DOMAIN) --seed $(SEED) $(INIT_ARGS) -o $@
 
 next_epoch = n=1; while [ -f $(1)/epoch-$$(printf %02d $$n)/metrics.json ]; do n=$$((n+1)); done; printf %02d $$n
 
@@ -118,7 +129,7 @@ ifdef EPOCH
 E := $(RUN)/epoch-$(EPOCH)
 PREV_EPOCH := $(shell printf %02d $$(expr $(EPOCH) - 1))
 PREV_MODEL := $(if $(filter 00,$(PREV_EPOCH)),$(RUN)/init.npz,$(RUN)/epoch-$(PREV_EPOCH)/model.npz)
-TASKS := $(sort $(basename $(notdir $(wildcard $(DATA)/train/*.pddl))))
+TASKS := $(TRAIN_TASKS)
 
 one-epoch: $(E)/metrics.json
 
@@ -151,14 +162,13 @@ ship: $(RUN)/epoch-$(shell printf %02d $(EPOCHS))/model.npz
 	cp $< $(SHIPPED)
 
 # --- the offline baseline: fixed labels from full-problem plans, the same initial model
-OFFLINE_TASKS := $(sort $(basename $(notdir $(wildcard $(DATA)/train/*.pddl))))
 offline: $(OFFLINE)/model.npz
 
-$(OFFLINE)/reports/%.json: $(DATA)/train/%.pddl
+$(OFFLINE)/reports/%.json: $(TRAIN_DIR)/%.pddl
 	@mkdir -p $(@D) $(OFFLINE)/plans
 	plan $< --time-limit $(OFFLINE_LIMIT) --report $@ -o $(OFFLINE)/plans/$*.plan || true
 
-$(OFFLINE)/labels.jsonl: $(OFFLINE_TASKS:%=$(OFFLINE)/reports/%.json)
+$(OFFLINE)/labels.jsonl: $(TRAIN_TASKS:%=$(OFFLINE)/reports/%.json)
 	label --skip-unsolved $^ -o $@
 
 # Trained in chunks of STEP_EPOCHS so that checkpoints line up with the bilevel epochs for the curves.
@@ -252,7 +262,6 @@ endif
 # nothing copied); PUB_VAL_TASKS (set/stem) are held out of every training set. A lever is a name with
 # LEVER_DATA_<name> (label files kind-set: lama, opt = seq-opt-lmcut, need = lama shrunk by `label --needed`),
 # LEVER_NET_<name> (hHIDDEN-kSTEPS) and LEVER_TRAIN_<name> (train-step arguments); see experiment.mk.
-PUBLISHED ?= ../shared/benchmarks/flax
 PUB ?= $(RUNS)/$(DOMAIN)-levers
 LABEL_LIMIT ?= 60
 OPT_LIMIT ?= 60
@@ -260,9 +269,6 @@ LEVER_DATA_DEFAULT ?= lama-ours
 LEVER_NET_DEFAULT ?= h16-k3
 LEVER_TRAIN_DEFAULT ?= $(TRAIN_ARGS) --epochs $(OFFLINE_EPOCHS) --seed $(SEED)
 VAL_METHODS ?= iflax flax
-set_dir = $(if $(filter ours,$(1)),$(DATA)/train,$(PUBLISHED)/train/$(PUB_FAMILY)/$(1))
-set_tasks = $(sort $(basename $(notdir $(wildcard $(call set_dir,$(1))/*.pddl))))
-train_tasks = $(filter-out $(notdir $(filter $(1)/%,$(PUB_VAL_TASKS))),$(call set_tasks,$(1)))
 first_part = $(firstword $(subst $(2), ,$(1)))
 rest_part = $(patsubst $(call first_part,$(1),$(2))$(2)%,%,$(1))
 label_kind_dir = $(if $(filter need,$(1)),lama,$(1))

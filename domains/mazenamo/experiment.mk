@@ -31,13 +31,14 @@ PUB_VAL_TASKS := $(foreach i,$(shell seq 300 4 499),10x10_train/mazenamo_problem
 # Scorer levers (make coverage / make val-fr LEVERS="..."): each changes one setting of `base`, the offline
 # scorer as it was made before (our generated 8x8, lama-first labels, K = 3, hidden 16, positive weight 10, 300
 # epochs); `shipped` is the committed model (the same settings, bilevel labels).
-LEVERS_ALL := shipped base pub8 pub10 mix opt need k8 h32 pw3 pw30
+LEVERS_ALL := shipped base pub8 pub10 mix opt need k8 k16 h32 pw3 pw30
 LEVER_DATA_pub8 := lama-8x8_train
 LEVER_DATA_pub10 := lama-10x10_train
 LEVER_DATA_mix := lama-8x8_train lama-10x10_train
 LEVER_DATA_opt := opt-ours
 LEVER_DATA_need := need-ours
 LEVER_NET_k8 := h16-k8
+LEVER_NET_k16 := h16-k16
 LEVER_NET_h32 := h32-k3
 LEVER_TRAIN_pw3 := --pos-weight 3 --lr 1e-3 --batch 16 --epochs 300 --seed 0
 LEVER_TRAIN_pw30 := --pos-weight 30 --lr 1e-3 --batch 16 --epochs 300 --seed 0
