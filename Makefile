@@ -11,7 +11,7 @@ export PATH := $(CURDIR)/bin:$(PATH)
 .SECONDARY:
 
 .PHONY: install test test-all bench bench-warm clean data epoch one-epoch train offline ship eval eval-scores eval-reports \
-        eval-rules results curves val-curves demo coverage val-fr
+        eval-rules results curves val-curves demo coverage val-fr dev-eval pick
 
 install: $(VENV)/.installed
 
@@ -68,6 +68,9 @@ OFFLINE ?= $(RUNS)/$(DOMAIN)-offline
 EVAL ?= $(RUNS)/$(DOMAIN)-eval
 RESULTS ?= results
 SHIPPED := data/models/$(DOMAIN).npz
+# The baselines' (PLOI, Flax, Flax3R) scorer: this run's offline model when there is one, else the shipped one.
+SHIPPED_OFFLINE := data/models/$(DOMAIN)-offline.npz
+OFFLINE_MODEL = $(if $(wildcard $(OFFLINE)/model.npz),$(OFFLINE)/model.npz,$(or $(wildcard $(SHIPPED_OFFLINE)),$(OFFLINE)/model.npz))
 # Training sets: `ours` ($(DATA)/train, generated) or one of the release's splits, read in place from ../shared
 # (nothing is copied); the validation tasks PUB_VAL_TASKS (set/stem) are left out of every training set.
 PUBLISHED ?= ../shared/benchmarks/flax
@@ -76,9 +79,9 @@ INIT_ARGS ?=# score --init options of the bilevel loop's and the offline baselin
 set_dir = $(if $(filter ours,$(1)),$(DATA)/train,$(PUBLISHED)/train/$(PUB_FAMILY)/$(1))
 set_tasks = $(sort $(basename $(notdir $(wildcard $(call set_dir,$(1))/*.pddl))))
 train_tasks = $(filter-out $(notdir $(filter $(1)/%,$(PUB_VAL_TASKS))),$(call set_tasks,$(1)))
-TRAIN_DIR := $(call set_dir,$(TRAIN_SET))
-TRAIN_TASKS := $(call train_tasks,$(TRAIN_SET))
-TRAIN_INPUTS := $(if $(filter ours,$(TRAIN_SET)),$(DATA)/train/manifest.json,$(TRAIN_TASKS:%=$(TRAIN_DIR)/%.pddl))
+TRAIN_DIR = $(call set_dir,$(TRAIN_SET))
+TRAIN_TASKS = $(call train_tasks,$(TRAIN_SET))
+TRAIN_INPUTS = $(if $(filter ours,$(TRAIN_SET)),$(DATA)/train/manifest.json,$(TRAIN_TASKS:%=$(TRAIN_DIR)/%.pddl))
 
 field = $(word $(1),$(subst :, ,$(2)))
 SET_NAMES := $(foreach s,$(TEST_SETS),$(call field,1,$(s)))
@@ -157,9 +160,15 @@ $(E)/metrics.json: $(E)/model.npz
 	cat $(RUN)/epoch-*/metrics.json > $(RUN)/metrics.jsonl
 endif
 
-ship: $(RUN)/epoch-$(shell printf %02d $(EPOCHS))/model.npz
+# SHIP_EPOCH / SHIP_CKPT: the bilevel epoch and offline checkpoint to ship (default: the last ones); `make pick`
+# names the ones whose scores cover the validation set's known plans most tightly.
+SHIP_EPOCH ?= $(shell printf %02d $(EPOCHS))
+SHIP_CKPT ?=
+ship: $(RUN)/epoch-$(SHIP_EPOCH)/model.npz
 	@mkdir -p $(dir $(SHIPPED))
 	cp $< $(SHIPPED)
+	if [ -n "$(SHIP_CKPT)" ]; then cp $(OFFLINE)/ckpt-$(SHIP_CKPT).npz $(SHIPPED_OFFLINE); \
+	elif [ -f $(OFFLINE)/model.npz ]; then cp $(OFFLINE)/model.npz $(SHIPPED_OFFLINE); fi
 
 # --- the offline baseline: fixed labels from full-problem plans, the same initial model
 offline: $(OFFLINE)/model.npz
@@ -183,7 +192,7 @@ METHODS ?= lama:none:--method=lama ploi:offline:--method=ploi flax:offline:--met
            flax3r:offline:--method=iflax iflax-no3r:bilevel:--method=ploi iflax:bilevel:--method=iflax
 RULE_METHODS := $(foreach r,$(RULES),iflax-$(r):bilevel:--method=iflax:--rule=$(r))
 EVAL_SETS ?= $(foreach s,$(SET_NAMES),$(if $(wildcard $(DATA)/test/$(s)/*.pddl),$(s)))# sets with problems
-model_of = $(if $(filter offline,$(1)),$(OFFLINE)/model.npz,$(SHIPPED))
+model_of = $(if $(filter offline,$(1)),$(OFFLINE_MODEL),$(SHIPPED))
 method_spec = $(filter $(1):%,$(METHODS) $(RULE_METHODS))
 method_args = $(subst =, ,$(subst :, ,$(wordlist 3,9,$(subst :, ,$(call method_spec,$(1))))))
 method_scorer = $(call field,2,$(call method_spec,$(1)))
@@ -200,8 +209,8 @@ eval-scores: $(foreach s,$(EVAL_SETS),$(EVAL)/scores/$(s)/offline.jsonl $(EVAL)/
 $(EVAL)/graphs/%.jsonl: $(DATA)/test/%/manifest.json
 	@mkdir -p $(@D)
 	pddl2graph $(sort $(wildcard $(DATA)/test/$*/*.pddl)) -o $@
-$(EVAL)/scores/%/offline.jsonl: $(EVAL)/graphs/%.jsonl $(OFFLINE)/model.npz
-	score -m $(OFFLINE)/model.npz $< --each $(@D)/offline -o $@
+$(EVAL)/scores/%/offline.jsonl: $(EVAL)/graphs/%.jsonl $(OFFLINE_MODEL)
+	score -m $(OFFLINE_MODEL) $< --each $(@D)/offline -o $@
 $(EVAL)/scores/%/bilevel.jsonl: $(EVAL)/graphs/%.jsonl $(SHIPPED)
 	score -m $(SHIPPED) $< --each $(@D)/bilevel -o $@
 
@@ -269,6 +278,12 @@ LEVER_DATA_DEFAULT ?= lama-ours
 LEVER_NET_DEFAULT ?= h16-k3
 LEVER_TRAIN_DEFAULT ?= $(TRAIN_ARGS) --epochs $(OFFLINE_EPOCHS) --seed $(SEED)
 VAL_METHODS ?= iflax flax
+# Levers every domain has: its release's training split(s) (pub), and K = 8 / 16 rounds on them (pub-k8, pub-k16).
+LEVER_DATA_pub ?= $(foreach s,$(PUB_SETS),lama-$(s))
+LEVER_DATA_pub-k8 ?= $(LEVER_DATA_pub)
+LEVER_NET_pub-k8 ?= h16-k8
+LEVER_DATA_pub-k16 ?= $(LEVER_DATA_pub)
+LEVER_NET_pub-k16 ?= h16-k16
 first_part = $(firstword $(subst $(2), ,$(1)))
 rest_part = $(patsubst $(call first_part,$(1),$(2))$(2)%,%,$(1))
 label_kind_dir = $(if $(filter need,$(1)),lama,$(1))
@@ -323,6 +338,21 @@ coverage: $$(foreach l,$$(LEVERS),$$(PUB)/val/$$(l).jsonl) $(PUB)/labels/val.jso
 	  --svg $(RESULTS)/$(DOMAIN)-coverage.svg --markdown $(RESULTS)/$(DOMAIN)-coverage.md -o $(RESULTS)/$(DOMAIN)-coverage.jsonl
 	cat $(RESULTS)/$(DOMAIN)-coverage.md
 
+# make pick: coverage of every bilevel epoch's and offline checkpoint's model on the validation set; prints the
+# best of each (median admitted/oracle, then mean) as SHIP_EPOCH= SHIP_CKPT= for `make ship`.
+PICK := $(RUNS)/$(DOMAIN)-pick
+pick: $(PUB)/graphs/val.jsonl $(PUB)/labels/val.jsonl
+	@mkdir -p $(PICK) $(RESULTS)
+	@for m in $(wildcard $(RUN)/epoch-*/model.npz) $(wildcard $(OFFLINE)/ckpt-*.npz); do \
+	  n=$$(echo $$m | sed -E 's|.*/epoch-([0-9]+)/model.npz|epoch-\1|; s|.*/(ckpt-[0-9]+).npz|\1|'); \
+	  [ -f $(PICK)/$$n.jsonl ] || score -m $$m $(PUB)/graphs/val.jsonl -o $(PICK)/$$n.jsonl; done
+	coverage $$(for f in $(PICK)/*.jsonl; do echo "$$(basename $$f .jsonl)=$$f"; done) --labels $(PUB)/labels/val.jsonl \
+	  --markdown $(RESULTS)/$(DOMAIN)-pick.md -o $(RESULTS)/$(DOMAIN)-pick.jsonl
+	@python3 -c "import json, sys; rows = [json.loads(x) for x in open(sys.argv[1])]; \
+	  best = lambda p: min((r for r in rows if r['model'].startswith(p)), key=lambda r: (r['summary']['ratio_median'], r['summary']['ratio_mean']), default=None); \
+	  print(' '.join(f\"{k}={b['model'].split('-')[1]}\" for k, p in (('SHIP_EPOCH', 'epoch-'), ('SHIP_CKPT', 'ckpt-')) if (b := best(p))))" \
+	  $(RESULTS)/$(DOMAIN)-pick.jsonl
+
 # make val-fr LEVERS="...": every VAL_METHODS method with each lever's scores on the validation set (VAL_BUDGET).
 val-fr: $$(foreach l,$$(LEVERS),$$(PUB)/val/$$(l).jsonl)
 	@for l in $(LEVERS); do for m in $(VAL_METHODS); do d=$(PUB)/val-fr/$$l/$$m; mkdir -p $$d; \
@@ -330,6 +360,17 @@ val-fr: $$(foreach l,$$(LEVERS),$$(PUB)/val/$$(l).jsonl)
 	    2> $$d.log || [ $$? -eq 12 ]; epoch-metrics --reports $$d --budget $(call scaled,$(VAL_BUDGET)) -o $$d.summary.json; \
 	  python3 -c "import json,sys; d=json.load(open(sys.argv[1])); print(sys.argv[2], sys.argv[3], 'FR', d['failure_rate'], 'WPT', round(d['wpt'], 2))" \
 	    $$d.summary.json $$l $$m; done; done
+
+# --- the published test mazes as dev sets: LAMA, iFlax (shipped scorer) and Flax (offline scorer), one problem per
+# pipeline, timed end to end and on the planner's clock; resumes from the rows file. DEV_SETS in experiment.mk.
+DEV_COUNT ?= 20
+DEV_METHODS ?= lama:none iflax:$(SHIPPED) flax:$(OFFLINE_MODEL)
+DEV_OUT ?= $(RESULTS)/$(DOMAIN)-dev
+dev-eval: install
+	@mkdir -p $(RESULTS)
+	$(PY) bench/dev_eval.py $(foreach s,$(DEV_SETS),--set $(s)) --count $(DEV_COUNT) --budget $(DEV_BUDGET) \
+	  $(foreach m,$(DEV_METHODS),--method $(m)) --out $(DEV_OUT).jsonl > $(DEV_OUT).md.tmp && mv $(DEV_OUT).md.tmp $(DEV_OUT).md
+	cat $(DEV_OUT).md
 
 # --- the main job on embedded defaults: one 10x10 maze, the shipped model, a validated plan, pictures
 DEMO ?= $(RUNS)/demo

@@ -45,6 +45,14 @@ def run_tool(*args, input=None, cwd=None, timeout=120):
     )
 
 
+def run_make(*args, timeout=600):
+    """Run `make -j2 ARGS` in the project root; return the CompletedProcess, asserting it succeeded."""
+    res = subprocess.run(["make", "--no-print-directory", "-j2", *args], cwd=ROOT, capture_output=True, text=True,
+                         timeout=timeout)
+    assert res.returncode == 0, res.stdout[-3000:] + res.stderr[-3000:]
+    return res
+
+
 def fd_processes_of(marker: str) -> list:
     """Return the pids of live processes whose command line contains ``marker`` (e.g. a temp dir)."""
     pids = []

@@ -6,16 +6,9 @@ import subprocess
 
 import pytest
 
-from conftest import ROOT
+from conftest import ROOT, run_make as make
 
 VAL = ("mazenamo_problem_0", "mazenamo_problem_1")
-
-
-def make(*args, timeout=600):
-    res = subprocess.run(["make", "--no-print-directory", "-j2", *args], cwd=ROOT, capture_output=True, text=True,
-                         timeout=timeout)
-    assert res.returncode == 0, res.stdout[-3000:] + res.stderr[-3000:]
-    return res
 
 
 @pytest.fixture(scope="module")

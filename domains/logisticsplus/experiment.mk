@@ -21,3 +21,9 @@ TEST_GROUPS :=
 RULES_SET := test-any
 RULES := RR1 RR2
 test_gen = --preset $(call field,2,$(1)) --level $(call field,3,$(1))
+# The release's training split (../shared/benchmarks/flax/train/difficultlogistics/train, 200 small instances);
+# every 4th problem is the validation set of the scorer levers (make coverage / make val-fr).
+PUB_FAMILY := difficultlogistics
+PUB_SETS := train
+PUB_VAL_TASKS := $(foreach i,$(shell seq 0 4 199),train/difficultlogistics_problem_$(i))
+LEVERS_ALL := shipped base pub pub-k8 pub-k16

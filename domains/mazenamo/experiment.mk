@@ -31,7 +31,7 @@ PUB_VAL_TASKS := $(foreach i,$(shell seq 300 4 499),10x10_train/mazenamo_problem
 # Scorer levers (make coverage / make val-fr LEVERS="..."): each changes one setting of `base`, the offline
 # scorer as it was made before (our generated 8x8, lama-first labels, K = 3, hidden 16, positive weight 10, 300
 # epochs); `shipped` is the committed model (the same settings, bilevel labels).
-LEVERS_ALL := shipped base pub8 pub10 mix opt need k8 k16 h32 pw3 pw30
+LEVERS_ALL := shipped base pub8 pub10 mix opt need k8 k16 h32 k32 pw1 pw3 pw30 k16-pw3-pub8 k16-pub8 k16-pw3 k16-pub10
 LEVER_DATA_pub8 := lama-8x8_train
 LEVER_DATA_pub10 := lama-10x10_train
 LEVER_DATA_mix := lama-8x8_train lama-10x10_train
@@ -42,3 +42,21 @@ LEVER_NET_k16 := h16-k16
 LEVER_NET_h32 := h32-k3
 LEVER_TRAIN_pw3 := --pos-weight 3 --lr 1e-3 --batch 16 --epochs 300 --seed 0
 LEVER_TRAIN_pw30 := --pos-weight 30 --lr 1e-3 --batch 16 --epochs 300 --seed 0
+LEVER_TRAIN_pw1 := --pos-weight 1 --lr 1e-3 --batch 16 --epochs 300 --seed 0
+LEVER_NET_k32 := h16-k32
+# Pairs of the levers that helped alone, on top of K = 16.
+LEVER_DATA_k16-pw3-pub8 := lama-8x8_train
+LEVER_NET_k16-pw3-pub8 := h16-k16
+LEVER_TRAIN_k16-pw3-pub8 := $(LEVER_TRAIN_pw3)
+LEVER_DATA_k16-pub8 := lama-8x8_train
+LEVER_NET_k16-pub8 := h16-k16
+LEVER_NET_k16-pw3 := h16-k16
+LEVER_TRAIN_k16-pw3 := $(LEVER_TRAIN_pw3)
+LEVER_DATA_k16-pub10 := lama-10x10_train
+LEVER_NET_k16-pub10 := h16-k16
+# The shipped scorers (make train / make offline with these): the defaults (our generated 8x8 training set,
+# positive weight 10) with K = 16 message-passing rounds; see docs/results.md "Scorer levers".
+SHIP_ARGS := INIT_ARGS="--steps 16"
+# make dev-eval: the published 10x10 hard and expert test mazes (../shared/benchmarks/flax/test/mazenamo), 5 s.
+DEV_SETS := 10x10_hard 10x10_expert
+DEV_BUDGET := 5

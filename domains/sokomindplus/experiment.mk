@@ -18,3 +18,9 @@ TEST_GROUP_MAX_20x20 := 60
 RULES_SET := 20x20-expert
 RULES := RR1
 test_gen = --size $(call field,2,$(1)) --level $(call field,3,$(1))
+# The release's training split (../shared/benchmarks/flax/train/sokomindplus/train, 200 10x10); every 4th
+# problem is the validation set of the scorer levers (make coverage / make val-fr).
+PUB_FAMILY := sokomindplus
+PUB_SETS := train
+PUB_VAL_TASKS := $(foreach i,$(shell seq 0 4 199),train/sokomindplus_problem_$(i))
+LEVERS_ALL := shipped base pub pub-k8 pub-k16
