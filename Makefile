@@ -290,7 +290,11 @@ label_kind_dir = $(if $(filter need,$(1)),lama,$(1))
 lever_data = $(or $(LEVER_DATA_$(1)),$(LEVER_DATA_DEFAULT))
 lever_net = $(or $(LEVER_NET_$(1)),$(LEVER_NET_DEFAULT))
 lever_train = $(or $(LEVER_TRAIN_$(1)),$(LEVER_TRAIN_DEFAULT))
-lever_model = $(if $(filter shipped,$(1)),$(SHIPPED),$(PUB)/models/$(1).npz)
+lever_model = $(or $(LEVER_MODEL_$(1)),$(PUB)/models/$(1).npz)
+# Levers that are models already: the shipped ones, and the one shipped at git revision PREVIOUS_REV (if set).
+LEVER_MODEL_shipped := $(SHIPPED)
+LEVER_MODEL_shipped-offline := $(SHIPPED_OFFLINE)
+LEVER_MODEL_previous := $(RUNS)/previous/$(DOMAIN).npz
 lever_sets = $(sort $(foreach d,$(call lever_data,$(1)),$(call rest_part,$(d),-)))
 net_hidden = $(patsubst h%,%,$(call first_part,$(1),-))
 net_steps = $(patsubst k%,%,$(call rest_part,$(1),-))
@@ -327,6 +331,9 @@ $(PUB)/models/%.npz: $$(PUB)/init/$$(call lever_net,$$*).npz $$(foreach d,$$(cal
                      $$(foreach s,$$(call lever_sets,$$*),$$(PUB)/graphs/$$(s).jsonl)
 	@mkdir -p $(@D)
 	train-step -m $< -o $@ $(call lever_train,$*) --metrics $(@:.npz=.metrics.json) $(filter %.jsonl,$^)
+$(RUNS)/previous/%.npz:
+	@mkdir -p $(@D)
+	git show $(PREVIOUS_REV):data/models/$*.npz > $@.tmp && mv $@.tmp $@
 $(PUB)/val/%.jsonl: $$(call lever_model,$$*) $(PUB)/graphs/val.jsonl
 	@mkdir -p $(@D)
 	score -m $< $(PUB)/graphs/val.jsonl -o $@
@@ -347,11 +354,11 @@ pick: $(PUB)/graphs/val.jsonl $(PUB)/labels/val.jsonl
 	  n=$$(echo $$m | sed -E 's|.*/epoch-([0-9]+)/model.npz|epoch-\1|; s|.*/(ckpt-[0-9]+).npz|\1|'); \
 	  [ -f $(PICK)/$$n.jsonl ] || score -m $$m $(PUB)/graphs/val.jsonl -o $(PICK)/$$n.jsonl; done
 	coverage $$(for f in $(PICK)/*.jsonl; do echo "$$(basename $$f .jsonl)=$$f"; done) --labels $(PUB)/labels/val.jsonl \
-	  --markdown $(RESULTS)/$(DOMAIN)-pick.md -o $(RESULTS)/$(DOMAIN)-pick.jsonl
+	  --markdown $(RESULTS)/$(DOMAIN)-pick.md -o $(PICK)/coverage.json
 	@python3 -c "import json, sys; rows = [json.loads(x) for x in open(sys.argv[1])]; \
 	  best = lambda p: min((r for r in rows if r['model'].startswith(p)), key=lambda r: (r['summary']['ratio_median'], r['summary']['ratio_mean']), default=None); \
 	  print(' '.join(f\"{k}={b['model'].split('-')[1]}\" for k, p in (('SHIP_EPOCH', 'epoch-'), ('SHIP_CKPT', 'ckpt-')) if (b := best(p))))" \
-	  $(RESULTS)/$(DOMAIN)-pick.jsonl
+	  $(PICK)/coverage.json
 
 # make val-fr LEVERS="...": every VAL_METHODS method with each lever's scores on the validation set (VAL_BUDGET).
 val-fr: $$(foreach l,$$(LEVERS),$$(PUB)/val/$$(l).jsonl)

@@ -31,7 +31,7 @@ def problem_coverage(scored: dict, mask: list, q_max: float = Q_MAX, gamma: floa
         admitted = base | {o for o in objects if by_name[o] >= q}
         hit = len(admitted & needed)
         grid.append({"q": round(q, 6), "admitted": len(admitted),
-                     "precision": hit / len(admitted), "recall": hit / len(needed)})
+                     "precision": round(hit / len(admitted), 4), "recall": round(hit / len(needed), 4)})
     return {
         "problem": scored["problem"],
         "objects": len(objects),

@@ -58,3 +58,21 @@ def test_eval_table_has_every_method(loop):
     for name in ("LAMA", "PLOI", "Flax", "Flax3R", "iFlax w/o 3R", "iFlax"):
         assert f"{name} FR" in table
     assert "| tiny |" in table
+
+
+def test_pick_names_the_best_epoch_and_checkpoint_and_ship_copies_them(loop):
+    """`make pick` scores every epoch's and checkpoint's model on the validation tasks; `make ship` copies the
+    epoch and checkpoint it names."""
+    tmp, runs, results, _ = loop
+    common = [f"DATA={tmp / 'data'}", f"RUNS={runs}", f"RESULTS={results}", "STEP_EPOCHS=3", "OFFLINE_EPOCHS=6",
+              "EPOCHS=2", "PUB_VAL_TASKS=ours/mazenamo_problem_0 ours/mazenamo_problem_1"]
+    out = make("pick", *common).stdout.strip().splitlines()[-1]
+    picked = dict(item.split("=") for item in out.split())
+    assert picked["SHIP_EPOCH"] in ("01", "02") and picked["SHIP_CKPT"] in ("01", "02")
+    rows = [json.loads(x) for x in (runs / "mazenamo-pick" / "coverage.json").read_text().splitlines()]
+    assert sorted(r["model"] for r in rows) == ["ckpt-01", "ckpt-02", "epoch-01", "epoch-02"]
+    shipped, offline = tmp / "shipped.npz", tmp / "shipped-offline.npz"
+    make("ship", *common, f"SHIPPED={shipped}", f"SHIPPED_OFFLINE={offline}", *out.split())
+    run = runs / "mazenamo-bilevel"
+    assert shipped.read_bytes() == (run / f"epoch-{picked['SHIP_EPOCH']}" / "model.npz").read_bytes()
+    assert offline.read_bytes() == (runs / "mazenamo-offline" / f"ckpt-{picked['SHIP_CKPT']}.npz").read_bytes()

@@ -23,7 +23,7 @@ def test_problem_coverage_follows_the_schedule():
     assert (row["oracle"], row["admitted"], row["step"], row["last_rank"]) == (3, 4, 2, 4)
     assert row["q"] == pytest.approx(0.81 * 0.9**9, abs=1e-6) and not row["full"]
     first = row["grid"][0]  # q = 0.81: {g, a}, both needed
-    assert (first["admitted"], first["precision"], first["recall"]) == (2, 1.0, pytest.approx(2 / 3))
+    assert (first["admitted"], first["precision"], first["recall"]) == (2, 1.0, pytest.approx(2 / 3, abs=1e-4))
     # a plan that needs d (score 0.1, below every threshold of the grid) is covered only by the full set
     late = problem_coverage(SCORED, [0, 1, 0, 0, 1])
     assert late["full"] and late["admitted"] == 5 and late["last_rank"] == 5

@@ -30,8 +30,10 @@ PUB_SETS := 8x8_train 10x10_train
 PUB_VAL_TASKS := $(foreach i,$(shell seq 300 4 499),10x10_train/mazenamo_problem_$(i))
 # Scorer levers (make coverage / make val-fr LEVERS="..."): each changes one setting of `base`, the offline
 # scorer as it was made before (our generated 8x8, lama-first labels, K = 3, hidden 16, positive weight 10, 300
-# epochs); `shipped` is the committed model (the same settings, bilevel labels).
-LEVERS_ALL := shipped base pub8 pub10 mix opt need k8 k16 h32 k32 pw1 pw3 pw30 k16-pw3-pub8 k16-pub8 k16-pw3 k16-pub10
+# epochs); `previous` is the model shipped before (the same settings, bilevel labels; git revision PREVIOUS_REV),
+# `shipped` and `shipped-offline` the committed iFlax and Flax scorers.
+PREVIOUS_REV := 6444d87
+LEVERS_ALL := previous shipped shipped-offline base pub8 pub10 mix opt need k8 k16 h32 k32 pw1 pw3 pw30 k16-pw3-pub8 k16-pub8 k16-pw3 k16-pub10
 LEVER_DATA_pub8 := lama-8x8_train
 LEVER_DATA_pub10 := lama-10x10_train
 LEVER_DATA_mix := lama-8x8_train lama-10x10_train

@@ -140,7 +140,9 @@ def main(scored, label_files, q_max, gamma, svg, markdown, output):
         emit(render_svg(models), svg)
     if markdown:
         emit(render_table(summaries), markdown)
-    emit("".join(json.dumps({"model": name, "q_max": q_max, "gamma": gamma, "summary": s, "problems": rows},
+    # per-problem rows leave out their threshold grid (the summary averages it): 25 cells a problem is most of the file
+    emit("".join(json.dumps({"model": name, "q_max": q_max, "gamma": gamma, "summary": s,
+                             "problems": [{k: v for k, v in r.items() if k != "grid"} for r in rows]},
                             sort_keys=True) + "\n" for (name, rows), (_, s) in zip(models, summaries)), output)
 
 
