@@ -296,8 +296,10 @@ LEVER_MODEL_shipped := $(SHIPPED)
 LEVER_MODEL_shipped-offline := $(SHIPPED_OFFLINE)
 LEVER_MODEL_previous := $(RUNS)/previous/$(DOMAIN).npz
 lever_sets = $(sort $(foreach d,$(call lever_data,$(1)),$(call rest_part,$(d),-)))
-net_hidden = $(patsubst h%,%,$(call first_part,$(1),-))
-net_steps = $(patsubst k%,%,$(call rest_part,$(1),-))
+# A network is hHIDDEN-kSTEPS, optionally -sSEED (the initial weights' seed; default SEED).
+net_hidden = $(patsubst h%,%,$(word 1,$(subst -, ,$(1))))
+net_steps = $(patsubst k%,%,$(word 2,$(subst -, ,$(1))))
+net_seed = $(or $(patsubst s%,%,$(word 3,$(subst -, ,$(1)))),$(SEED))
 
 .SECONDEXPANSION:
 # One report per training task: lama = the full problem's lama-first plan, opt = seq-opt-lmcut's (the labels of
@@ -326,7 +328,7 @@ $(PUB)/labels/%.jsonl: $$(foreach t,$$(call train_tasks,$$(call rest_part,$$*,-)
 
 $(PUB)/init/%.npz:
 	@mkdir -p $(@D)
-	score --init --domain $(DOMAIN) --hidden $(call net_hidden,$*) --steps $(call net_steps,$*) --seed $(SEED) -o $@
+	score --init --domain $(DOMAIN) --hidden $(call net_hidden,$*) --steps $(call net_steps,$*) --seed $(call net_seed,$*) -o $@
 $(PUB)/models/%.npz: $$(PUB)/init/$$(call lever_net,$$*).npz $$(foreach d,$$(call lever_data,$$*),$$(PUB)/labels/$$(d).jsonl) \
                      $$(foreach s,$$(call lever_sets,$$*),$$(PUB)/graphs/$$(s).jsonl)
 	@mkdir -p $(@D)

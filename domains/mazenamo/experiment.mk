@@ -56,6 +56,15 @@ LEVER_NET_k16-pw3 := h16-k16
 LEVER_TRAIN_k16-pw3 := $(LEVER_TRAIN_pw3)
 LEVER_DATA_k16-pub10 := lama-10x10_train
 LEVER_NET_k16-pub10 := h16-k16
+# Seed repeats (initial weights and epoch shuffles): how much of a lever's effect is training noise.
+LEVER_NET_base-s1 := h16-k3-s1
+LEVER_TRAIN_base-s1 = $(TRAIN_ARGS) --epochs 300 --seed 1
+LEVER_NET_base-s2 := h16-k3-s2
+LEVER_TRAIN_base-s2 = $(TRAIN_ARGS) --epochs 300 --seed 2
+LEVER_NET_k16-s1 := h16-k16-s1
+LEVER_TRAIN_k16-s1 = $(TRAIN_ARGS) --epochs 300 --seed 1
+LEVER_NET_k16-s2 := h16-k16-s2
+LEVER_TRAIN_k16-s2 = $(TRAIN_ARGS) --epochs 300 --seed 2
 # The shipped scorers (make train / make offline with these): the defaults (our generated 8x8 training set,
 # positive weight 10) with K = 16 message-passing rounds; see docs/results.md "Scorer levers".
 SHIP_ARGS := INIT_ARGS="--steps 16"
