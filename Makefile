@@ -278,6 +278,7 @@ LEVER_DATA_DEFAULT ?= lama-ours
 LEVER_NET_DEFAULT ?= h16-k3
 LEVER_TRAIN_DEFAULT ?= $(TRAIN_ARGS) --epochs $(OFFLINE_EPOCHS) --seed $(SEED)
 VAL_METHODS ?= iflax flax
+VAL_FR ?= $(PUB)/val-fr# where make val-fr writes (another folder for another BUDGET_SCALE)
 # Levers every domain has: its release's training split(s) (pub), and K = 8 / 16 rounds on them (pub-k8, pub-k16).
 LEVER_DATA_pub ?= $(foreach s,$(PUB_SETS),lama-$(s))
 LEVER_DATA_pub-k8 ?= $(LEVER_DATA_pub)
@@ -364,7 +365,7 @@ pick: $(PUB)/graphs/val.jsonl $(PUB)/labels/val.jsonl
 
 # make val-fr LEVERS="...": every VAL_METHODS method with each lever's scores on the validation set (VAL_BUDGET).
 val-fr: $$(foreach l,$$(LEVERS),$$(PUB)/val/$$(l).jsonl)
-	@for l in $(LEVERS); do for m in $(VAL_METHODS); do d=$(PUB)/val-fr/$$l/$$m; mkdir -p $$d; \
+	@for l in $(LEVERS); do for m in $(VAL_METHODS); do d=$(VAL_FR)/$$l/$$m; mkdir -p $$d; \
 	  plan3r --method $$m --budget $(call scaled,$(VAL_BUDGET)) $(VAL_PLAN3R_ARGS) --out-dir $$d $(PUB)/val/$$l.jsonl \
 	    2> $$d.log || [ $$? -eq 12 ]; epoch-metrics --reports $$d --budget $(call scaled,$(VAL_BUDGET)) -o $$d.summary.json; \
 	  python3 -c "import json,sys; d=json.load(open(sys.argv[1])); print(sys.argv[2], sys.argv[3], 'FR', d['failure_rate'], 'WPT', round(d['wpt'], 2))" \

@@ -29,7 +29,9 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--coverage", required=True)
     ap.add_argument("--levers", required=True, help="the levers' run folder (val-fr/<lever>/<method>/, lama/)")
-    ap.add_argument("--budget", type=float, default=5.0)
+    ap.add_argument("--budget", type=float, default=5.0, help="budget of --levers/val-fr (seconds)")
+    ap.add_argument("--also", action="append", default=[],
+                    help="FOLDER:BUDGET: another val-fr folder under --levers (e.g. val-fr-2.5s:2.5), FR columns of its own")
     ap.add_argument("--methods", default="iflax flax")
     ap.add_argument("--describe", action="append", default=[], help="LEVER=what it changes")
     args = ap.parse_args()
@@ -37,24 +39,30 @@ def main():
     root = Path(args.levers)
     models = [json.loads(x) for x in Path(args.coverage).read_text().splitlines()]
     problems = {Path(r["problem"]).stem for r in models[0]["problems"]}
-    lama = {p.stem: json.loads(p.read_text()) for p in root.glob("val-fr/*/lama/*.json") if p.stem in problems}
-    hard = {k for k, r in lama.items() if not (r.get("status") == "solved" and r["wall_time"] <= args.budget)}
+    runs = [("val-fr", args.budget)] + [(f, float(b)) for f, b in (a.rsplit(":", 1) for a in args.also)]
+    hard = {}
+    for folder, budget in runs:
+        lama = {p.stem: json.loads(p.read_text()) for p in root.glob(f"{folder}/*/lama/*.json") if p.stem in problems}
+        hard[folder] = {k for k, r in lama.items() if not (r.get("status") == "solved" and r["wall_time"] <= budget)}
     methods = args.methods.split()
     head = ["lever", "change", "admitted / oracle (median)", "(mean)", "≤ 2×", "full set", "R / P at q=0.53"]
-    head += [f"val FR {m}" for m in methods] + [f"val-hard FR {m} ({len(hard)})" for m in methods]
+    for folder, budget in runs:
+        head += [f"val FR {m} {budget:g} s" for m in methods]
+        head += [f"val-hard FR {m} {budget:g} s ({len(hard[folder])})" for m in methods]
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for m in models:
         s, name = m["summary"], m["model"]
         cells = [name, described.get(name, ""), f'{s["ratio_median"]:.2f}', f'{s["ratio_mean"]:.2f}',
                  f'{s["within_2"]:.2f}', f'{s["full_share"]:.2f}',
                  f'{s["grid"][4]["recall"]:.2f} / {s["grid"][4]["precision"]:.2f}']
-        frs = [val_fr(root / "val-fr" / name / meth, args.budget, hard) for meth in methods]
-        cells += [f"{fr[0]:.2f} ({fr[2]})" if fr else "–" for fr in frs]
-        cells += [f"{fr[1]:.2f}" if fr and fr[1] is not None else "–" for fr in frs]
+        for folder, budget in runs:
+            frs = [val_fr(root / folder / name / meth, budget, hard[folder]) for meth in methods]
+            cells += [f"{fr[0]:.2f} ({fr[2]})" if fr else "–" for fr in frs]
+            cells += [f"{fr[1]:.2f}" if fr and fr[1] is not None else "–" for fr in frs]
         lines.append("| " + " | ".join(cells) + " |")
     lines.append("")
-    lines.append(f"Validation: {len(problems)} problems; full-problem LAMA within {args.budget:g} s fails {len(hard)} "
-                 f"of {len(lama)} (`val-hard`).")
+    lines.append(f"Validation: {len(problems)} problems; full-problem LAMA fails "
+                 + ", ".join(f"{len(hard[f])} within {b:g} s" for f, b in runs) + " (`val-hard`).")
     sys.stdout.write("\n".join(lines) + "\n")
 
 
