@@ -26,14 +26,18 @@ def easy_set(tmp_path_factory):
 
 
 def test_same_seed_same_files_whatever_the_jobs(easy_set, tmp_path):
-    again = tmp_path / "again"
-    res = run_tool("gen-maze", "--size", 8, "--level", "easy", "--count", 5, "--seed", 1, "-o", again)
-    assert res.returncode == 0, res.stderr
-    assert res.stdout == ""
+    # Levels come from measured planner time, so under a loaded machine a draw near a band edge may change level
+    # between runs (docs/results.md); `--level any` keeps every solvable draw, which depends on the seed alone.
     files = sorted(p.name for p in easy_set.glob("*.pddl"))
     assert files == [f"mazenamo_problem_{i}.pddl" for i in range(5)]
-    for name in files:
-        assert (easy_set / name).read_bytes() == (again / name).read_bytes(), name
+    sets = []
+    for jobs in (2, 1):
+        out = tmp_path / f"jobs{jobs}"
+        res = run_tool("gen-maze", "--size", 8, "--level", "any", "--count", 3, "--seed", 1, "--jobs", jobs, "-o", out)
+        assert res.returncode == 0, res.stderr
+        assert res.stdout == ""
+        sets.append({p.name: p.read_bytes() for p in out.glob("*.pddl")})
+    assert sorted(sets[0]) == files[:3] and sets[0] == sets[1]
 
 
 def test_manifest_records_every_instance(easy_set):
