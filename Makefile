@@ -341,6 +341,13 @@ $(PUB)/val/%.jsonl: $$(call lever_model,$$*) $(PUB)/graphs/val.jsonl
 	@mkdir -p $(@D)
 	score -m $< $(PUB)/graphs/val.jsonl -o $@
 
+# The validation set of a domain whose PUB_VAL_TASKS are published problems needs ../shared: without it these
+# targets say so and do nothing.
+PUB_ABSENT := $(if $(filter-out ours/%,$(PUB_VAL_TASKS)),$(if $(wildcard $(PUBLISHED)/train),,yes))
+ifeq ($(PUB_ABSENT),yes)
+coverage pick val-fr:
+	@echo "$@: $(PUBLISHED) is absent, and the validation set ($(PUB_FAMILY)) is read from it; skipped" >&2
+else
 # make coverage LEVERS="shipped base pub8": the diagnostics table, curves and per-problem rows for each lever.
 coverage: $$(foreach l,$$(LEVERS),$$(PUB)/val/$$(l).jsonl) $(PUB)/labels/val.jsonl
 	@mkdir -p $(RESULTS)
@@ -370,6 +377,7 @@ val-fr: $$(foreach l,$$(LEVERS),$$(PUB)/val/$$(l).jsonl)
 	    2> $$d.log || [ $$? -eq 12 ]; epoch-metrics --reports $$d --budget $(call scaled,$(VAL_BUDGET)) -o $$d.summary.json; \
 	  python3 -c "import json,sys; d=json.load(open(sys.argv[1])); print(sys.argv[2], sys.argv[3], 'FR', d['failure_rate'], 'WPT', round(d['wpt'], 2))" \
 	    $$d.summary.json $$l $$m; done; done
+endif
 
 # --- the published test mazes as dev sets: LAMA, iFlax (shipped scorer) and Flax (offline scorer), one problem per
 # pipeline, timed end to end and on the planner's clock; resumes from the rows file. DEV_SETS in experiment.mk.
