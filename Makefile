@@ -266,11 +266,9 @@ $(VAL_DIR)/summary.json: $(VAL_TASKS:%=$(VAL_DIR)/reports/%.json)
 	epoch-metrics --reports $(VAL_DIR)/reports --budget $(call scaled,$(VAL_BUDGET)) -o $@
 endif
 
-# --- scorer levers on validation data: labels of training sets, models, coverage and validation FR
-# A training set is `ours` ($(DATA)/train) or one of the release's splits (PUB_SETS, read in place from ../shared,
-# nothing copied); PUB_VAL_TASKS (set/stem) are held out of every training set. A lever is a name with
-# LEVER_DATA_<name> (label files kind-set: lama, opt = seq-opt-lmcut, need = lama shrunk by `label --needed`),
-# LEVER_NET_<name> (hHIDDEN-kSTEPS) and LEVER_TRAIN_<name> (train-step arguments); see experiment.mk.
+# --- scorer levers on validation data: labels of training sets (see TRAIN_SET), models, coverage, validation FR
+# A lever is a name with LEVER_DATA_<name> (label files KIND-SET: lama, opt = seq-opt-lmcut, need = lama shrunk by
+# `label --needed`), LEVER_NET_<name> (hHIDDEN-kSTEPS[-sSEED]) and LEVER_TRAIN_<name> (train-step arguments).
 PUB ?= $(RUNS)/$(DOMAIN)-levers
 LABEL_LIMIT ?= 60
 OPT_LIMIT ?= 60
@@ -373,7 +371,7 @@ pick: $(PUB)/graphs/val.jsonl $(PUB)/labels/val.jsonl
 # make val-fr LEVERS="...": every VAL_METHODS method with each lever's scores on the validation set (VAL_BUDGET).
 val-fr: $$(foreach l,$$(LEVERS),$$(PUB)/val/$$(l).jsonl)
 	@for l in $(LEVERS); do for m in $(VAL_METHODS); do d=$(VAL_FR)/$$l/$$m; mkdir -p $$d; \
-	  plan3r --method $$m --budget $(call scaled,$(VAL_BUDGET)) $(VAL_PLAN3R_ARGS) --out-dir $$d $(PUB)/val/$$l.jsonl \
+	  plan3r --method $$m --budget $(call scaled,$(VAL_BUDGET)) --out-dir $$d $(PUB)/val/$$l.jsonl \
 	    2> $$d.log || [ $$? -eq 12 ]; epoch-metrics --reports $$d --budget $(call scaled,$(VAL_BUDGET)) -o $$d.summary.json; \
 	  python3 -c "import json,sys; d=json.load(open(sys.argv[1])); print(sys.argv[2], sys.argv[3], 'FR', d['failure_rate'], 'WPT', round(d['wpt'], 2))" \
 	    $$d.summary.json $$l $$m; done; done

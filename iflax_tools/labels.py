@@ -20,8 +20,8 @@ def plan_arguments(steps: list) -> list:
 def source_of(report: dict) -> str:
     """Return where a report's plan came from: 'full-<method>' for a full-problem plan (full-lama, or
     full-seq-opt-lmcut), else 'plan3r:<stage>'."""
-    if report.get("stage") == "full" and report.get("method") in ("lama", "seq-opt-lmcut"):
-        return f"full-{report['method']}"
+    if report.get("stage") == "full":
+        return f"full-{report.get('method', 'lama')}"
     return f"plan3r:{report.get('stage')}"
 
 
@@ -61,3 +61,18 @@ def check_label(record: dict, where: str = "record") -> dict:
         raise ToolError(f"{where}: label of {record['problem']} has {len(record['mask'])} mask entries "
                         f"for {len(record['objects'])} objects", BAD_INPUT)
     return record
+
+
+def align_mask(graph: dict, label: dict) -> list:
+    """Return the label's 0/1 mask reordered to the graph's objects; a ToolError when names differ."""
+    if label["objects"] == graph["objects"]:
+        mask = label["mask"]
+    else:
+        by_name = {o.lower(): m for o, m in zip(label["objects"], label["mask"])}
+        missing = [o for o in graph["objects"] if o.lower() not in by_name]
+        if missing or len(by_name) != len(graph["objects"]):
+            raise ToolError(f"label and graph of {graph['problem']} list different objects", BAD_INPUT)
+        mask = [by_name[o.lower()] for o in graph["objects"]]
+    if len(mask) != len(graph["objects"]) or any(m not in (0, 1) for m in mask):
+        raise ToolError(f"label of {graph['problem']} has a malformed mask", BAD_INPUT)
+    return [float(m) for m in mask]

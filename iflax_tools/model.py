@@ -206,21 +206,6 @@ def pick_device(name: str) -> str:
     return "cpu"
 
 
-def align_mask(graph: dict, label: dict) -> list:
-    """Return the label's 0/1 mask reordered to the graph's objects; a ToolError when names differ."""
-    if label["objects"] == graph["objects"]:
-        mask = label["mask"]
-    else:
-        by_name = {o.lower(): m for o, m in zip(label["objects"], label["mask"])}
-        missing = [o for o in graph["objects"] if o.lower() not in by_name]
-        if missing or len(by_name) != len(graph["objects"]):
-            raise ToolError(f"label and graph of {graph['problem']} list different objects", BAD_INPUT)
-        mask = [by_name[o.lower()] for o in graph["objects"]]
-    if len(mask) != len(graph["objects"]) or any(m not in (0, 1) for m in mask):
-        raise ToolError(f"label of {graph['problem']} has a malformed mask", BAD_INPUT)
-    return [float(m) for m in mask]
-
-
 def _metrics(model: Model, tensors: list, masks: list, pos_weight: float, device) -> dict:
     """Return loss (the training objective), plain BCE, accuracy and recall at 0.5 over examples."""
     model.net.eval()

@@ -16,17 +16,16 @@ from .expansion import Context, plan_objects
 from .pddl_task import Task, natural_key
 
 
-def needed_objects(task: Task, steps: list, call_limit: float = 5.0) -> tuple:
-    """Return (needed objects, their plan, planner calls made) for a valid plan of the full task."""
+def needed_plan(task: Task, steps: list, call_limit: float = 5.0) -> list:
+    """Return a plan, valid on the full task, whose objects are those of ``steps`` that it cannot do without."""
     ctx = Context(task, scores={})
     goal = task.goal_objects()
-    current, plan, calls = plan_objects(task, steps) | goal, list(steps), 0
+    current, plan = plan_objects(task, steps) | goal, list(steps)
     for obj in sorted(current - goal, key=natural_key):
         if obj not in current:
             continue
-        calls += 1
         attempt = ctx.attempt(current - {obj}, time.monotonic() + call_limit, "needed")
         if attempt.solved:
             plan = attempt.plan
             current = plan_objects(task, plan) | goal
-    return current, plan, calls
+    return plan

@@ -7,6 +7,7 @@ import subprocess
 import pytest
 
 from conftest import ROOT, run_make as make
+from iflax_tools.model_file import read as read_model_file
 
 VAL = ("mazenamo_problem_0", "mazenamo_problem_1")
 
@@ -37,10 +38,7 @@ def test_training_labels_leave_the_validation_tasks_out(levers):
 
 def test_each_lever_has_its_model_and_coverage(levers):
     pub, results, stdout = levers
-    k1 = json.loads(subprocess.run([str(ROOT / ".venv" / "bin" / "python"), "-c",
-                                    "import sys, json; from iflax_tools.model_file import read; "
-                                    "print(json.dumps(read(sys.argv[1]).hparams))", str(pub / "models" / "k1.npz")],
-                                   capture_output=True, text=True, check=True).stdout)
+    k1 = read_model_file(pub / "models" / "k1.npz").hparams
     assert (k1["hidden"], k1["steps"]) == (8, 1)
     lines = [json.loads(x) for x in (results / "mazenamo-coverage.jsonl").read_text().splitlines()]
     assert [m["model"] for m in lines] == ["base", "k1", "mixed"]

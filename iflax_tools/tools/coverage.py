@@ -8,21 +8,20 @@ from .. import coverage
 from ..cli import emit, read_records, tool
 from ..exitcodes import BAD_INPUT, ToolError
 from ..expansion import GAMMA, Q_MAX
-from ..labels import FORMAT as LABEL_FORMAT, check_label
+from ..labels import FORMAT as LABEL_FORMAT, align_mask, check_label
 
 COLOURS = ("#c0392b", "#2c3e50", "#27ae60", "#8e44ad", "#d35400", "#16a085", "#7f8c8d", "#2980b9")
 TABLE_GRID = (0, 4, 8, 12, 16)  # grid steps shown in the table: q = 0.81, 0.53, 0.35, 0.23, 0.15
 
 
 def _labels(paths) -> dict:
-    """Return problem -> {lower-case object: 0/1} from label record files (a later record of a problem wins)."""
+    """Return problem -> label record from label record files (a later record of a problem wins)."""
     out = {}
     for path in paths:
         for n, rec in enumerate(read_records(path), 1):
             if rec.get("format") != LABEL_FORMAT:
                 raise ToolError(f"{path} record {n}: not a label record", BAD_INPUT)
-            check_label(rec, f"{path} record {n}")
-            out[rec["problem"]] = {o.lower(): m for o, m in zip(rec["objects"], rec["mask"])}
+            out[rec["problem"]] = check_label(rec, f"{path} record {n}")
     return out
 
 
@@ -32,14 +31,11 @@ def _model_rows(path, labels: dict, q_max: float, gamma: float) -> tuple:
     for n, rec in enumerate(read_records(path), 1):
         if "scores" not in rec or "objects" not in rec or len(rec["scores"]) != len(rec["objects"]):
             raise ToolError(f"{path} record {n}: not a scored graph record (run score)", BAD_INPUT)
-        marks = labels.get(rec["problem"])
-        if marks is None:
+        label = labels.get(rec["problem"])
+        if label is None:
             unlabelled += 1
             continue
-        if len(marks) != len(rec["objects"]) or any(o.lower() not in marks for o in rec["objects"]):
-            raise ToolError(f"{path} record {n}: label and scores of {rec['problem']} list different objects",
-                            BAD_INPUT)
-        rows.append(coverage.problem_coverage(rec, [marks[o.lower()] for o in rec["objects"]], q_max, gamma))
+        rows.append(coverage.problem_coverage(rec, align_mask(rec, label), q_max, gamma))
     return rows, unlabelled
 
 

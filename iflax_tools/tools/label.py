@@ -92,9 +92,9 @@ def _label_line(plan, graph, problem, domain, source, call_limit=None) -> str:
     if call_limit is not None:
         if not problem or problem == "-":
             raise ToolError("--needed plans again, so it needs the problem file (a report or --problem)", BAD_INPUT)
-        from ..needed import needed_objects
+        from ..needed import needed_plan
 
-        _, steps, _ = needed_objects(load_task(problem, domain), steps, call_limit)
+        steps = needed_plan(load_task(problem, domain), steps, call_limit)
         source += "+needed"
     if graph:
         rec = _graph_for(graph, problem)

@@ -62,7 +62,8 @@ def main(files, model_path, output, lr, epochs, batch, pos_weight, seed, metrics
     if lone_graphs or lone_labels:
         sys.stderr.write(f"train-step: skipped {lone_graphs} graph(s) without a label, "
                          f"{lone_labels} label(s) without a graph\n")
-    from ..model import align_mask, load_model, pick_device, train
+    from ..labels import align_mask
+    from ..model import load_model, pick_device, train
     from ..model_file import check_records
 
     model = load_model(model_path)
