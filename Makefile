@@ -10,8 +10,8 @@ export PATH := $(CURDIR)/bin:$(PATH)
 # Keep every intermediate artifact (graphs, scores, reports): they are what a user opens to inspect a run.
 .SECONDARY:
 
-.PHONY: install test test-all bench bench-warm clean data epoch one-epoch train offline ship eval eval-scores eval-reports \
-        eval-rules results curves val-curves demo coverage val-fr dev-eval pick
+.PHONY: install test test-all bench bench-warm clean data epoch one-epoch train offline ship eval eval-reports \
+        eval-rules results curves val-curves demo coverage val-fr pick speed-ratio
 
 install: $(VENV)/.installed
 
@@ -63,11 +63,14 @@ TIME_SCALE ?= 1
 BUDGET_SCALE ?= 1
 DATA ?= data/$(DOMAIN)
 RUNS ?= runs
-RUN ?= $(RUNS)/$(DOMAIN)-bilevel
-OFFLINE ?= $(RUNS)/$(DOMAIN)-offline
+# Runs and shipped models of SEED=N (N > 0) carry -sN in their names; seed 0's have none.
+seeded = $(if $(filter 0,$(2)),$(1),$(patsubst %.npz,%-s$(2).npz,$(1)))
+seed_suffix = $(if $(filter 0,$(SEED)),,-s$(SEED))
+RUN ?= $(RUNS)/$(DOMAIN)-bilevel$(seed_suffix)
+OFFLINE ?= $(RUNS)/$(DOMAIN)-offline$(seed_suffix)
 EVAL ?= $(RUNS)/$(DOMAIN)-eval
 RESULTS ?= results
-SHIPPED := data/models/$(DOMAIN).npz
+SHIPPED ?= data/models/$(DOMAIN).npz
 # The baselines' (PLOI, Flax, Flax3R) scorer: this run's offline model when there is one, else the shipped one.
 SHIPPED_OFFLINE := data/models/$(DOMAIN)-offline.npz
 OFFLINE_MODEL = $(if $(wildcard $(OFFLINE)/model.npz),$(OFFLINE)/model.npz,$(or $(wildcard $(SHIPPED_OFFLINE)),$(OFFLINE)/model.npz))
@@ -166,9 +169,9 @@ SHIP_EPOCH ?= $(shell printf %02d $(EPOCHS))
 SHIP_CKPT ?=
 ship: $(RUN)/epoch-$(SHIP_EPOCH)/model.npz
 	@mkdir -p $(dir $(SHIPPED))
-	cp $< $(SHIPPED)
-	if [ -n "$(SHIP_CKPT)" ]; then cp $(OFFLINE)/ckpt-$(SHIP_CKPT).npz $(SHIPPED_OFFLINE); \
-	elif [ -f $(OFFLINE)/model.npz ]; then cp $(OFFLINE)/model.npz $(SHIPPED_OFFLINE); fi
+	cp $< $(call seeded,$(SHIPPED),$(SEED))
+	if [ -n "$(SHIP_CKPT)" ]; then cp $(OFFLINE)/ckpt-$(SHIP_CKPT).npz $(call seeded,$(SHIPPED_OFFLINE),$(SEED)); \
+	elif [ -f $(OFFLINE)/model.npz ]; then cp $(OFFLINE)/model.npz $(call seeded,$(SHIPPED_OFFLINE),$(SEED)); fi
 
 # --- the offline baseline: fixed labels from full-problem plans, the same initial model
 offline: $(OFFLINE)/model.npz
@@ -187,56 +190,103 @@ $(OFFLINE)/model.npz: $(OFFLINE)/labels.jsonl $(RUN)/graphs.jsonl $(RUN)/init.np
 	    --metrics $(OFFLINE)/ckpt-$$e.metrics.json $(RUN)/graphs.jsonl $(OFFLINE)/labels.jsonl; prev=$$ck; done; cp $$prev $@
 
 # --- evaluation: every method on every test set, side by side in one run
+# Test sets: TESTS=published (the default) reads the release's test splits PUB_TEST_SETS (NAME:BUDGET, in
+# experiment.mk) in place from BENCHMARK, in this project's layout (test/<family>/<set>/) or the release's own
+# (pddl_files/problems/<family>_problems/pddl_<set>/), the first TEST_COUNT problems of each by number;
+# TESTS=generated runs our generated sets TEST_SETS under $(DATA)/test, reported as "<domain>-generated".
+TESTS ?= published
+BENCHMARK ?= $(PUBLISHED)
+pub_test_dir = $(firstword $(wildcard $(BENCHMARK)/test/$(PUB_FAMILY)/$(1) $(BENCHMARK)/pddl_files/problems/$(PUB_FAMILY)_problems/pddl_$(1)))
+first_by_number = $(shell ls $(1) 2>/dev/null | sed -n 's/\.pddl$$//p' | awk -F_ '{print $$NF, $$0}' | sort -n | head -n $(TEST_COUNT) | cut -d' ' -f2)
+ifeq ($(TESTS),generated)
+EVAL_SPECS := $(TEST_SETS)
+EVAL ?= $(RUNS)/$(DOMAIN)-eval-generated
+EVAL_RESULT ?= $(RESULTS)/$(DOMAIN)-generated
+EVAL_SETS ?= $(foreach s,$(SET_NAMES),$(if $(wildcard $(DATA)/test/$(s)/*.pddl),$(s)))# sets with problems
+EVAL_RULES_SET ?= $(RULES_SET)
+test_dir = $(DATA)/test/$(1)
+eval_tasks = $(sort $(basename $(notdir $(wildcard $(DATA)/test/$(1)/*.pddl))))
+else
+EVAL_SPECS := $(PUB_TEST_SETS)
+EVAL ?= $(RUNS)/$(DOMAIN)-eval
+EVAL_RESULT ?= $(RESULTS)/$(DOMAIN)
+EVAL_SETS ?= $(foreach s,$(PUB_TEST_SETS),$(call field,1,$(s)))
+EVAL_RULES_SET ?= $(PUB_RULES_SET)
+BENCHMARK_ABSENT := $(if $(wildcard $(BENCHMARK)/test/$(PUB_FAMILY) $(BENCHMARK)/pddl_files/problems/$(PUB_FAMILY)_problems),,yes)
+test_dir = $(call pub_test_dir,$(1))
+eval_tasks = $(call first_by_number,$(call pub_test_dir,$(1)))
+endif
+# The paper's numbers (data/paper/) go beside ours on the published sets.
+PAPER_ARG = $(if $(filter generated,$(TESTS)),,--paper data/paper/results.jsonl)
 # Methods: LABEL:SCORER:PLAN3R-ARGS (scorer none = the full problem, no model).
 METHODS ?= lama:none:--method=lama ploi:offline:--method=ploi flax:offline:--method=flax \
            flax3r:offline:--method=iflax iflax-no3r:bilevel:--method=ploi iflax:bilevel:--method=iflax
 RULE_METHODS := $(foreach r,$(RULES),iflax-$(r):bilevel:--method=iflax:--rule=$(r))
-EVAL_SETS ?= $(foreach s,$(SET_NAMES),$(if $(wildcard $(DATA)/test/$(s)/*.pddl),$(s)))# sets with problems
-model_of = $(if $(filter offline,$(1)),$(OFFLINE_MODEL),$(SHIPPED))
+# Scorer seeds: 0 is the shipped models; N the models `make ship SEED=N` writes (data/models/<domain>-sN.npz and
+# <domain>-offline-sN.npz). A scored method's reports of seed N live under <method>@sN/.
+EVAL_SEEDS ?= 0
+# A scorer is offline, bilevel, or a name with SCORER_<name> (a model file) in experiment.mk.
+model_of = $(or $(SCORER_$(1)),$(if $(filter 0,$(2)),$(if $(filter offline,$(1)),$(OFFLINE_MODEL),$(SHIPPED)),$(call seeded,$(if $(filter offline,$(1)),$(SHIPPED_OFFLINE),$(SHIPPED)),$(2))))
 method_spec = $(filter $(1):%,$(METHODS) $(RULE_METHODS))
 method_args = $(subst =, ,$(subst :, ,$(wordlist 3,9,$(subst :, ,$(call method_spec,$(1))))))
 method_scorer = $(call field,2,$(call method_spec,$(1)))
-set_budget = $(call field,$(words $(subst :, ,$(call set_spec,$(1)))),$(call set_spec,$(1)))
-eval_tasks = $(sort $(basename $(notdir $(wildcard $(DATA)/test/$(1)/*.pddl))))
-eval_targets = $(foreach s,$(or $(2),$(EVAL_SETS)),$(foreach m,$(1),$(foreach t,$(call eval_tasks,$(s)),$(EVAL)/reports/$(s)/$(call field,1,$(m))/$(t).json)))
+method_dirs = $(if $(filter none,$(call field,2,$(1))),$(call field,1,$(1)),$(foreach n,$(EVAL_SEEDS),$(call field,1,$(1))$(if $(filter 0,$(n)),,@s$(n))))
+set_budget = $(call field,$(words $(subst :, ,$(call eval_spec,$(1)))),$(call eval_spec,$(1)))
+eval_spec = $(filter $(1):%,$(EVAL_SPECS))
+eval_targets = $(foreach s,$(or $(2),$(EVAL_SETS)),$(foreach m,$(1),$(foreach d,$(call method_dirs,$(m)),$(foreach t,$(call eval_tasks,$(s)),$(EVAL)/reports/$(s)/$(d)/$(t).json))))
+# A report's path is EVAL/reports/<set>/<method>[@sN]/<task>.json; these take its stem.
+r_set = $(word 1,$(subst /, ,$(1)))
+r_label = $(firstword $(subst @s, ,$(word 2,$(subst /, ,$(1)))))
+r_seed = $(or $(word 2,$(subst @s, ,$(word 2,$(subst /, ,$(1))))),0)
+r_task = $(word 3,$(subst /, ,$(1)))
 
-eval: eval-scores
+ifeq ($(BENCHMARK_ABSENT),yes)
+eval eval-reports eval-rules:
+	@echo "$@: no published $(PUB_FAMILY) test splits under $(BENCHMARK); set BENCHMARK=DIR (the release's folder works too) or TESTS=generated" >&2; exit 2
+else
+eval:
 	@$(MAKE) --no-print-directory eval-reports
 	@$(MAKE) --no-print-directory results
-
-eval-scores: $(foreach s,$(EVAL_SETS),$(EVAL)/scores/$(s)/offline.jsonl $(EVAL)/scores/$(s)/bilevel.jsonl)
-
-$(EVAL)/graphs/%.jsonl: $(DATA)/test/%/manifest.json
-	@mkdir -p $(@D)
-	pddl2graph $(sort $(wildcard $(DATA)/test/$*/*.pddl)) -o $@
-$(EVAL)/scores/%/offline.jsonl: $(EVAL)/graphs/%.jsonl $(OFFLINE_MODEL)
-	score -m $(OFFLINE_MODEL) $< --each $(@D)/offline -o $@
-$(EVAL)/scores/%/bilevel.jsonl: $(EVAL)/graphs/%.jsonl $(SHIPPED)
-	score -m $(SHIPPED) $< --each $(@D)/bilevel -o $@
 
 eval-reports: $(call eval_targets,$(METHODS))
 
 eval-rules:
-	@$(MAKE) --no-print-directory eval-scores EVAL_SETS="$(RULES_SET)"
-	@$(MAKE) --no-print-directory $(call eval_targets,$(filter ploi:%,$(METHODS)) $(RULE_METHODS),$(RULES_SET))
-	collect-results $(EVAL)/reports --sets "$(RULES_SET)" --methods "ploi $(foreach m,$(RULE_METHODS),$(call field,1,$(m)))" \
-	  -o $(RESULTS)/$(DOMAIN)-rules.jsonl
-	tables $(RESULTS)/$(DOMAIN)-rules.jsonl -o $(RESULTS)/$(DOMAIN)-rules.md
+	@$(MAKE) --no-print-directory $(call eval_targets,$(filter ploi:%,$(METHODS)) $(RULE_METHODS),$(EVAL_RULES_SET))
+	collect-results $(EVAL)/reports --sets "$(EVAL_RULES_SET)" --methods "ploi $(foreach m,$(RULE_METHODS),$(call field,1,$(m)))" \
+	  -o $(EVAL_RESULT)-rules.jsonl
+	tables $(EVAL_RESULT)-rules.jsonl $(PAPER_ARG) -o $(EVAL_RESULT)-rules.md
+endif
 
-# One report per (set, method, task); the path carries all three. Unsolved is an outcome, not an error.
-$(EVAL)/reports/%.json:
+# One report per (set, method, seed, task): one problem through the user's pipeline `pddl2graph | score | plan3r`
+# (the full problem straight to plan3r for LAMA), timed by plan3r on the planner's clock and, from the shell's
+# start, end to end. Unsolved is an outcome, not an error.
+eval_input = $(call test_dir,$(call r_set,$(1)))/$(call r_task,$(1)).pddl
+eval_plan3r = plan3r $(call method_args,$(call r_label,$(1))) --budget $(call scaled,$(call set_budget,$(call r_set,$(1)))) \
+  --ssp --report $(2) --clock-start $$start
+eval_pipeline = $(if $(filter none,$(call method_scorer,$(call r_label,$(1)))),$(call eval_plan3r,$(1),$(2)) $(call eval_input,$(1)),\
+  pddl2graph $(call eval_input,$(1)) | score -m $(call model_of,$(call method_scorer,$(call r_label,$(1))),$(call r_seed,$(1))) \
+  | $(call eval_plan3r,$(1),$(2)))
+$(EVAL)/reports/%.json: | $(foreach v,$(filter SCORER_%,$(.VARIABLES)),$($(v)))
 	@mkdir -p $(@D)
-	@s=$(word 1,$(subst /, ,$*)); m=$(word 2,$(subst /, ,$*)); t=$(word 3,$(subst /, ,$*)); \
-	scorer=$(call method_scorer,$(word 2,$(subst /, ,$*))); \
-	if [ $$scorer = none ]; then in=$(DATA)/test/$$s/$$t.pddl; else in=$(EVAL)/scores/$$s/$$scorer/$$t.json; fi; \
-	rc=0; plan3r $(call method_args,$(word 2,$(subst /, ,$*))) --budget $(call scaled,$(call set_budget,$(word 1,$(subst /, ,$*)))) \
-	  --ssp $$in --report $@ > /dev/null 2> $(@:.json=.log) || rc=$$?; \
+	@rc=0; start=$$(date +%s.%N); { $(call eval_pipeline,$*,$@) > /dev/null; } 2> $(@:.json=.log) || rc=$$?; \
 	[ $$rc -eq 0 ] || [ $$rc -eq 12 ] || { cat $(@:.json=.log) >&2; exit $$rc; }
 
 results:
 	@mkdir -p $(RESULTS)
-	collect-results $(EVAL)/reports --manifests $(DATA)/test -o $(RESULTS)/$(DOMAIN).jsonl
-	tables $(RESULTS)/$(DOMAIN).jsonl -o $(RESULTS)/$(DOMAIN).md
+	collect-results $(EVAL)/reports $(if $(filter generated,$(TESTS)),--manifests $(DATA)/test) -o $(EVAL_RESULT).jsonl
+	tables $(EVAL_RESULT).jsonl $(PAPER_ARG) -o $(EVAL_RESULT).md
+
+# --- this machine's speed against the paper's: full-problem LAMA on the published easy sets with SPEED_SCALE x the
+# budgets (so every problem is solved), its mean time against the paper's LAMA WPT there; prints the budget scale.
+SPEED_SETS ?= $(PUB_SPEED_SETS)
+SPEED_SCALE ?= 10
+speed-ratio:
+	@$(MAKE) --no-print-directory eval-reports EVAL=$(RUNS)/$(DOMAIN)-speed EVAL_SETS="$(SPEED_SETS)" \
+	  METHODS=lama:none:--method=lama BUDGET_SCALE=$(SPEED_SCALE)
+	@mkdir -p $(RESULTS)
+	collect-results $(RUNS)/$(DOMAIN)-speed/reports -o $(RESULTS)/$(DOMAIN)-speed.jsonl
+	$(PY) bench/speed_ratio.py $(RESULTS)/$(DOMAIN)-speed.jsonl data/paper/results.jsonl > $(RESULTS)/$(DOMAIN)-speed.md.tmp
+	mv $(RESULTS)/$(DOMAIN)-speed.md.tmp $(RESULTS)/$(DOMAIN)-speed.md && cat $(RESULTS)/$(DOMAIN)-speed.md
 
 # --- validation curves: Flax3R (offline checkpoints) vs iFlax (bilevel epochs) on the validation set
 VAL := $(RUNS)/$(DOMAIN)-val
@@ -376,17 +426,6 @@ val-fr: $$(foreach l,$$(LEVERS),$$(PUB)/val/$$(l).jsonl)
 	  python3 -c "import json,sys; d=json.load(open(sys.argv[1])); print(sys.argv[2], sys.argv[3], 'FR', d['failure_rate'], 'WPT', round(d['wpt'], 2))" \
 	    $$d.summary.json $$l $$m; done; done
 endif
-
-# --- the published test mazes as dev sets: LAMA, iFlax (shipped scorer) and Flax (offline scorer), one problem per
-# pipeline, timed end to end and on the planner's clock; resumes from the rows file. DEV_SETS in experiment.mk.
-DEV_COUNT ?= 20
-DEV_METHODS ?= lama:none iflax:$(SHIPPED) flax:$(OFFLINE_MODEL)
-DEV_OUT ?= $(RESULTS)/$(DOMAIN)-dev
-dev-eval: install
-	@mkdir -p $(RESULTS)
-	$(PY) bench/dev_eval.py $(foreach s,$(DEV_SETS),--set $(s)) --count $(DEV_COUNT) --budget $(DEV_BUDGET) \
-	  $(foreach m,$(DEV_METHODS),--method $(m)) --out $(DEV_OUT).jsonl > $(DEV_OUT).md.tmp && mv $(DEV_OUT).md.tmp $(DEV_OUT).md
-	cat $(DEV_OUT).md
 
 # --- the main job on embedded defaults: one 10x10 maze, the shipped model, a validated plan, pictures
 DEMO ?= $(RUNS)/demo

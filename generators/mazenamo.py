@@ -47,8 +47,9 @@ def check_size(size: int) -> None:
         raise ToolError(f"--size must be between {MIN_SIZE} and {MAX_SIZE}, got {size}", BAD_INPUT)
 
 
-def draw_grid(size: int, rng: random.Random) -> list:
-    """Return the cell kinds of one grid, row by row (a flat list of n*n kinds)."""
+def draw_grid(size: int, rng: random.Random, probabilities=CELL_PROBABILITIES) -> list:
+    """Return the cell kinds of one grid, row by row (a flat list of n*n kinds): border walls, and each interior
+    cell a kind of ``probabilities`` ((kind, p), ...; the rest EMPTY)."""
     cells = []
     for row in range(size):
         for col in range(size):
@@ -56,7 +57,7 @@ def draw_grid(size: int, rng: random.Random) -> list:
                 cells.append(WALL)
                 continue
             u, kind, acc = rng.random(), EMPTY, 0.0
-            for k, p in CELL_PROBABILITIES:
+            for k, p in probabilities:
                 acc += p
                 if u < acc:
                     kind = k

@@ -36,7 +36,8 @@ def ssp_term(report: dict) -> float:
 
 
 def summarize(reports: list, budget: float | None = None) -> dict:
-    """Return FR, WPT (s and % of budget), mean OSR over solved tasks, SSP and stage counts of reports."""
+    """Return FR, WPT (s and % of budget), mean end-to-end time (reports that have one), mean OSR over solved
+    tasks, SSP and stage counts of reports."""
     n = len(reports)
     if n == 0:
         return {"tasks": 0}
@@ -44,6 +45,7 @@ def summarize(reports: list, budget: float | None = None) -> dict:
     times = [planning_time(r, b) for r, b in zip(reports, budgets)]
     ok = [r for r, b in zip(reports, budgets) if solved(r, b)]
     osr = [r["selection_ratio"] for r in ok if r.get("selection_ratio") is not None]
+    e2e = [float(r["end_to_end_time"]) for r in reports if r.get("end_to_end_time") is not None]
     stages = {s: 0 for s in STAGES}
     for r, b in zip(reports, budgets):
         stage = r.get("stage") if solved(r, b) else "none"
@@ -55,6 +57,7 @@ def summarize(reports: list, budget: float | None = None) -> dict:
         "wpt": sum(times) / n,
         "wpt_pct": 100 * sum(t / b for t, b in zip(times, budgets)) / n,
         "budget": budgets[0] if len(set(budgets)) == 1 else None,
+        "end_to_end": sum(e2e) / len(e2e) if e2e else None,
         "osr": sum(osr) / len(osr) if osr else None,
         "ssp": sum(ssp_term(r) if solved(r, b) else 0.0 for r, b in zip(reports, budgets)) / n,
         "stages": stages,

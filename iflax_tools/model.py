@@ -228,16 +228,18 @@ def _loss(logits, target, pos_weight: float):
 
 
 def train(model: Model, examples: list, lr=1e-3, epochs=1, batch=16, pos_weight=1.0, seed=0,
-          device="cpu", progress=None) -> dict:
+          device="cpu", progress=None, clip_norm=None) -> dict:
     """Update the model on (graph, mask) pairs with Adam and BCE; return the metrics before and after.
+
+    ``clip_norm`` caps the gradient's global L2 norm per step (deep message passing, K >= 16, had loss spikes).
 
     Deterministic on CPU under a fixed seed: the seed fixes the epoch shuffles (and any torch RNG).
     The Adam state is kept in the model file, so successive calls continue one optimisation.
     """
     if not examples:
         raise ToolError("no training examples (no graph record matched a label record)", BAD_INPUT)
-    if lr <= 0 or epochs < 0 or batch < 1 or pos_weight <= 0:
-        raise ToolError("--lr and --pos-weight must be > 0, --epochs >= 0, --batch >= 1", BAD_INPUT)
+    if lr <= 0 or epochs < 0 or batch < 1 or pos_weight <= 0 or (clip_norm is not None and clip_norm <= 0):
+        raise ToolError("--lr, --pos-weight and --clip-norm must be > 0, --epochs >= 0, --batch >= 1", BAD_INPUT)
     torch.manual_seed(seed)
     rng = random.Random(seed)
     model.net.to(device)
@@ -265,6 +267,8 @@ def train(model: Model, examples: list, lr=1e-3, epochs=1, batch=16, pos_weight=
             loss = _loss(logits, target, pos_weight)
             optimizer.zero_grad()
             loss.backward()
+            if clip_norm is not None:
+                nn.utils.clip_grad_norm_(model.net.parameters(), clip_norm)
             optimizer.step()
             total += loss.item() * len(target)
             count += len(target)
@@ -278,7 +282,7 @@ def train(model: Model, examples: list, lr=1e-3, epochs=1, batch=16, pos_weight=
         "examples": len(examples),
         "objects": sum(len(ms) for _, ms in examples),
         "positives": int(sum(sum(ms) for _, ms in examples)),
-        "epochs": epochs, "lr": lr, "batch": batch, "pos_weight": pos_weight, "seed": seed,
+        "epochs": epochs, "lr": lr, "batch": batch, "pos_weight": pos_weight, "seed": seed, "clip_norm": clip_norm,
         "loss_before": before["loss"], "loss_after": after["loss"],
         "bce_before": before["bce"], "bce_after": after["bce"],
         "accuracy_before": before["accuracy"], "accuracy_after": after["accuracy"],

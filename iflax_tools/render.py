@@ -1,4 +1,5 @@
-"""Pictures of grid problems (MazeNamo, SokoMindPlus): an SVG or an ASCII grid, with a plan's path and steps.
+"""Pictures of grid problems (MazeNamo, containers, SokoMindPlus): an SVG or an ASCII grid, with a plan's path and
+its manipulation stages numbered in execution order (`iflax_tools.skills`), as the paper's figures do.
 
 `scene_of(task, steps)` reads the initial state into a `Scene` (cell kinds, robot, goals) and traces a plan
 over it; `to_svg(scene, scores)` and `to_ascii(scene)` draw it. Positions are ``p{row*n+col}`` with
@@ -15,9 +16,12 @@ from html import escape
 
 from .exitcodes import BAD_INPUT, ToolError
 
-GRID_DOMAINS = ("mazenamo", "sokomindplus")
+GRID_DOMAINS = ("mazenamo", "containers", "sokomindplus")
 WALL, HEAVY, LIGHT, BOX, EMPTY = "wall", "heavy", "light", "box", "empty"
-KIND_PREDICATES = (("isHeavy", HEAVY), ("isLight", LIGHT), ("isBox", BOX))  # an obstacle with none: a wall
+TALL, SHORT, BOTTLE = "tall", "short", "bottle"  # containers: tall and short containers, bottles
+# An obstacle with none of these is a wall; a later match wins (a bottle is short, and a bottle).
+KIND_PREDICATES = (("isHeavy", HEAVY), ("isLight", LIGHT), ("isBox", BOX), ("isShort", SHORT), ("isTall", TALL),
+                   ("isBottle", BOTTLE))
 HEADING_PREDICATES = {"dirIsUp": "up", "dirIsDown": "down", "dirIsLeft": "left", "dirIsRight": "right"}
 TURN = {"left": {"up": "left", "left": "down", "down": "right", "right": "up"},
         "right": {"up": "right", "right": "down", "down": "left", "left": "up"}}
@@ -29,6 +33,10 @@ TRACE = {
     "pushobstacle": {"robot": 3, "event": ("push", 1, 4)},
     "pushbox": {"robot": 3, "event": ("push", 1, 4)},
     "pickupfromground": {"event": ("pick", 1, 3)},
+    "pickuptallfromground": {"event": ("pick", 1, 3)},
+    "pickupshortfromground": {"event": ("pick", 1, 3)},
+    "sitdown": {"posture": "sitting"},
+    "standup": {"posture": "standing"},
     "pickupfromobstacle": {"event": ("pick", 1, 4)},
     "placeonground": {"event": ("place", 1, 3)},
     "placeonobstacle": {"event": ("place", 1, 4)},
@@ -37,17 +45,22 @@ TRACE = {
 }
 _ACTION_RE = re.compile(r"^(\w+?)when(up|down|left|right)$")
 
-ASCII = {WALL: "#", HEAVY: "H", LIGHT: "l", BOX: "B", EMPTY: "."}
+ASCII = {WALL: "#", HEAVY: "H", LIGHT: "l", BOX: "B", EMPTY: ".", TALL: "T", SHORT: "s", BOTTLE: "b"}
 ASCII_ROBOT = {"up": "^", "down": "v", "left": "<", "right": ">", None: "R"}
 ASCII_STACK, ASCII_GOAL, ASCII_BOX_GOAL, ASCII_BOX_ON_GOAL, ASCII_PATH = "&", "G", "x", "*", "+"
 ASCII_LEGEND = ("# wall  H heavy  l light  & light on heavy  B box  ^v<> robot (R: no heading)  "
                 "G robot goal  x box goal  * box on its goal  + plan path")
+ASCII_LEGEND_CONTAINERS = ("# wall  H heavy box  T tall container  s short container  b bottle  & bottle on a box or "
+                           "container  ^v<> robot  G robot goal  x object goal  + plan path")
 
 CELL = 32  # SVG pixels per cell
 COLOURS = {WALL: "#3b3b3b", HEAVY: "#8c5a2b", LIGHT: "#e8b04a", BOX: "#c98b3c", EMPTY: "#ffffff",
+           TALL: "#2a7f9e", SHORT: "#7fc6dc", BOTTLE: "#d64f8c",
            "grid": "#d0d0d0", "robot": "#1f5fbf", "goal": "#2e9d3a", "path": "#1f5fbf", "step": "#c0392b",
            "used": "#7b2cbf"}
 STEP_COLOURS = {"push": "#c0392b", "pick": "#8e44ad", "place": "#16a085"}
+# Stage badges cycle through these, so consecutive stages differ in colour.
+STAGE_COLOURS = ("#c0392b", "#8e44ad", "#16a085", "#d35400", "#2c3e50", "#27ae60", "#b7950b", "#1f618d")
 SCORE_LOW, SCORE_HIGH = (255, 247, 236), (179, 0, 0)  # white-orange to dark red
 
 
@@ -66,10 +79,12 @@ class Scene:
     heading: str | None
     robot_goal: int | None
     box_goals: dict  # cell -> box name
+    posture: str | None = None  # containers: standing | sitting
     path: list = field(default_factory=list)  # robot cells along the plan, start included
-    events: list = field(default_factory=list)  # (plan step number, kind, object, from cell, to cell)
+    events: list = field(default_factory=list)  # (plan step number, kind, object, from cell, to cell, stage)
     final_robot: int | None = None
     final_heading: str | None = None
+    final_posture: str | None = None
     used: set = field(default_factory=set)  # objects named by the plan's steps
 
     def pos(self, cell: int) -> str:
@@ -122,16 +137,26 @@ def scene_of(task, steps=None) -> Scene:
             robot_goal = _cell_of(atom[2], n)
         elif atom[0] == "oAt":
             box_goals[_cell_of(atom[2], n)] = atom[1]
+        elif atom[0] == "upon" and atom[2] in at:
+            box_goals[at[atom[2]]] = f"{atom[1]} on {atom[2]}"
+    posture = next((p for p in ("standing", "sitting") if facts.get(p)), None)
     scene = Scene(dom, task.name, n, kinds, stacked, objects_at, robot, robot_name, heading, robot_goal,
-                  box_goals)
+                  box_goals, posture)
     if steps:
         _trace(scene, task, steps)
     return scene
 
 
 def _trace(scene: Scene, task, steps) -> None:
-    """Follow the plan: the robot's cells, its heading, and the numbered push/pick/place events."""
-    cell, heading = scene.robot, scene.heading
+    """Follow the plan: the robot's cells, its heading and posture, and the push/pick/place events with the
+    stage each belongs to."""
+    from .skills import plan_skills
+
+    stage_of = {}
+    if scene.domain != "sokomindplus":
+        for skill in plan_skills(list(steps)):
+            stage_of.update({number: skill["stage"] for number in skill["steps"]})
+    cell, heading, posture = scene.robot, scene.heading, scene.posture
     scene.path = [cell]
     for number, line in enumerate(steps, 1):
         words = line.strip("()").split()
@@ -149,15 +174,17 @@ def _trace(scene: Scene, task, steps) -> None:
         try:
             if "turn" in rule and heading:
                 heading = TURN[rule["turn"]][heading]
+            posture = rule.get("posture", posture)
             if "event" in rule:
                 kind, obj, to = rule["event"]
-                scene.events.append((number, kind, args[obj], cell, _cell_of(args[to], scene.n)))
+                scene.events.append((number, kind, args[obj], cell, _cell_of(args[to], scene.n),
+                                     stage_of.get(number, number)))
             if "robot" in rule:
                 cell = _cell_of(args[rule["robot"]], scene.n)
                 scene.path.append(cell)
         except IndexError:
             raise ToolError(f"plan step {number} has too few arguments: {line}", BAD_INPUT) from None
-    scene.final_robot, scene.final_heading = cell, heading
+    scene.final_robot, scene.final_heading, scene.final_posture = cell, heading, posture
 
 
 # ---------------------------------------------------------------- ASCII
@@ -189,11 +216,15 @@ def ascii_chars(scene: Scene) -> list:
 def to_ascii(scene: Scene) -> str:
     """Return the grid (cells separated by spaces), a legend line, and the numbered plan steps if traced."""
     lines = [" ".join(row) for row in ascii_chars(scene)]
-    lines.append(ASCII_LEGEND)
+    lines.append(ASCII_LEGEND_CONTAINERS if scene.domain == "containers" else ASCII_LEGEND)
+    if scene.posture:
+        lines.append(f"robot {scene.posture}" + (f", {scene.final_posture} at the end" if scene.path else ""))
     if scene.path:
-        lines.append(f"plan: {len(scene.path) - 1} moves, {len(scene.events)} push/pick/place steps")
-        for number, kind, obj, frm, to in scene.events:
-            lines.append(f"  {number:>3}. {kind} {obj} at {scene.pos(to)} (robot at {scene.pos(frm)})")
+        lines.append(f"plan: {len(scene.path) - 1} moves, {len(scene.events)} push/pick/place steps, "
+                     f"{len({e[5] for e in scene.events})} stages")
+        for number, kind, obj, frm, to, stage in scene.events:
+            lines.append(f"  stage {stage:>2}, step {number:>3}: {kind} {obj} at {scene.pos(to)} "
+                         f"(robot at {scene.pos(frm)})")
     return "\n".join(lines) + "\n"
 
 
@@ -280,7 +311,7 @@ def to_svg(scene: Scene, scores: dict | None = None) -> str:
 
 def _object_shape(scene: Scene, cell: int, obj: str, kind: str, depth: int, scored) -> str:
     r, c = divmod(cell, scene.n)
-    inset = {WALL: 0, HEAVY: 3, LIGHT: 7, BOX: 4}[kind] + depth * 5
+    inset = min(11, {WALL: 0, HEAVY: 3, LIGHT: 7, BOX: 4, TALL: 5, SHORT: 8, BOTTLE: 10}[kind] + depth * 5)
     if scored is not None:
         inset = max(inset, 4) + depth * 2  # leave the cell's own score colour visible around the object
     x, y, w = c * CELL + inset, r * CELL + inset, CELL - 2 * inset
@@ -316,22 +347,28 @@ def _plan_shapes(scene: Scene) -> list:
               f'stroke-width="3" stroke-linejoin="round" stroke-linecap="round" opacity="0.6"/>']
     if scene.final_robot is not None and scene.final_robot != scene.robot:
         shapes.append(_robot_shape(scene, scene.final_robot, scene.final_heading, "robot-final", 0.45))
-    for number, kind, obj, frm, to in scene.events:
+    staged = scene.domain != "sokomindplus"
+    for number, kind, obj, frm, to, stage in scene.events:
         x, y = _centre(scene, to)
         x0, y0 = _centre(scene, frm)
         # the badge sits between the robot and the target cell, so steps on one cell stay apart
         bx, by = (x + x0) / 2, (y + y0) / 2
-        colour = STEP_COLOURS[kind]
-        shapes.append(f'<g class="step {kind}">{_title(f"step {number}: {kind} {obj}")}'
+        colour = STAGE_COLOURS[(stage - 1) % len(STAGE_COLOURS)] if staged else STEP_COLOURS[kind]
+        label = stage if staged else number
+        shapes.append(f'<g class="step {kind}">{_title(f"stage {stage}, step {number}: {kind} {obj}")}'
                       f'<circle cx="{bx:g}" cy="{by:g}" r="8" fill="{colour}"/>'
                       f'<text x="{bx:g}" y="{by + 3.5:g}" font-size="10" text-anchor="middle" '
-                      f'fill="#ffffff">{number}</text></g>')
+                      f'fill="#ffffff">{label}</text></g>')
     return shapes
 
 
 def _legend(scene: Scene, top: int, scored: bool) -> str:
     parts = ["walls dark", "heavy brown", "light yellow", "goal green", "path blue",
-             "steps: push red, pick purple, place teal"]
+             "numbers: stages in execution order (one object each)"]
+    if scene.domain == "containers":
+        parts = ["walls dark", "heavy boxes brown", "tall containers blue", "short containers light blue",
+                 "bottles pink", "goal green", "path blue", "numbers: stages in execution order",
+                 f"robot {scene.posture or 'standing'}"]
     if scene.domain == "sokomindplus":
         parts = ["walls dark", "boxes", "box goals ×", "path blue", "push steps red"]
     if scored:

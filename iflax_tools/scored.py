@@ -1,7 +1,8 @@
 """Read what `expand` and `plan3r` plan: a scored graph record (JSON line) or a plain PDDL problem.
 
 Of a record only ``problem``, ``domain``, ``objects``, ``scores`` and ``goal_objects`` are used
-(plus ``scoring_time`` when present); the task itself is re-read from the problem path.
+(plus ``scoring_time`` when present); the task itself is re-read from the problem path, or parsed from the
+record's ``problem_text`` when `pddl2graph` read the problem from stdin.
 """
 
 from __future__ import annotations
@@ -50,7 +51,12 @@ def from_record(rec: dict, domain=None, require_scores: bool = False) -> Scored:
     """Return the scored task of a graph record; a ToolError for a malformed or score-less one."""
     if not isinstance(rec, dict) or not isinstance(rec.get("problem"), str) or not rec["problem"]:
         raise ToolError('record has no "problem" field naming a file', BAD_INPUT)
-    task = load_task(rec["problem"], domain or rec.get("domain"))
+    text = rec.get("problem_text")
+    if isinstance(text, str) and text.strip():
+        dom = load_domain(find_domain(rec["problem"], text, domain or rec.get("domain")))
+        task = parse_task(text, dom, rec["problem"])
+    else:
+        task = load_task(rec["problem"], domain or rec.get("domain"))
     if "scores" not in rec:
         if require_scores:
             raise ToolError("record has no scores: run it through 'score' first", BAD_INPUT)

@@ -11,6 +11,8 @@ from iflax_tools.tools.curves import main as curves_cmd
 from iflax_tools.tools.epoch_metrics import main as epoch_cmd
 from iflax_tools.tools.tables import main as tables_cmd
 
+from conftest import ROOT
+
 
 def report(status="solved", stage="expansion", t=1.0, budget=5.0, osr=0.1, ev=100, nec=50):
     return {"status": status, "stage": stage, "wall_time": t, "budget": budget,
@@ -61,8 +63,27 @@ def test_collect_and_tables(tmp_path):
     res = CliRunner().invoke(tables_cmd, [str(rows)])
     assert res.exit_code == 0, res.output
     text = res.stdout
-    assert "| 10x10-easy | 5 | 2 | 1.000 | 5.00 | 0.000 | 1.00 |" in text  # LAMA before iFlax
+    assert "| 10x10-easy | 5 | 2 | 1.000 | 5.00 | – | 0.000 | 1.00 | – |" in text  # LAMA before iFlax; no E2E
     assert "| Repair | 0 | 2 |" in text and "| Unsolved | 2 | 0 |" in text
+
+
+def test_seeds_give_mean_and_spread_and_end_to_end_time_is_averaged(tmp_path):
+    """Reports of method@sN are seed N of that method; a table cell is then mean ± SD over its seeds."""
+    root = tmp_path / "reports" / "10x10_hard"
+    for folder, solved in (("lama", 0), ("iflax", 2), ("iflax@s1", 1), ("iflax@s2", 0)):
+        (root / folder).mkdir(parents=True)
+        for i in range(2):
+            rep = report(status="solved" if i < solved else "unsolved", stage="expansion" if i < solved else "none")
+            rep["end_to_end_time"] = 2.0 + i
+            (root / folder / f"t{i}.json").write_text(json.dumps(rep))
+    rows = tmp_path / "rows.jsonl"
+    assert CliRunner().invoke(collect_cmd, [str(tmp_path / "reports"), "-o", str(rows)]).exit_code == 0
+    lines = [json.loads(x) for x in rows.read_text().splitlines()]
+    assert sorted({(r["method"], r["seed"]) for r in lines}) == [("iflax", 0), ("iflax", 1), ("iflax", 2), ("lama", 0)]
+    text = CliRunner().invoke(tables_cmd, [str(rows)]).stdout
+    # iFlax FR per seed 0, 0.5, 1 -> 0.500 ± 0.500; WPT 1, 3, 5 -> 3.00 ± 2.00; E2E 2.5 on every seed.
+    assert "| 10x10_hard | 5 | 2 | 1.000 | 5.00 | 2.50 | 0.500 ± 0.500 | 3.00 ± 2.00 | 2.50 ± 0.00 |" in text
+    assert "iFlax (3 seeds) FR" in text and "| Total | 2 | 6 |" in text
 
 
 def test_epoch_metrics_and_curves(tmp_path):
@@ -89,3 +110,20 @@ def test_empty_inputs_are_errors(tmp_path):
     res = CliRunner().invoke(collect_cmd, [str(tmp_path)])
     assert res.exit_code == 40 and "no reports" in res.stderr
     assert CliRunner().invoke(epoch_cmd, []).exit_code == 40
+
+
+def test_tables_set_the_papers_numbers_beside_ours(tmp_path):
+    root = tmp_path / "reports" / "10x10_hard"
+    for folder, solved in (("lama", 0), ("iflax", 1)):
+        (root / folder).mkdir(parents=True)
+        for i in range(2):
+            ok = i < solved
+            (root / folder / f"t{i}.json").write_text(json.dumps(report(status="solved" if ok else "unsolved",
+                                                                         stage="expansion" if ok else "none")))
+    rows = tmp_path / "rows.jsonl"
+    assert CliRunner().invoke(collect_cmd, [str(tmp_path / "reports"), "-o", str(rows)]).exit_code == 0
+    res = CliRunner().invoke(tables_cmd, [str(rows), "--paper", str(ROOT / "data" / "paper" / "results.jsonl")])
+    assert res.exit_code == 0, res.output
+    # ours: LAMA fails both (WPT 5.00), iFlax one (WPT (1 + 5) / 2); the paper: 0.250 / 4.27 and 0.035 / 1.04
+    assert "| 10x10_hard | 1.000 / 0.250 | 5.00 / 4.27 | 0.500 / 0.035 | 3.00 / 1.04 |" in res.stdout
+    assert "| *Average over these sets* (WPT as % of budget) | 1.000 / 0.250 | 100.0 % / 85.4 % |" in res.stdout

@@ -1,6 +1,7 @@
 """plan3r on real mazes with the real planner: expansion, each 3R outcome, deploy clean-up, train choice, inputs."""
 
 import json
+import subprocess
 
 import pytest
 from click.testing import CliRunner
@@ -11,7 +12,7 @@ from iflax_tools.planner import parse_plan
 from iflax_tools.tools.plan3r import main
 from iflax_tools.validator import validate
 
-from conftest import TEST_DATA, fd_processes_of, published_problems, requires_shared, run_tool
+from conftest import ROOT, TEST_DATA, fd_processes_of, published_problems, requires_shared, run_tool
 from lower_records import plan_based_record, uniform_record
 
 MAZE = TEST_DATA / "lower" / "maze3x3.pddl"
@@ -167,3 +168,17 @@ def test_malformed_records_are_bad_input(tmp_path):
     assert result.exit_code == exitcodes.BAD_INPUT and "same length" in result.output
     result = CliRunner().invoke(main, ["-"], input="{not json\n")
     assert result.exit_code == exitcodes.BAD_INPUT and "not JSON" in result.output
+
+
+def test_clock_start_adds_the_end_to_end_time_of_the_users_pipeline(tmp_path):
+    """`--clock-start T` (the shell's time before `pddl2graph`) gives end_to_end_time: the whole pipeline's wall
+    time, so it covers the planner's clock (wall_time) and everything before plan3r started."""
+    report = tmp_path / "r.json"
+    cmd = (f"start=$(date +%s.%N); sleep 0.3; {ROOT}/bin/pddl2graph {MAZE} | {ROOT}/bin/score "
+           f"| {ROOT}/bin/plan3r --budget 30 --ssp --clock-start $start --report {report} > /dev/null")
+    subprocess.run(["bash", "-o", "pipefail", "-c", cmd], check=True, capture_output=True, timeout=120)
+    info = json.loads(report.read_text())
+    assert info["status"] == "solved" and info["ssp_time"] > 0
+    assert info["end_to_end_time"] >= info["wall_time"] + 0.3  # the sleep happened before the pipeline's tools
+    res = CliRunner().invoke(main, ["--out-dir", str(tmp_path / "d"), "--clock-start", "0", str(MAZE)])
+    assert res.exit_code == exitcodes.BAD_INPUT and "--clock-start" in res.stderr

@@ -68,20 +68,27 @@ def test_ascii_grid_matches_the_problem(maze):
             assert ch == expected[kind], (i, kind, ch)
 
 
-def test_plan_overlay_draws_the_path_and_numbered_steps(maze):
+def test_plan_overlay_draws_the_path_and_numbered_stages(maze):
+    """Every push/pick/place gets a badge numbered by its stage: consecutive steps on one object share one,
+    and the next object's steps the next number (the paper's figures number the stages so)."""
     problem, _, plan_file, steps = maze
     events = [n for n, s in enumerate(steps, 1) if s.split()[0].strip("(").startswith(("push", "pick", "place"))]
+    stages, last = [], None
+    for n in events:
+        obj = steps[n - 1].strip("()").split()[2]  # (action r OBJECT ...)
+        stages.append((stages[-1] if stages else 0) + (obj != last))
+        last = obj
     moves = sum(s.startswith(("(moveforward", "(push")) for s in steps)
     res = run_tool("render", problem, "--plan", plan_file)
     assert res.returncode == 0, res.stderr
     count, root = classes(res.stdout)
     assert sum(v for k, v in count.items() if k.startswith("step ")) == len(events)
     numbers = [int(g.find(f"{SVG}text").text) for g in root.iter(f"{SVG}g") if g.get("class", "").startswith("step")]
-    assert numbers == events
+    assert numbers == stages
     (path,) = [e for e in root.iter(f"{SVG}polyline") if e.get("class") == "path"]
     assert len(path.get("points").split()) == moves + 1
     text = invoke(problem, "--plan", plan_file, "--ascii").stdout
-    assert f"plan: {moves} moves, {len(events)} push/pick/place steps" in text
+    assert f"plan: {moves} moves, {len(events)} push/pick/place steps, {len(set(stages))} stages" in text
 
 
 def test_scores_colour_cells_and_mark_the_plan_objects(maze, tmp_path):
@@ -133,7 +140,7 @@ def test_published_problems_render(split):
 def test_another_domain_is_one_line_and_exit_40():
     res = run_tool("render", "--domain", TEST_DATA / "pigeons-domain.pddl", TEST_DATA / "pigeons-3.pddl")
     assert res.returncode == BAD_INPUT and res.stdout == ""
-    assert res.stderr.strip() == "render: render draws grid domains (mazenamo, sokomindplus), not 'pigeons'"
+    assert res.stderr.strip() == "render: render draws grid domains (mazenamo, containers, sokomindplus), not 'pigeons'"
 
 
 def test_bad_plan_and_no_partial_file(maze, tmp_path):

@@ -199,3 +199,20 @@ def test_fifty_epochs_halve_the_loss_and_recall_positives(tmp_path, maze_pairs):
             positives += y
             hits += y and s >= 0.5
     assert hits / positives == pytest.approx(m["recall_after"], abs=1e-6)
+
+
+def test_clip_norm_caps_the_gradient_and_is_recorded(tmp_path, tiny_set):
+    """With --clip-norm the steps differ from unclipped ones (a tiny cap makes every step's gradient that short,
+    which Adam's moments then see), the cap is in the metrics and the model's history, and a cap <= 0 is refused."""
+    model = init_model(tmp_path / "m.npz")
+    args = ("--epochs", 3, "--batch", 4, "--lr", 0.01, tiny_set)
+    plain = train("-m", model, "-o", tmp_path / "plain.npz", *args)
+    clipped = train("-m", model, "-o", tmp_path / "clipped.npz", "--clip-norm", 1e-3, *args)
+    assert plain.exit_code == 0 and clipped.exit_code == 0, clipped.output
+    assert metrics_of(clipped)["clip_norm"] == 1e-3 and metrics_of(plain)["clip_norm"] is None
+    a, b = (model_file.read(tmp_path / f"{n}.npz") for n in ("plain", "clipped"))
+    assert max(np.abs(a.weights[k] - b.weights[k]).max() for k in a.weights) > 1e-4
+    assert b.history[-1]["clip_norm"] == 1e-3
+    refused = train("-m", model, "-o", tmp_path / "x.npz", "--clip-norm", 0, tiny_set)
+    assert refused.exit_code == BAD_INPUT and "--clip-norm" in refused.stderr
+    assert not (tmp_path / "x.npz").exists()

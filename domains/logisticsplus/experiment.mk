@@ -27,3 +27,6 @@ PUB_FAMILY := difficultlogistics
 PUB_SETS := train
 PUB_VAL_TASKS := $(foreach i,$(shell seq 0 4 199),train/difficultlogistics_problem_$(i))
 LEVERS_ALL := shipped base pub pub-k8 pub-k16
+# The published test split (make eval, TESTS=published): NAME:BUDGET, the paper's budget.
+PUB_TEST_SETS := test:30
+PUB_RULES_SET := test

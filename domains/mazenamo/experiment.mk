@@ -33,7 +33,7 @@ PUB_VAL_TASKS := $(foreach i,$(shell seq 300 4 499),10x10_train/mazenamo_problem
 # epochs); `previous` is the model shipped before (the same settings, bilevel labels; git revision PREVIOUS_REV),
 # `shipped` and `shipped-offline` the committed iFlax and Flax scorers.
 PREVIOUS_REV := 6444d87
-LEVERS_ALL := previous shipped shipped-offline base pub8 pub10 mix opt need k8 k16 h32 k32 pw1 pw3 pw30 k16-pw3-pub8 k16-pub8 k16-pw3 k16-pub10
+LEVERS_ALL := previous shipped shipped-offline base pub8 pub10 mix opt need k8 k16 h32 k32 pw1 pw3 pw30 k16-pw3-pub8 k16-pub8 k16-pw3 k16-pub10 k16-clip k16-lr3
 LEVER_DATA_pub8 := lama-8x8_train
 LEVER_DATA_pub10 := lama-10x10_train
 LEVER_DATA_mix := lama-8x8_train lama-10x10_train
@@ -56,6 +56,11 @@ LEVER_NET_k16-pw3 := h16-k16
 LEVER_TRAIN_k16-pw3 := $(LEVER_TRAIN_pw3)
 LEVER_DATA_k16-pub10 := lama-10x10_train
 LEVER_NET_k16-pub10 := h16-k16
+# K = 16 trained with loss spikes at lr 1e-3: a cap on the gradient norm, or a smaller step.
+LEVER_NET_k16-clip := h16-k16
+LEVER_TRAIN_k16-clip = $(TRAIN_ARGS) --clip-norm 1 --epochs 300 --seed 0
+LEVER_NET_k16-lr3 := h16-k16
+LEVER_TRAIN_k16-lr3 := --pos-weight 10 --lr 3e-4 --batch 16 --epochs 300 --seed 0
 # Seed repeats (initial weights and epoch shuffles): how much of a lever's effect is training noise.
 LEVER_NET_base-s1 := h16-k3-s1
 LEVER_TRAIN_base-s1 = $(TRAIN_ARGS) --epochs 300 --seed 1
@@ -68,6 +73,9 @@ LEVER_TRAIN_k16-s2 = $(TRAIN_ARGS) --epochs 300 --seed 2
 # The shipped scorers (make train / make offline with these): the defaults (our generated 8x8 training set,
 # positive weight 10) with K = 16 message-passing rounds; see docs/results.md "Scorer levers".
 SHIP_ARGS := INIT_ARGS="--steps 16"
-# make dev-eval: the published 10x10 hard and expert test mazes (../shared/benchmarks/flax/test/mazenamo), 5 s.
-DEV_SETS := 10x10_hard 10x10_expert
-DEV_BUDGET := 5
+# The published test splits (make eval, TESTS=published): NAME:BUDGET, the paper's budgets; the relaxation-rule
+# ablation on 15x15 expert, as the paper's.
+PUB_TEST_SETS := $(foreach lv,easy medium hard expert,10x10_$(lv):5 12x12_$(lv):20 15x15_$(lv):40)
+PUB_RULES_SET := 15x15_expert
+# make speed-ratio: the easy sets on which the paper's LAMA solves everything (its WPT is then its mean time).
+PUB_SPEED_SETS := 10x10_easy 12x12_easy

@@ -24,3 +24,6 @@ PUB_FAMILY := sokomindplus
 PUB_SETS := train
 PUB_VAL_TASKS := $(foreach i,$(shell seq 0 4 199),train/sokomindplus_problem_$(i))
 LEVERS_ALL := shipped base pub pub-k8 pub-k16
+# The published test splits (make eval, TESTS=published): NAME:BUDGET, the paper's budgets.
+PUB_TEST_SETS := test_15x15:10 test_18x18:40 test_20x20:60
+PUB_RULES_SET := test_20x20

@@ -6,6 +6,7 @@ TOOLS = {
     "gen-maze": "gen_maze",
     "gen-soko": "gen_soko",
     "gen-logistics": "gen_logistics",
+    "gen-containers": "gen_containers",
     "render": "render",
     "pddl2graph": "pddl2graph",
     "score": "score",
@@ -21,4 +22,6 @@ TOOLS = {
     "tables": "tables",
     "curves": "curves",
     "coverage": "coverage",
+    "scene2pddl": "scene2pddl",
+    "plan2skills": "plan2skills",
 }

@@ -1,4 +1,7 @@
-"""`collect-results`: flatten evaluation reports ROOT/<set>/<method>/<task>.json into result rows (JSON lines)."""
+"""`collect-results`: flatten evaluation reports ROOT/<set>/<method>[@sN]/<task>.json into result rows (JSON lines).
+
+A method folder `iflax@s2` holds the reports of the method `iflax` with the scorer of seed 2; a plain `iflax`
+is seed 0 (and a method without a scorer, such as LAMA, has only that)."""
 
 import json
 from pathlib import Path
@@ -8,8 +11,8 @@ import click
 from ..cli import emit, tool
 from ..exitcodes import BAD_INPUT, ToolError
 
-ROW_FIELDS = ("status", "stage", "wall_time", "planning_time", "scoring_time", "budget", "selection_ratio", "evaluated",
-              "ssp_evaluated_necessary", "plan_length")
+ROW_FIELDS = ("status", "stage", "wall_time", "planning_time", "scoring_time", "end_to_end_time", "budget",
+              "selection_ratio", "evaluated", "ssp_evaluated_necessary", "plan_length")
 
 
 def _manifest_rows(manifests: Path, set_name: str) -> dict:
@@ -34,14 +37,16 @@ def main(root, manifests, sets, methods, output):
     keep_methods = methods.split() if methods else None
     rows = []
     for path in sorted(Path(root).glob("*/*/*.json")):
-        set_name, method, task = path.parent.parent.name, path.parent.name, path.stem
+        set_name, task = path.parent.parent.name, path.stem
+        method, _, seed = path.parent.name.partition("@s")
         if (keep_sets and set_name not in keep_sets) or (keep_methods and method not in keep_methods):
             continue
         try:
             report = json.loads(path.read_text())
         except json.JSONDecodeError:
             raise ToolError(f"malformed report {path}", BAD_INPUT) from None
-        row = {"set": set_name, "method": method, "task": task, **{k: report.get(k) for k in ROW_FIELDS}}
+        row = {"set": set_name, "method": method, "seed": int(seed or 0), "task": task,
+               **{k: report.get(k) for k in ROW_FIELDS}}
         if manifests:
             info = _manifest_rows(Path(manifests), set_name).get(task, {})
             row["full_time"] = info.get("time", info.get("full_time"))
@@ -49,7 +54,7 @@ def main(root, manifests, sets, methods, output):
     if not rows:
         raise ToolError(f"no reports under {root}", BAD_INPUT)
     order = {m: i for i, m in enumerate(keep_methods or [])}
-    rows.sort(key=lambda r: (r["set"], order.get(r["method"], len(order)), r["method"], r["task"]))
+    rows.sort(key=lambda r: (r["set"], order.get(r["method"], len(order)), r["method"], r["seed"], r["task"]))
     emit("".join(json.dumps(r, sort_keys=True) + "\n" for r in rows), output)
 
 

@@ -9,12 +9,19 @@ from ..pddl_task import load_task
 
 @click.command(name="pddl2graph")
 @domain_option
-@click.argument("problems", nargs=-1, required=True, type=click.Path(allow_dash=True))
+@click.argument("problems", nargs=-1, type=click.Path(allow_dash=True))
 @output_option
 @tool
 def main(problems, domain, output):
-    """Write the graph record of each PROBLEM ('-' for stdin) as one JSON line."""
-    lines = [dumps(task_to_graph(load_task(p, domain))) for p in problems]
+    """Write the graph record of each PROBLEM ('-' or none: stdin) as one JSON line. A problem read from stdin
+    travels in its record ("problem_text"), so the tools down the pipe plan the same problem without a file."""
+    lines = []
+    for p in problems or ("-",):
+        task = load_task(p, domain)
+        record = task_to_graph(task)
+        if task.path == "-":
+            record["problem_text"] = task.to_pddl()
+        lines.append(dumps(record))
     emit("".join(lines), output)
 
 

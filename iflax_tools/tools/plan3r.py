@@ -53,14 +53,17 @@ Methods: {METHOD_HELP}. Budgets: T1 = share x B (iflax 0.5, flax 1/6, ploi 1), T
 @click.option("--fallback-full", is_flag=True, help="When every stage fails, plan the full problem in the time left.")
 @click.option("--ssp", is_flag=True, help="After success, re-plan on the plan's objects only (ssp_evaluated_necessary).")
 @click.option("--report", type=click.Path(dir_okay=False), default=None, help="Write the JSON plan report here.")
+@click.option("--clock-start", type=float, default=None,
+              help="Unix time at which the user's pipeline began (`date +%s.%N` before `pddl2graph`): the report "
+                   "adds end_to_end_time, the wall seconds from then to the report (any --ssp re-plan left out).")
 @click.option("--out-dir", type=click.Path(file_okay=False), default=None,
               help="Plan every record of the input: DIR/<stem>.plan and DIR/<stem>.json; done ones are skipped.")
 @click.option("--jobs", type=int, default=1, show_default=True, help="With --out-dir: problems planned at once.")
 @engine_option
 @output_option
 @tool
-def main(records, domain, method, budget, t1, t2, q_max, gamma, rule, mode, fallback_full, ssp, report, out_dir,
-         jobs, engine, output):
+def main(records, domain, method, budget, t1, t2, q_max, gamma, rule, mode, fallback_full, ssp, report, clock_start,
+         out_dir, jobs, engine, output):
     check_schedule(budget, q_max, gamma, t1, t2)
     if jobs < 1:
         raise ToolError(f"--jobs must be >= 1, got {jobs}", BAD_INPUT)
@@ -74,14 +77,16 @@ def main(records, domain, method, budget, t1, t2, q_max, gamma, rule, mode, fall
             info, code, problem = plan_one(from_text(text, records, domain), settings, started, log)
             if info["status"] == "solved":
                 emit(format_plan(info["plan"]), output)
+            if clock_start is not None:
+                info["end_to_end_time"] = round(time.time() - clock_start - info.get("ssp_time", 0.0), 3)
             if report:
                 write_json(info, report)
             if code != exitcodes.OK:
                 raise ToolError(f"{info['status']} (method {info['method']}, stage {info['stage']}): {problem}", code)
             return
         raise ToolError(f"{records}: {lines} records; plan a stream with --out-dir DIR", BAD_INPUT)
-    if output or report:
-        raise ToolError("--out-dir writes DIR/<stem>.plan and .json: drop -o and --report", BAD_INPUT)
+    if output or report or clock_start is not None:
+        raise ToolError("--out-dir writes DIR/<stem>.plan and .json: drop -o, --report and --clock-start", BAD_INPUT)
     batch = stream.Batch(parse_records(text, records), out_dir, jobs)
     code = batch.run(lambda rec: plan_to_files(rec, domain, settings, out_dir, log))
     if code != exitcodes.OK:

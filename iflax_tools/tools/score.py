@@ -52,7 +52,9 @@ def main(graphs, model_path, init, domain, hidden, steps, seed, device, each_dir
     """Write GRAPHS (JSON lines, '-' for stdin) back with "scores" (one per object) and "model" added.
 
     Each record also gets "scoring_time": this call's wall time (model load included) divided by the
-    number of records, i.e. its share of one batched forward pass.
+    number of records, i.e. its share of one batched forward pass. A model of another domain scores the records
+    only when their domain declares a mapping onto it (domains/<name>/transfer.json, see domains/README.md);
+    the records then also get "transfer", the mapping file's path.
     """
     started = time.monotonic()
     if init:
@@ -73,19 +75,24 @@ def main(graphs, model_path, init, domain, hidden, steps, seed, device, each_dir
         model_path = str(path)
     from .. import model_file  # numpy: only once inputs are known good
 
+    from ..transfer import for_model
+
     model = model_file.read(model_path)
-    model_file.check_records(model, records, str(graphs))
+    inputs, mapping = for_model(records, model)  # another domain's records, through its declared mapping
+    model_file.check_records(model, inputs, str(graphs))
     if device == "cuda":
         from ..model import Model, pick_device
 
-        scores = Model.from_file(model).score(records, pick_device(device))
+        scores = Model.from_file(model).score(inputs, pick_device(device))
     else:
         from ..inference import score_records
 
-        scores = score_records(model, records)
+        scores = score_records(model, inputs)
     absolute = os.path.abspath(model_path)
     share = round((time.monotonic() - started) / len(records), 4)
-    scored = [dumps({**rec, "scores": s, "model": absolute, "scoring_time": share}) for rec, s in zip(records, scores)]
+    extra = {"transfer": mapping} if mapping else {}
+    scored = [dumps({**rec, "scores": s, "model": absolute, "scoring_time": share, **extra})
+              for rec, s in zip(records, scores)]
     if each_dir:
         for rec, line in zip(records, scored):
             atomic_write(Path(each_dir) / f"{Path(rec['problem']).stem}.json", line)

@@ -1,5 +1,7 @@
 """`tables`: render result rows (from collect-results) as the paper's Markdown tables."""
 
+import statistics
+
 import click
 
 from ..cli import emit, read_records, tool
@@ -9,6 +11,7 @@ from ..metrics import STAGES, summarize
 METHOD_NAMES = {
     "lama": "LAMA", "ploi": "PLOI", "flax": "Flax", "flax3r": "Flax3R", "iflax-no3r": "iFlax w/o 3R",
     "iflax": "iFlax", **{f"iflax-RR{i}": f"iFlax (RR{i})" for i in range(1, 6)},
+    "iflax-zeroshot": "iFlax (MazeNamo model, zero-shot)", "iflax-untrained": "iFlax (untrained model)",
 }
 
 
@@ -16,56 +19,73 @@ def _fmt(value, digits=3):
     return "–" if value is None else f"{value:.{digits}f}"
 
 
+def _cell(summaries, key, digits=3):
+    """Return one metric over the seeds' summaries: the value, or mean ± sample SD when there are several."""
+    values = [st[key] for st in summaries if st.get(key) is not None]
+    if not values:
+        return "–"
+    if len(values) == 1:
+        return _fmt(values[0], digits)
+    return f"{statistics.fmean(values):.{digits}f} ± {statistics.stdev(values):.{digits}f}"
+
+
 def _grouped(rows):
+    """Return the sets and methods in table order, and the rows of each (set, method, seed)."""
     sets, methods, groups = [], [], {}
     for r in rows:
         if r["set"] not in sets:
             sets.append(r["set"])
         if r["method"] not in methods:
             methods.append(r["method"])
-        groups.setdefault((r["set"], r["method"]), []).append(r)
+        groups.setdefault((r["set"], r["method"]), {}).setdefault(r.get("seed", 0), []).append(r)
     order = list(METHOD_NAMES)
     methods.sort(key=lambda m: (order.index(m) if m in order else len(order), m))
     return sets, methods, groups
 
 
 def render_tables(rows: list) -> str:
-    """Return Markdown tables: FR/WPT per set and method, OSR/SSP, and which stage solved each task."""
+    """Return Markdown tables: FR/WPT/end-to-end time per set and method (mean ± SD over scorer seeds), OSR/SSP,
+    and which stage solved each task."""
     sets, methods, groups = _grouped(rows)
-    stats = {key: summarize(group) for key, group in groups.items()}
-    names = [METHOD_NAMES.get(m, m) for m in methods]
-    out = ["### Failure rate (FR) and weighted planning time (WPT)", "",
-           "| Set | Budget (s) | n | " + " | ".join(f"{n} FR | {n} WPT (s)" for n in names) + " |",
-           "|---|---|---|" + "---|---|" * len(methods)]
+    stats = {key: [summarize(g) for _, g in sorted(by_seed.items())] for key, by_seed in groups.items()}
+    seeds = {m: max(len(by_seed) for (s, mm), by_seed in groups.items() if mm == m) for m in methods}
+    names = [METHOD_NAMES.get(m, m) + (f" ({seeds[m]} seeds)" if seeds[m] > 1 else "") for m in methods]
+    out = ["### Failure rate (FR), weighted planning time (WPT, the planner's clock) and end-to-end time (E2E)", "",
+           "E2E is the mean wall time of one problem through `pddl2graph | score | plan3r` (LAMA: `plan3r` on the "
+           "problem), process starts and model loading included. With several scorer seeds: mean ± SD over seeds.", "",
+           "| Set | Budget (s) | n | " + " | ".join(f"{n} FR | {n} WPT (s) | {n} E2E (s)" for n in names) + " |",
+           "|---|---|---|" + "---|---|---|" * len(methods)]
     for s in sets:
-        first = next(stats[(s, m)] for m in methods if (s, m) in stats)
+        first = next(stats[(s, m)][0] for m in methods if (s, m) in stats)
         cells = []
         for m in methods:
-            st = stats.get((s, m))
-            cells += [_fmt(st and st["failure_rate"]), _fmt(st and st["wpt"], 2)]
+            st = stats.get((s, m), [])
+            cells += [_cell(st, "failure_rate"), _cell(st, "wpt", 2), _cell(st, "end_to_end", 2)]
         out.append(f"| {s} | {_fmt(first['budget'], 0)} | {first['tasks']} | " + " | ".join(cells) + " |")
+    pooled = {m: _pooled(groups, sets, m) for m in methods}
     avg = []
     for m in methods:
         per = [stats[(s, m)] for s in sets if (s, m) in stats]
-        avg += [_fmt(sum(p["failure_rate"] for p in per) / len(per)),
-                f"{sum(p['wpt_pct'] for p in per) / len(per):.2f} %"]
+        fr = [statistics.fmean(st["failure_rate"] for st in seed_stats) for seed_stats in per]
+        pct = [statistics.fmean(st["wpt_pct"] for st in seed_stats) for seed_stats in per]
+        avg += [_fmt(statistics.fmean(fr)), f"{statistics.fmean(pct):.2f} %", ""]
     out.append("| *Average over sets* | | | " + " | ".join(avg) + " |")
-    pooled = {m: summarize([r for s in sets for r in groups.get((s, m), [])]) for m in methods}
-    n_all = max(p["tasks"] for p in pooled.values())
+    n_all = max(p[0]["tasks"] for p in pooled.values())
     out.append(f"| *All tasks pooled* | | {n_all} | " + " | ".join(
-        f"{_fmt(pooled[m]['failure_rate'])} | {pooled[m]['wpt']:.2f} ({pooled[m]['wpt_pct']:.1f} %)" for m in methods) + " |")
+        f"{_cell(pooled[m], 'failure_rate')} | {_cell(pooled[m], 'wpt', 2)} | {_cell(pooled[m], 'end_to_end', 2)}"
+        for m in methods) + " |")
     out += ["", "### Object-selection ratio (OSR, solved tasks) and SSP", "",
             "| Set | " + " | ".join(f"{n} OSR | {n} SSP" for n in names) + " |",
             "|---|" + "---|---|" * len(methods)]
     for s in sets:
         cells = []
         for m in methods:
-            st = stats.get((s, m))
-            cells += [_fmt(st and st["osr"]), _fmt(st and st["ssp"])]
+            st = stats.get((s, m), [])
+            cells += [_cell(st, "osr"), _cell(st, "ssp")]
         out.append(f"| {s} | " + " | ".join(cells) + " |")
-    out += ["", "### Which stage solved each task (all sets)", "",
-            "| Stage | " + " | ".join(names) + " |", "|---|" + "---|" * len(methods)]
-    totals = {m: summarize([r for s in sets for r in groups.get((s, m), [])]) for m in methods}
+    out += ["", "### Which stage solved each task (all sets" + (", all seeds" if max(seeds.values()) > 1 else "")
+            + ")", "", "| Stage | " + " | ".join(names) + " |", "|---|" + "---|" * len(methods)]
+    totals = {m: summarize([r for s in sets for g in groups.get((s, m), {}).values() for r in g]) for m in methods}
     out.append("| Total | " + " | ".join(str(totals[m]["tasks"]) for m in methods) + " |")
     for stage in STAGES:
         counts = [totals[m]["stages"][stage] for m in methods]
@@ -75,16 +95,66 @@ def render_tables(rows: list) -> str:
     return "\n".join(out) + "\n"
 
 
+def render_beside_paper(rows: list, paper: list) -> str:
+    """Return a Markdown table of our FR and WPT (seed means) beside the paper's, for the sets and methods that
+    both have, with the average over those sets."""
+    sets, methods, groups = _grouped(rows)
+    theirs = {(p["set"], p["method"]): p for p in paper}
+    sets = [s for s in sets if any((s, m) in theirs for m in methods)]
+    methods = [m for m in methods if any((s, m) in theirs for s in sets)]
+    if not sets:
+        return ""
+    ours = {key: [summarize(g) for g in by_seed.values()] for key, by_seed in groups.items()}
+    mean = lambda key, k: statistics.fmean(st[k] for st in ours[key]) if key in ours else None  # noqa: E731
+    out = ["### Beside the paper (ours / paper)", "",
+           "| Set | " + " | ".join(f"{METHOD_NAMES.get(m, m)} FR | {METHOD_NAMES.get(m, m)} WPT (s)" for m in methods)
+           + " |", "|---|" + "---|---|" * len(methods)]
+    for s in sets:
+        cells = []
+        for m in methods:
+            p = theirs.get((s, m))
+            cells += [f"{_fmt(mean((s, m), 'failure_rate'))} / {_fmt(p and p['fr'])}",
+                      f"{_fmt(mean((s, m), 'wpt'), 2)} / {_fmt(p and p['wpt'], 2)}"]
+        out.append(f"| {s} | " + " | ".join(cells) + " |")
+    cells = []
+    for m in methods:
+        both = [s for s in sets if (s, m) in ours and (s, m) in theirs]
+        if not both:
+            cells += ["–", "–"]
+            continue
+        cells += [f"{statistics.fmean(mean((s, m), 'failure_rate') for s in both):.3f} / "
+                  f"{statistics.fmean(theirs[(s, m)]['fr'] for s in both):.3f}",
+                  f"{statistics.fmean(mean((s, m), 'wpt_pct') for s in both):.1f} % / "
+                  f"{statistics.fmean(100 * theirs[(s, m)]['wpt'] / ours[(s, m)][0]['budget'] for s in both):.1f} %"]
+    out.append("| *Average over these sets* (WPT as % of budget) | " + " | ".join(cells) + " |")
+    return "\n".join(out) + "\n"
+
+
+def _pooled(groups, sets, method):
+    """Return one summary per seed of ``method`` over every set's tasks."""
+    by_seed = {}
+    for s in sets:
+        for seed, g in groups.get((s, method), {}).items():
+            by_seed.setdefault(seed, []).extend(g)
+    return [summarize(g) for _, g in sorted(by_seed.items())]
+
+
 @click.command(name="tables")
 @click.argument("rows_file", metavar="RESULTS", type=click.Path(allow_dash=True))
+@click.option("--paper", type=click.Path(dir_okay=False, exists=True), default=None,
+              help="The paper's numbers (JSON lines: set, method, fr, wpt; data/paper/results.jsonl) to set beside ours.")
 @click.option("-o", "--output", type=click.Path(dir_okay=False), default=None)
 @tool
-def main(rows_file, output):
+def main(rows_file, paper, output):
     """Render RESULTS (JSON lines from collect-results) as Markdown tables."""
     rows = read_records(rows_file)
     for r in rows:
         r.setdefault("budget", None)
-    emit(render_tables(rows), output)
+    text = render_tables(rows)
+    if paper:
+        beside = render_beside_paper(rows, read_records(paper))
+        text += "\n" + beside if beside else ""
+    emit(text, output)
 
 
 if __name__ == "__main__":

@@ -52,11 +52,12 @@ def pair_records(inputs) -> tuple:
 @click.option("--pos-weight", type=float, default=1.0, show_default=True,
               help="BCE weight of positive objects (1 = the paper's plain BCE; the reference code uses 10).")
 @click.option("--seed", type=int, default=0, show_default=True, help="Seed of the epoch shuffles.")
+@click.option("--clip-norm", type=float, default=None, help="Cap the gradient's L2 norm per step (default: no cap).")
 @click.option("--metrics", type=click.Path(dir_okay=False), default=None, help="Metrics JSON file (default: stderr).")
 @click.option("--device", type=click.Choice(["cpu", "cuda"]), default="cpu", show_default=True,
               help="Where to train (cuda falls back to cpu when unavailable).")
 @tool
-def main(files, model_path, output, lr, epochs, batch, pos_weight, seed, metrics, device):
+def main(files, model_path, output, lr, epochs, batch, pos_weight, seed, clip_norm, metrics, device):
     """Train on FILES (JSON lines of graph and label records, or folders of *.jsonl; '-' for stdin)."""
     pairs, lone_graphs, lone_labels = pair_records(files)
     if lone_graphs or lone_labels:
@@ -70,7 +71,7 @@ def main(files, model_path, output, lr, epochs, batch, pos_weight, seed, metrics
     check_records(model, [g for g, _ in pairs], "input")
     examples = [(g, align_mask(g, lab)) for g, lab in pairs]
     result = train(model, examples, lr=lr, epochs=epochs, batch=batch, pos_weight=pos_weight,
-                   seed=seed, device=pick_device(device))
+                   seed=seed, device=pick_device(device), clip_norm=clip_norm)
     result["skipped_graphs"], result["skipped_labels"] = lone_graphs, lone_labels
     model.save(output)
     write_json(result, metrics)

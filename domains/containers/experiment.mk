@@ -1,0 +1,27 @@
+# Containers experiment settings, read by the top-level Makefile (DOMAIN=containers): the paper's deployment study,
+# MazeNamo with more logical constraints, tested at MazeNamo's sizes and budgets (5 s 10x10, 20 s 12x12).
+GEN := gen-containers
+TRAIN_GEN := --size 8 --level easy --count 200 --seed 1
+VAL_GEN := --size 10 --level any --count 16 --seed 2
+VAL_BUDGET := 5
+TRAIN_BUDGET := 10
+# No published containers benchmark: the test sets are ours, 20 problems per size of any level (solvable within the
+# size's last band edge), as the study counts tasks per size: NAME:SIZE:LEVEL:BUDGET.
+TESTS ?= generated
+TEST_SETS := 10x10:10:any:5 12x12:12:any:20
+TEST_SEED := 100
+TEST_GROUPS :=
+test_gen = --size $(call field,2,$(1)) --level $(call field,3,$(1))
+RULES_SET := 10x10 12x12
+RULES := RR1 RR2 RR3
+# The study's scorers: MazeNamo's shipped model through domains/containers/transfer.json (zero-shot), an untrained
+# containers model, and the bilevel loop's containers model (make train DOMAIN=containers; make ship).
+SCORER_zeroshot := data/models/mazenamo.npz
+SCORER_untrained := $(RUNS)/containers-untrained.npz
+METHODS := lama:none:--method=lama iflax-zeroshot:zeroshot:--method=iflax iflax-untrained:untrained:--method=iflax \
+           iflax:bilevel:--method=iflax
+$(RUNS)/containers-untrained.npz:
+	@mkdir -p $(@D)
+	score --init --domain containers --steps 16 --seed $(SEED) -o $@
+EVAL ?= $(RUNS)/containers-eval
+EVAL_RESULT ?= $(RESULTS)/containers
