@@ -115,7 +115,9 @@ endef
 $(foreach g,$(TEST_GROUPS),$(eval $(call test_group_rule,$(g))))
 
 # --- the bilevel loop
-$(RUN)/graphs.jsonl: $(TRAIN_INPUTS)
+# Problem files are read-only inputs (order-only: `|`): the release's copy in ../shared may be re-stamped, and a
+# newer mtime must not re-plan labels or re-run finished epochs.
+$(RUN)/graphs.jsonl: | $(TRAIN_INPUTS)
 	@mkdir -p $(@D)
 	pddl2graph $(TRAIN_TASKS:%=$(TRAIN_DIR)/%.pddl) -o $@
 $(RUN)/init.npz:
@@ -176,9 +178,9 @@ ship: $(RUN)/epoch-$(SHIP_EPOCH)/model.npz
 # --- the offline baseline: fixed labels from full-problem plans, the same initial model
 offline: $(OFFLINE)/model.npz
 
-$(OFFLINE)/reports/%.json: $(TRAIN_DIR)/%.pddl
+$(OFFLINE)/reports/%.json: | $(TRAIN_DIR)/%.pddl
 	@mkdir -p $(@D) $(OFFLINE)/plans
-	plan $< --time-limit $(OFFLINE_LIMIT) --report $@ -o $(OFFLINE)/plans/$*.plan || true
+	plan $| --time-limit $(OFFLINE_LIMIT) --report $@ -o $(OFFLINE)/plans/$*.plan || true
 
 $(OFFLINE)/labels.jsonl: $(TRAIN_TASKS:%=$(OFFLINE)/reports/%.json)
 	label --skip-unsolved $^ -o $@
@@ -353,17 +355,17 @@ net_seed = $(or $(patsubst s%,%,$(word 3,$(subst -, ,$(1)))),$(SEED))
 .SECONDEXPANSION:
 # One report per training task: lama = the full problem's lama-first plan, opt = seq-opt-lmcut's (the labels of
 # the Flax release). A task not solved within the limit keeps its report (status timeout) and gives no label.
-$(PUB)/lama/%.json: $$(call set_dir,$$(call first_part,$$*,/))/$$(notdir $$*).pddl
+$(PUB)/lama/%.json: | $$(call set_dir,$$(call first_part,$$*,/))/$$(notdir $$*).pddl
 	@mkdir -p $(@D)
-	plan $< --time-limit $(LABEL_LIMIT) --report $@ -o $(@:.json=.plan) 2>/dev/null || [ -f $@ ]
-$(PUB)/opt/%.json: $$(call set_dir,$$(call first_part,$$*,/))/$$(notdir $$*).pddl
+	plan $| --time-limit $(LABEL_LIMIT) --report $@ -o $(@:.json=.plan) 2>/dev/null || [ -f $@ ]
+$(PUB)/opt/%.json: | $$(call set_dir,$$(call first_part,$$*,/))/$$(notdir $$*).pddl
 	@mkdir -p $(@D)
-	plan $< --alias seq-opt-lmcut --memory-limit 4000 --time-limit $(OPT_LIMIT) --report $@ \
+	plan $| --alias seq-opt-lmcut --memory-limit 4000 --time-limit $(OPT_LIMIT) --report $@ \
 	  -o $(@:.json=.plan) 2>/dev/null || [ -f $@ ]
 
-$(PUB)/graphs/val.jsonl: $$(foreach t,$$(PUB_VAL_TASKS),$$(call set_dir,$$(call first_part,$$(t),/))/$$(notdir $$(t)).pddl)
+$(PUB)/graphs/val.jsonl: | $$(foreach t,$$(PUB_VAL_TASKS),$$(call set_dir,$$(call first_part,$$(t),/))/$$(notdir $$(t)).pddl)
 	@mkdir -p $(@D)
-	pddl2graph $^ -o $@
+	pddl2graph $| -o $@
 $(PUB)/graphs/%.jsonl:
 	@mkdir -p $(@D)
 	pddl2graph $(foreach t,$(call set_tasks,$*),$(call set_dir,$*)/$(t).pddl) -o $@
