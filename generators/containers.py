@@ -18,7 +18,7 @@ from iflax_tools.scene import BOTTLE, HEADINGS, HEAVY, SHORT, TALL, Scene, Thing
 
 DOMAIN_NAME = "containers"
 DOMAIN_PATH = DOMAINS_DIR / "containers" / "domain.pddl"
-SIZES = (10, 12)
+SIZES = (8, 10, 12)  # 8: the training set (easy 8x8, as MazeNamo's); 10 and 12: the test sets
 WALL, EMPTY = mazenamo.WALL, mazenamo.EMPTY
 CELL_PROBABILITIES = ((WALL, 0.20), (HEAVY, 0.10), (TALL, 0.06), (SHORT, 0.05), (BOTTLE, 0.04))
 BOTTLE_ON_BOX = 0.2

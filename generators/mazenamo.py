@@ -16,6 +16,7 @@ import random
 
 from iflax_tools.exitcodes import BAD_INPUT, ToolError
 from iflax_tools.pddl_task import DOMAINS_DIR
+from iflax_tools.scene import adjacency_facts
 
 DOMAIN_NAME = "mazenamo"
 DOMAIN_PATH = DOMAINS_DIR / "mazenamo" / "domain.pddl"
@@ -92,15 +93,7 @@ def to_pddl(size: int, cells: list, robot: int, heading: str, goal: int) -> str:
                           f"(onGround {o})", f"(clear {o})"]
         else:
             facts.append(f"(posEmpty p{i})")
-        row, col = divmod(i, size)
-        if row < size - 1:
-            facts.append(f"(upTo p{i} p{i + size})")
-        if row > 0:
-            facts.append(f"(downTo p{i} p{i - size})")
-        if col < size - 1:
-            facts.append(f"(leftTo p{i} p{i + 1})")
-        if col > 0:
-            facts.append(f"(rightTo p{i} p{i - 1})")
+        facts += adjacency_facts(i, size)
     lines = ["(define (problem mazenamo_problem)", f"    (:domain {DOMAIN_NAME})", "    (:objects"]
     lines += [f"\t\t{o}" for o in objects]
     lines += ["    )", "    (:init"]

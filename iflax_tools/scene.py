@@ -204,6 +204,21 @@ def _check_reachable(scene: Scene, by_name: dict) -> None:
         _fail(f"goal cell {list(divmod(cell, n))} is unreachable: walls close it off from the robot")
 
 
+def adjacency_facts(i: int, n: int) -> list:
+    """Return the MazeNamo-style neighbour facts of cell ``i`` of an n x n grid: (upTo a b) when a is above b, etc."""
+    row, col = divmod(i, n)
+    facts = []
+    if row < n - 1:
+        facts.append(f"(upTo p{i} p{i + n})")
+    if row > 0:
+        facts.append(f"(downTo p{i} p{i - n})")
+    if col < n - 1:
+        facts.append(f"(leftTo p{i} p{i + 1})")
+    if col > 0:
+        facts.append(f"(rightTo p{i} p{i - 1})")
+    return facts
+
+
 def to_pddl(scene: Scene, problem_name: str | None = None) -> str:
     """Return the problem text of a scene, in the MazeNamo layout (facts grouped by cell, tab-indented)."""
     n, domain = scene.size, scene.domain
@@ -232,15 +247,7 @@ def to_pddl(scene: Scene, problem_name: str | None = None) -> str:
                 facts.append(f"(clear {t.name})")
         if i not in scene.walls and i not in at:
             facts.append(f"(posEmpty p{i})")
-        row, col = divmod(i, n)
-        if row < n - 1:
-            facts.append(f"(upTo p{i} p{i + n})")
-        if row > 0:
-            facts.append(f"(downTo p{i} p{i - n})")
-        if col < n - 1:
-            facts.append(f"(leftTo p{i} p{i + 1})")
-        if col > 0:
-            facts.append(f"(rightTo p{i} p{i - 1})")
+        facts += adjacency_facts(i, n)
     goal = scene.goal
     if "robot_at" in goal:
         goal_atom = f"(rAt r p{goal['robot_at']})"

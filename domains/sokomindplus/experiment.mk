@@ -27,3 +27,5 @@ LEVERS_ALL := shipped base pub pub-k8 pub-k16
 # The published test splits (make eval, TESTS=published): NAME:BUDGET, the paper's budgets.
 PUB_TEST_SETS := test_15x15:10 test_18x18:40 test_20x20:60
 PUB_RULES_SET := test_20x20
+# The shipped scorers (make train / make offline with these): the published split, K = 8; see docs/results.md.
+SHIP_ARGS := TRAIN_SET=train INIT_ARGS="--steps 8"

@@ -1,4 +1,4 @@
-"""What gen-maze, gen-soko and gen-logistics share: their options and the generate-then-write flow.
+"""What gen-maze, gen-containers, gen-soko and gen-logistics share: their options and the generate-then-write flow.
 
 Not a tool (no entry in TOOLS): each generator tool adds its own options (size or preset) and checks,
 and passes its builder, bands and domain to `run_generation`.
@@ -6,9 +6,12 @@ and passes its builder, bands and domain to `run_generation`.
 
 from __future__ import annotations
 
+import functools
+import importlib
+
 import click
 
-from ..cli import emit
+from ..cli import emit, tool
 from ..exitcodes import BAD_INPUT, ToolError
 
 
@@ -97,3 +100,23 @@ def run_generation(make_instance, domain_path, domain_name: str, *, options: dic
         return
     for lv, one in (found.items() if level == common.ALL else [(level, found)]):
         common.write_set(one, out_dir.replace("{level}", lv), domain_name, options={**options, "level": lv})
+
+
+def grid_generator(name: str, module_name: str, doc: str, level_basis: str):
+    """Return the click command of a square-grid generator over ``generators.<module_name>`` (which has
+    check_size, LEVEL_BANDS, make_instance(size, seed), DOMAIN_PATH, DOMAIN_NAME, min_plan_length, ANY_TIME_LIMIT)."""
+
+    @click.command(name=name, help=doc)
+    @click.option("--size", type=int, required=True, help="Grid side n (an n x n grid, border walls included).")
+    @generation_options("<domain>_problem_<i>.pddl", level_basis, clock=True)
+    @tool
+    def main(size, level, **options):
+        module = importlib.import_module(f"generators.{module_name}")
+        module.check_size(size)
+        run_generation(
+            functools.partial(module.make_instance, size), module.DOMAIN_PATH, module.DOMAIN_NAME,
+            options={"size": size}, bands=size_bands(module.LEVEL_BANDS, size, level),
+            min_plan_length=module.min_plan_length(size), any_time_limit=module.ANY_TIME_LIMIT, level=level, **options,
+        )
+
+    return main
