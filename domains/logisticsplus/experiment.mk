@@ -30,3 +30,5 @@ LEVERS_ALL := shipped base pub pub-k8 pub-k16
 # The published test split (make eval, TESTS=published): NAME:BUDGET, the paper's budget.
 PUB_TEST_SETS := test:30
 PUB_RULES_SET := test
+# The shipped scorers (make train / make offline with these): the published training split; see docs/results.md.
+SHIP_ARGS := TRAIN_SET=train
