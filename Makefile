@@ -275,7 +275,8 @@ $(EVAL)/reports/%.json: | $(foreach v,$(filter SCORER_%,$(.VARIABLES)),$($(v)))
 
 results:
 	@mkdir -p $(RESULTS)
-	collect-results $(EVAL)/reports $(if $(filter generated,$(TESTS)),--manifests $(DATA)/test) -o $(EVAL_RESULT).jsonl
+	collect-results $(EVAL)/reports $(if $(filter generated,$(TESTS)),--manifests $(DATA)/test) \
+	  --sets "$(foreach s,$(EVAL_SPECS),$(call field,1,$(s)))" -o $(EVAL_RESULT).jsonl
 	tables $(EVAL_RESULT).jsonl $(PAPER_ARG) -o $(EVAL_RESULT).md
 
 # --- this machine's speed against the paper's: full-problem LAMA on the published easy sets with SPEED_SCALE x the

@@ -67,6 +67,18 @@ def test_collect_and_tables(tmp_path):
     assert "| Repair | 0 | 2 |" in text and "| Unsolved | 2 | 0 |" in text
 
 
+def test_sets_come_in_the_order_given(tmp_path):
+    for set_name in ("10x10_medium", "10x10_easy", "12x12_easy"):
+        d = tmp_path / "reports" / set_name / "lama"
+        d.mkdir(parents=True)
+        (d / "t.json").write_text(json.dumps(report()))
+    rows = tmp_path / "rows.jsonl"
+    res = CliRunner().invoke(collect_cmd, [str(tmp_path / "reports"), "--sets", "10x10_easy 10x10_medium 10x10_hard",
+                                           "-o", str(rows)])
+    assert res.exit_code == 0, res.output
+    assert [json.loads(x)["set"] for x in rows.read_text().splitlines()] == ["10x10_easy", "10x10_medium"]
+
+
 def test_seeds_give_mean_and_spread_and_end_to_end_time_is_averaged(tmp_path):
     """Reports of method@sN are seed N of that method; a table cell is then mean ± SD over its seeds."""
     root = tmp_path / "reports" / "10x10_hard"

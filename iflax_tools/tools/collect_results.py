@@ -27,13 +27,13 @@ def _manifest_rows(manifests: Path, set_name: str) -> dict:
 @click.argument("root", type=click.Path(file_okay=False, exists=True))
 @click.option("--manifests", type=click.Path(file_okay=False), default=None,
               help="Folder with <set>/manifest.json, to add each task's full-problem time and level.")
-@click.option("--sets", default=None, help="Space-separated set names to keep (default: all).")
+@click.option("--sets", default=None, help="Space-separated set names to keep, in table order (default: all, by name).")
 @click.option("--methods", default=None, help="Space-separated method labels to keep, in table order.")
 @click.option("-o", "--output", type=click.Path(dir_okay=False), default=None)
 @tool
 def main(root, manifests, sets, methods, output):
     """Write one JSON line per (set, method, task) found under ROOT."""
-    keep_sets = set(sets.split()) if sets else None
+    keep_sets = sets.split() if sets else None
     keep_methods = methods.split() if methods else None
     rows = []
     for path in sorted(Path(root).glob("*/*/*.json")):
@@ -54,7 +54,9 @@ def main(root, manifests, sets, methods, output):
     if not rows:
         raise ToolError(f"no reports under {root}", BAD_INPUT)
     order = {m: i for i, m in enumerate(keep_methods or [])}
-    rows.sort(key=lambda r: (r["set"], order.get(r["method"], len(order)), r["method"], r["seed"], r["task"]))
+    set_order = {s: i for i, s in enumerate(keep_sets or [])}
+    rows.sort(key=lambda r: (set_order.get(r["set"], 0), r["set"] if not set_order else "", order.get(r["method"], len(order)),
+                             r["method"], r["seed"], r["task"]))
     emit("".join(json.dumps(r, sort_keys=True) + "\n" for r in rows), output)
 
 
