@@ -17,10 +17,10 @@ RULES := RR1 RR2 RR3
 # The study's scorers: MazeNamo's shipped model through domains/containers/transfer.json (zero-shot), an untrained
 # containers model, and the bilevel loop's containers model (make train DOMAIN=containers; make ship).
 SCORER_zeroshot := data/models/mazenamo.npz
-SCORER_untrained := $(RUNS)/containers-untrained.npz
+SCORER_untrained = $(RUNS)/containers-untrained.npz# `=`: RUNS is set after this file is read
 METHODS := lama:none:--method=lama iflax-zeroshot:zeroshot:--method=iflax iflax-untrained:untrained:--method=iflax \
            iflax:bilevel:--method=iflax
-$(RUNS)/containers-untrained.npz:
+%/containers-untrained.npz:
 	@mkdir -p $(@D)
 	score --init --domain containers --steps 16 --seed $(SEED) -o $@
 EVAL ?= $(RUNS)/containers-eval

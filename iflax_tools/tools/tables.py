@@ -125,7 +125,7 @@ def render_beside_paper(rows: list, paper: list) -> str:
         cells += [f"{statistics.fmean(mean((s, m), 'failure_rate') for s in both):.3f} / "
                   f"{statistics.fmean(theirs[(s, m)]['fr'] for s in both):.3f}",
                   f"{statistics.fmean(mean((s, m), 'wpt_pct') for s in both):.1f} % / "
-                  f"{statistics.fmean(100 * theirs[(s, m)]['wpt'] / ours[(s, m)][0]['budget'] for s in both):.1f} %"]
+                  f"{statistics.fmean(100 * theirs[(s, m)]['wpt'] / theirs[(s, m)]['budget'] for s in both):.1f} %"]
     out.append("| *Average over these sets* (WPT as % of budget) | " + " | ".join(cells) + " |")
     return "\n".join(out) + "\n"
 
@@ -142,7 +142,8 @@ def _pooled(groups, sets, method):
 @click.command(name="tables")
 @click.argument("rows_file", metavar="RESULTS", type=click.Path(allow_dash=True))
 @click.option("--paper", type=click.Path(dir_okay=False, exists=True), default=None,
-              help="The paper's numbers (JSON lines: set, method, fr, wpt; data/paper/results.jsonl) to set beside ours.")
+              help="The paper's numbers (JSON lines: set, method, fr, wpt, budget; data/paper/results.jsonl) to set "
+                   "beside ours.")
 @click.option("-o", "--output", type=click.Path(dir_okay=False), default=None)
 @tool
 def main(rows_file, paper, output):
