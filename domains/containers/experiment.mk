@@ -15,11 +15,12 @@ test_gen = --size $(call field,2,$(1)) --level $(call field,3,$(1))
 RULES_SET := 10x10 12x12
 RULES := RR1 RR2 RR3
 # The study's scorers: MazeNamo's shipped model through domains/containers/transfer.json (zero-shot), an untrained
-# containers model, and the bilevel loop's containers model (make train DOMAIN=containers; make ship).
+# containers model, and the bilevel loop's containers model (data/models/containers.npz: make train DOMAIN=containers
+# EPOCHS=10 INIT_ARGS="--steps 16" -j2; make ship EPOCHS=10).
 SCORER_zeroshot := data/models/mazenamo.npz
 SCORER_untrained = $(RUNS)/containers-untrained.npz# `=`: RUNS is set after this file is read
 METHODS := lama:none:--method=lama iflax-zeroshot:zeroshot:--method=iflax iflax-untrained:untrained:--method=iflax \
-           iflax:bilevel:--method=iflax
+           iflax-trained:bilevel:--method=iflax
 %/containers-untrained.npz:
 	@mkdir -p $(@D)
 	score --init --domain containers --steps 16 --seed $(SEED) -o $@

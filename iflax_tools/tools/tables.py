@@ -12,6 +12,7 @@ METHOD_NAMES = {
     "lama": "LAMA", "ploi": "PLOI", "flax": "Flax", "flax3r": "Flax3R", "iflax-no3r": "iFlax w/o 3R",
     "iflax": "iFlax", **{f"iflax-RR{i}": f"iFlax (RR{i})" for i in range(1, 6)},
     "iflax-zeroshot": "iFlax (MazeNamo model, zero-shot)", "iflax-untrained": "iFlax (untrained model)",
+    "iflax-trained": "iFlax (containers model, bilevel)",
 }
 
 
