@@ -92,6 +92,17 @@ def test_lama_plans_a_generated_instance_and_val_accepts_it(tmp_path):
     assert validate(str(DOMAIN), str(problem), steps).valid
 
 
+def test_domain_and_problem_round_trip_through_our_writer(tmp_path):
+    """A containers problem parsed, written back by the canonical writer and parsed again is the same task."""
+    from iflax_tools.pddl_task import parse_task
+
+    task = load_task(problem_file(tmp_path, corridor([{"name": "box", "class": "heavy_box", "cell": [1, 3]},
+                                                      {"name": "b", "class": "bottle", "on": "box"}])))
+    again = parse_task(task.to_pddl(), task.domain, "again")
+    assert (again.objects, set(again.init), set(again.goal)) == (task.objects, set(task.init), set(task.goal))
+    assert {"isBottle", "isSupport", "standing", "sitting"} <= set(task.domain.predicates)
+
+
 def test_generator_is_deterministic_whatever_the_jobs(tmp_path):
     for jobs in (1, 2):
         res = run_tool("gen-containers", "--size", "8", "--level", "any", "--count", "3", "--seed", "9",

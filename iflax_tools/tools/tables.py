@@ -62,7 +62,8 @@ def render_tables(rows: list) -> str:
         for m in methods:
             st = stats.get((s, m), [])
             cells += [_cell(st, "failure_rate"), _cell(st, "wpt", 2), _cell(st, "end_to_end", 2)]
-        out.append(f"| {s} | {_fmt(first['budget'], 0)} | {first['tasks']} | " + " | ".join(cells) + " |")
+        budget = "–" if first["budget"] is None else f"{first['budget']:g}"
+        out.append(f"| {s} | {budget} | {first['tasks']} | " + " | ".join(cells) + " |")
     pooled = {m: _pooled(groups, sets, m) for m in methods}
     avg = []
     for m in methods:
