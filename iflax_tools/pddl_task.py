@@ -371,11 +371,15 @@ def read_text(path) -> str:
         raise ToolError(f"cannot read {path}: {err.strerror}", BAD_INPUT) from None
 
 
+def task_of_text(text: str, path: str, domain=None) -> Task:
+    """Return the task that a problem's text states, its domain found as `find_domain` does for ``path``."""
+    return parse_task(text, load_domain(find_domain(path, text, domain)), path)
+
+
 def load_task(problem_path, domain=None) -> Task:
     """Return the task of a problem file (``-`` for stdin), finding its domain as `find_domain` does."""
     text = read_text(problem_path)
     if not text.strip():
         raise ToolError(f"empty problem: {'stdin' if str(problem_path) == '-' else problem_path}", BAD_INPUT)
-    dom = load_domain(find_domain(str(problem_path), text, domain))
     path = str(problem_path) if str(problem_path) == "-" else os.path.abspath(problem_path)
-    return parse_task(text, dom, path)
+    return task_of_text(text, path, domain)

@@ -15,6 +15,7 @@ from dataclasses import dataclass, field
 from html import escape
 
 from .exitcodes import BAD_INPUT, ToolError
+from .skills import ACTION_RE, TURNS, plan_skills
 
 GRID_DOMAINS = ("mazenamo", "containers", "sokomindplus")
 WALL, HEAVY, LIGHT, BOX, EMPTY = "wall", "heavy", "light", "box", "empty"
@@ -23,8 +24,6 @@ TALL, SHORT, BOTTLE = "tall", "short", "bottle"  # containers: tall and short co
 KIND_PREDICATES = (("isHeavy", HEAVY), ("isLight", LIGHT), ("isBox", BOX), ("isShort", SHORT), ("isTall", TALL),
                    ("isBottle", BOTTLE))
 HEADING_PREDICATES = {"dirIsUp": "up", "dirIsDown": "down", "dirIsLeft": "left", "dirIsRight": "right"}
-TURN = {"left": {"up": "left", "left": "down", "down": "right", "right": "up"},
-        "right": {"up": "right", "right": "down", "down": "left", "left": "up"}}
 
 # How a plan step moves things, by action family (the name without When<Dir>), lower-case as FD writes it:
 # robot = argument index of the robot's new cell; event = (kind, object arg, cell arg).
@@ -43,8 +42,6 @@ TRACE = {
     "turnleft": {"turn": "left"},
     "turnright": {"turn": "right"},
 }
-_ACTION_RE = re.compile(r"^(\w+?)when(up|down|left|right)$")
-
 ASCII = {WALL: "#", HEAVY: "H", LIGHT: "l", BOX: "B", EMPTY: ".", TALL: "T", SHORT: "s", BOTTLE: "b"}
 ASCII_ROBOT = {"up": "^", "down": "v", "left": "<", "right": ">", None: "R"}
 ASCII_STACK, ASCII_GOAL, ASCII_BOX_GOAL, ASCII_BOX_ON_GOAL, ASCII_PATH = "&", "G", "x", "*", "+"
@@ -150,8 +147,6 @@ def scene_of(task, steps=None) -> Scene:
 def _trace(scene: Scene, task, steps) -> None:
     """Follow the plan: the robot's cells, its heading and posture, and the push/pick/place events with the
     stage each belongs to."""
-    from .skills import plan_skills
-
     stage_of = {}
     if scene.domain != "sokomindplus":
         for skill in plan_skills(list(steps)):
@@ -167,13 +162,13 @@ def _trace(scene: Scene, task, steps) -> None:
         if unknown:
             raise ToolError(f"plan step {number} names unknown object '{unknown[0]}'", BAD_INPUT)
         scene.used.update(args)
-        m = _ACTION_RE.match(words[0].lower())
+        m = ACTION_RE.match(words[0].lower())
         rule = TRACE.get(m.group(1) if m else words[0].lower())
         if rule is None:
             raise ToolError(f"plan step {number}: unknown action '{words[0]}' for {scene.domain}", BAD_INPUT)
         try:
             if "turn" in rule and heading:
-                heading = TURN[rule["turn"]][heading]
+                heading = TURNS[rule["turn"]][heading]
             posture = rule.get("posture", posture)
             if "event" in rule:
                 kind, obj, to = rule["event"]

@@ -12,7 +12,7 @@ import math
 from dataclasses import dataclass
 
 from .exitcodes import BAD_INPUT, ToolError
-from .pddl_task import Task, find_domain, load_domain, load_task, parse_task
+from .pddl_task import Task, load_task, task_of_text
 
 
 @dataclass
@@ -35,8 +35,7 @@ def from_text(text: str, where: str, domain=None, require_scores: bool = False) 
     if not is_record(text):
         if require_scores:
             raise ToolError(f"{where} is not a scored graph record (run pddl2graph | score first)", BAD_INPUT)
-        dom = load_domain(find_domain(where, text, domain))
-        return Scored(parse_task(text, dom, where), None)
+        return Scored(task_of_text(text, where, domain), None)
     lines = [ln for ln in text.splitlines() if ln.strip()]
     if len(lines) != 1:
         raise ToolError(f"{where}: expected one record, got {len(lines)} lines", BAD_INPUT)
@@ -53,8 +52,7 @@ def from_record(rec: dict, domain=None, require_scores: bool = False) -> Scored:
         raise ToolError('record has no "problem" field naming a file', BAD_INPUT)
     text = rec.get("problem_text")
     if isinstance(text, str) and text.strip():
-        dom = load_domain(find_domain(rec["problem"], text, domain or rec.get("domain")))
-        task = parse_task(text, dom, rec["problem"])
+        task = task_of_text(text, rec["problem"], domain or rec.get("domain"))
     else:
         task = load_task(rec["problem"], domain or rec.get("domain"))
     if "scores" not in rec:

@@ -13,7 +13,7 @@ import re
 
 from .exitcodes import BAD_INPUT, ToolError
 
-_ACTION_RE = re.compile(r"^(\w+?)when(up|down|left|right)$")
+ACTION_RE = re.compile(r"^(\w+?)when(up|down|left|right)$")  # a family and the heading it is for
 TURNS = {"left": {"up": "left", "left": "down", "down": "right", "right": "up"},
          "right": {"up": "right", "right": "down", "down": "left", "left": "up"}}
 
@@ -38,7 +38,7 @@ def parse_step(line: str, number: int) -> tuple:
     words = line.strip().strip("()").lower().split()
     if not words:
         raise ToolError(f"plan step {number} is empty", BAD_INPUT)
-    m = _ACTION_RE.match(words[0])
+    m = ACTION_RE.match(words[0])
     family, heading = (m.group(1), m.group(2)) if m else (words[0], None)
     if family not in FAMILIES and family not in POSTURE and family not in ("turnleft", "turnright"):
         raise ToolError(f"plan step {number}: '{words[0]}' is not an action of MazeNamo or containers", BAD_INPUT)

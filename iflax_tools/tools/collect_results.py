@@ -55,7 +55,7 @@ def main(root, manifests, sets, methods, output):
         raise ToolError(f"no reports under {root}", BAD_INPUT)
     order = {m: i for i, m in enumerate(keep_methods or [])}
     set_order = {s: i for i, s in enumerate(keep_sets or [])}
-    rows.sort(key=lambda r: (set_order.get(r["set"], 0), r["set"] if not set_order else "", order.get(r["method"], len(order)),
+    rows.sort(key=lambda r: (set_order[r["set"]] if set_order else r["set"], order.get(r["method"], len(order)),
                              r["method"], r["seed"], r["task"]))
     emit("".join(json.dumps(r, sort_keys=True) + "\n" for r in rows), output)
 

@@ -48,7 +48,7 @@ def render_tables(rows: list) -> str:
     """Return Markdown tables: FR/WPT/end-to-end time per set and method (mean ± SD over scorer seeds), OSR/SSP,
     and which stage solved each task."""
     sets, methods, groups = _grouped(rows)
-    stats = {key: [summarize(g) for _, g in sorted(by_seed.items())] for key, by_seed in groups.items()}
+    stats = _seed_stats(groups)
     seeds = {m: max(len(by_seed) for (s, mm), by_seed in groups.items() if mm == m) for m in methods}
     names = [METHOD_NAMES.get(m, m) + (f" ({seeds[m]} seeds)" if seeds[m] > 1 else "") for m in methods]
     out = ["### Failure rate (FR), weighted planning time (WPT, the planner's clock) and end-to-end time (E2E)", "",
@@ -106,7 +106,7 @@ def render_beside_paper(rows: list, paper: list) -> str:
     methods = [m for m in methods if any((s, m) in theirs for s in sets)]
     if not sets:
         return ""
-    ours = {key: [summarize(g) for g in by_seed.values()] for key, by_seed in groups.items()}
+    ours = _seed_stats(groups)
     mean = lambda key, k: statistics.fmean(st[k] for st in ours[key]) if key in ours else None  # noqa: E731
     out = ["### Beside the paper (ours / paper)", "",
            "| Set | " + " | ".join(f"{METHOD_NAMES.get(m, m)} FR | {METHOD_NAMES.get(m, m)} WPT (s)" for m in methods)
@@ -130,6 +130,11 @@ def render_beside_paper(rows: list, paper: list) -> str:
                   f"{statistics.fmean(100 * theirs[(s, m)]['wpt'] / theirs[(s, m)]['budget'] for s in both):.1f} %"]
     out.append("| *Average over these sets* (WPT as % of budget) | " + " | ".join(cells) + " |")
     return "\n".join(out) + "\n"
+
+
+def _seed_stats(groups) -> dict:
+    """Return (set, method) -> one summary per scorer seed, in seed order."""
+    return {key: [summarize(g) for _, g in sorted(by_seed.items())] for key, by_seed in groups.items()}
 
 
 def _pooled(groups, sets, method):
