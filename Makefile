@@ -10,7 +10,7 @@ export PATH := $(CURDIR)/bin:$(PATH)
 # Keep every intermediate artifact (graphs, scores, reports): they are what a user opens to inspect a run.
 .SECONDARY:
 
-.PHONY: install test test-all bench bench-warm clean data epoch one-epoch train offline ship eval eval-reports \
+.PHONY: install test test-all bench bench-warm bench-cluster clean data epoch one-epoch train offline ship eval eval-reports FORCE \
         eval-rules results curves val-curves demo coverage val-fr pick speed-ratio
 
 install: $(VENV)/.installed
@@ -36,6 +36,14 @@ bench: install
 	$(PY) bench/bench_upper.py | tee bench/results/upper.md
 	$(PY) bench/bench_plan3r.py $(BENCH_ARGS) | tee bench/results/plan3r.md
 	$(MAKE) bench-warm
+	$(MAKE) bench-cluster
+
+# One epoch's planning (200 training tasks) through make -j2 and through a local Ray instance, side by side.
+CLUSTER_BENCH_ARGS ?= --count 200 --reps 2
+bench-cluster: install
+	mkdir -p bench/results
+	$(PY) bench/bench_cluster.py $(CLUSTER_BENCH_ARGS) > bench/results/cluster.md.tmp && mv bench/results/cluster.md.tmp bench/results/cluster.md
+	cat bench/results/cluster.md
 
 # Warm vs driver engine on 20 published 10x10 easy and 20 12x12 medium dev mazes; resumes from bench/results/warm.jsonl.
 WARM_ARGS ?= --count 20 --steps 8
@@ -61,6 +69,11 @@ TRAIN_ARGS ?= --pos-weight 10 --lr 1e-3 --batch 16
 TEST_COUNT ?= 20
 TIME_SCALE ?= 1
 BUDGET_SCALE ?= 1
+# CLUSTER=ADDRESS (default $IFLAX_CLUSTER): make data, epoch, train, offline and eval hand each step's whole batch
+# to the stream tools' --cluster (one Ray task per problem; `local` = a Ray instance here with JOBS CPUs); without
+# it every problem is a make target of its own, run JOBS at a time by make -j. See README "On a cluster".
+CLUSTER ?= $(IFLAX_CLUSTER)
+CLUSTER_ARG = $(if $(CLUSTER),--cluster $(CLUSTER))
 DATA ?= data/$(DOMAIN)
 RUNS ?= runs
 # Runs and shipped models of SEED=N (N > 0) carry -sN in their names; seed 0's have none.
@@ -95,12 +108,12 @@ scaled = $$(awk 'BEGIN{print $(1) * $(BUDGET_SCALE)}')
 data: $(DATA)/train/manifest.json $(DATA)/val/manifest.json $(SET_NAMES:%=$(DATA)/test/%/manifest.json)
 
 $(DATA)/train/manifest.json:
-	$(GEN) $(TRAIN_GEN) --jobs $(JOBS) --time-scale $(TIME_SCALE) -o $(@D)
+	$(GEN) $(TRAIN_GEN) --jobs $(JOBS) $(CLUSTER_ARG) --time-scale $(TIME_SCALE) -o $(@D)
 $(DATA)/val/manifest.json:
-	$(GEN) $(VAL_GEN) --jobs $(JOBS) --time-scale $(TIME_SCALE) -o $(@D)
+	$(GEN) $(VAL_GEN) --jobs $(JOBS) $(CLUSTER_ARG) --time-scale $(TIME_SCALE) -o $(@D)
 $(DATA)/test/%/manifest.json:
 	$(GEN) $(call test_gen,$(call set_spec,$*)) --count $(TEST_COUNT) --seed $(TEST_SEED) \
-	  --jobs $(JOBS) --time-scale $(TIME_SCALE) --draws $(DATA)/test/$*.draws.jsonl -o $(@D)
+	  --jobs $(JOBS) $(CLUSTER_ARG) --time-scale $(TIME_SCALE) --draws $(DATA)/test/$*.draws.jsonl -o $(@D)
 
 # A test group (e.g. 10x10) draws all four levels from one sequence of seeds: each draw is planned once.
 # Test sets keep a draws log beside them (committed): more attempts, or a stopped run, plan only new draws.
@@ -109,7 +122,7 @@ define test_group_rule
 $(foreach lv,$(LEVELS),$(DATA)/test/$(1)-$(lv)/manifest.json) &:
 	$(GEN) $(TEST_GROUP_ARGS_$(1)) --level all --count $(or $(TEST_GROUP_COUNT_$(1)),$(TEST_COUNT)) \
 	  $(if $(TEST_GROUP_MAX_$(1)),--max-attempts $(TEST_GROUP_MAX_$(1))) \
-	  --seed $(TEST_SEED) --jobs $(JOBS) --time-scale $(TIME_SCALE) --draws $(DATA)/test/$(1).draws.jsonl \
+	  --seed $(TEST_SEED) --jobs $(JOBS) $(CLUSTER_ARG) --time-scale $(TIME_SCALE) --draws $(DATA)/test/$(1).draws.jsonl \
 	  -o '$(DATA)/test/$(1)-{level}'
 endef
 $(foreach g,$(TEST_GROUPS),$(eval $(call test_group_rule,$(g))))
@@ -146,6 +159,7 @@ $(E)/scores.jsonl: $(PREV_MODEL) $(RUN)/graphs.jsonl
 	score -m $(PREV_MODEL) $(RUN)/graphs.jsonl --each $(E)/scores -o $@
 
 # A task that no branch solves (exit 12) gives no label this epoch; any other failure stops the run.
+ifeq ($(CLUSTER),)
 $(E)/reports/%.json: $(E)/scores.jsonl
 	@mkdir -p $(E)/reports $(E)/plans
 	@rc=0; plan3r --mode train --budget $(TRAIN_BUDGET) $(E)/scores/$*.json -o $(E)/plans/$*.plan \
@@ -153,6 +167,13 @@ $(E)/reports/%.json: $(E)/scores.jsonl
 
 $(E)/labels.jsonl: $(TASKS:%=$(E)/reports/%.json)
 	label --skip-unsolved $^ -o $@
+else
+# On a cluster the epoch's tasks are one batch; plan3r skips those whose report exists, so a stopped epoch resumes.
+$(E)/labels.jsonl: $(E)/scores.jsonl
+	@rc=0; plan3r --mode train --budget $(TRAIN_BUDGET) $< --out-dir $(E)/reports --plan-dir $(E)/plans \
+	  --jobs $(JOBS) $(CLUSTER_ARG) || rc=$$?; [ $$rc -eq 0 ] || [ $$rc -eq 12 ]
+	label --skip-unsolved $(TASKS:%=$(E)/reports/%.json) -o $@
+endif
 
 # An epoch in which no task was solved has nothing to learn from: the model carries over unchanged.
 $(E)/model.npz: $(E)/labels.jsonl
@@ -178,12 +199,20 @@ ship: $(RUN)/epoch-$(SHIP_EPOCH)/model.npz
 # --- the offline baseline: fixed labels from full-problem plans, the same initial model
 offline: $(OFFLINE)/model.npz
 
+# A task not solved within the limit keeps its report and gives no label; a missing report stops `label`.
+ifeq ($(CLUSTER),)
 $(OFFLINE)/reports/%.json: | $(TRAIN_DIR)/%.pddl
 	@mkdir -p $(@D) $(OFFLINE)/plans
 	plan $| --time-limit $(OFFLINE_LIMIT) --report $@ -o $(OFFLINE)/plans/$*.plan || true
 
 $(OFFLINE)/labels.jsonl: $(TRAIN_TASKS:%=$(OFFLINE)/reports/%.json)
 	label --skip-unsolved $^ -o $@
+else
+$(OFFLINE)/labels.jsonl: | $(TRAIN_INPUTS)
+	plan $(TRAIN_TASKS:%=$(TRAIN_DIR)/%.pddl) --time-limit $(OFFLINE_LIMIT) --out-dir $(OFFLINE)/reports \
+	  --plan-dir $(OFFLINE)/plans --jobs $(JOBS) $(CLUSTER_ARG) || true
+	label --skip-unsolved $(TRAIN_TASKS:%=$(OFFLINE)/reports/%.json) -o $@
+endif
 
 # Trained in chunks of STEP_EPOCHS so that checkpoints line up with the bilevel epochs for the curves.
 $(OFFLINE)/model.npz: $(OFFLINE)/labels.jsonl $(RUN)/graphs.jsonl $(RUN)/init.npz
@@ -250,7 +279,14 @@ eval:
 	@$(MAKE) --no-print-directory eval-reports
 	@$(MAKE) --no-print-directory results
 
+ifeq ($(CLUSTER),)
 eval-reports: $(call eval_targets,$(METHODS))
+else
+# On a cluster: one batch per set, method and seed, `pddl2graph SET | score | plan3r --cluster --out-dir`; its
+# reports land where the per-problem rule writes them (so either way resumes the other), without end_to_end_time:
+# the end-to-end clock is the user's one-problem pipeline, which only the per-problem rule runs.
+eval-reports: $(foreach s,$(EVAL_SETS),$(foreach m,$(METHODS),$(foreach d,$(call method_dirs,$(m)),$(EVAL)/batch/$(s)/$(d))))
+endif
 
 eval-rules:
 	@$(MAKE) --no-print-directory $(call eval_targets,$(filter ploi:%,$(METHODS)) $(RULE_METHODS),$(EVAL_RULES_SET))
@@ -272,6 +308,15 @@ $(EVAL)/reports/%.json: | $(foreach v,$(filter SCORER_%,$(.VARIABLES)),$($(v)))
 	@mkdir -p $(@D)
 	@rc=0; start=$$(date +%s.%N); { $(call eval_pipeline,$*,$@) > /dev/null; } 2> $(@:.json=.log) || rc=$$?; \
 	[ $$rc -eq 0 ] || [ $$rc -eq 12 ] || { cat $(@:.json=.log) >&2; exit $$rc; }
+
+eval_set_inputs = $(foreach t,$(call eval_tasks,$(1)),$(call test_dir,$(1))/$(t).pddl)
+$(EVAL)/batch/%: FORCE
+	@mkdir -p $(EVAL)/reports/$*
+	@rc=0; pddl2graph $(call eval_set_inputs,$(call r_set,$*)) \
+	  $(if $(filter none,$(call method_scorer,$(call r_label,$*))),,| score -m $(call model_of,$(call method_scorer,$(call r_label,$*)),$(call r_seed,$*))) \
+	  | plan3r $(call method_args,$(call r_label,$*)) --budget $(call scaled,$(call set_budget,$(call r_set,$*))) --ssp \
+	    --out-dir $(EVAL)/reports/$* --jobs $(JOBS) $(CLUSTER_ARG) || rc=$$?; [ $$rc -eq 0 ] || [ $$rc -eq 12 ] || [ $$rc -eq 11 ]
+FORCE:
 
 results:
 	@mkdir -p $(RESULTS)

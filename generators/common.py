@@ -222,14 +222,15 @@ def _min_length(need, text: str) -> int:
 def generate(make_instance, domain_path, *, count: int, level: str = ANY, bands=None,
              min_plan_length: int = 0, time_scale: float = 1.0, base_seed: int = 0, jobs: int = 1,
              check: bool = True, max_attempts: int | None = None, any_time_limit: float = 60.0,
-             clock: str = "cpu", progress: bool = True, draws=None):
+             clock: str = "cpu", progress: bool = True, draws=None, cluster=None):
     """Return the first ``count`` accepted instances in attempt order; a ToolError (UNSOLVED) after
     ``max_attempts`` (default ``max(200, 100 * count)``) attempts without enough of them.
 
     With ``level=ALL`` return ``{level: GeneratedSet}``, up to ``count`` instances of every level from
     one sequence of draws (each draw is planned once), instead of one GeneratedSet; a level still short
     after ``max_attempts`` keeps what was found (``params["short"]``) instead of failing.
-    ``draws``: the path of a draws log to read measurements from and append new ones to (None: none)."""
+    ``draws``: the path of a draws log to read measurements from and append new ones to (None: none).
+    ``cluster``: an `iflax_tools.cluster.Cluster` to plan the draws on (their times are the workers')."""
     if count < 1:
         raise ToolError("--count must be >= 1", BAD_INPUT)
     if jobs < 1:
@@ -267,7 +268,7 @@ def generate(make_instance, domain_path, *, count: int, level: str = ANY, bands=
         except OSError as err:
             raise ToolError(f"cannot write the draws log {draws}: {err.strerror}", BAD_INPUT) from None
     job["draws"] = read_draws(draws)
-    job["domain_text"] = Path(domain_path).read_text() if draws else None  # read once, for the draws' keys
+    job["domain_text"] = Path(domain_path).read_text()  # read once: the draws' keys, and sent to cluster workers
     params = {
         "base_seed": int(base_seed), "count": count, "level": level, "bands": list(edges) if edges else None,
         "time_scale": time_scale, "check": check,
@@ -278,7 +279,7 @@ def generate(make_instance, domain_path, *, count: int, level: str = ANY, bands=
     bar = _progress_bar(count * len(quota), level, progress)
     attempts = 0
     try:
-        for inst in _attempts(job, jobs, max_attempts):
+        for inst in _attempts(job, jobs, max_attempts, cluster):
             attempts += 1
             _log_draw(draws, job, inst)
             _judge(inst, job)
@@ -311,8 +312,12 @@ def generate(make_instance, domain_path, *, count: int, level: str = ANY, bands=
     return sets if level == ALL else sets[level]
 
 
-def _attempts(job: dict, jobs: int, max_attempts: int):
-    """Yield the attempts' instances in index order, running up to ``jobs`` of them at once."""
+def _attempts(job: dict, jobs: int, max_attempts: int, cluster=None):
+    """Yield the attempts' instances in index order, running up to ``jobs`` of them at once (with a
+    `iflax_tools.cluster.Cluster`: two per cluster CPU, as Ray tasks)."""
+    if cluster is not None:
+        yield from _cluster_attempts(job, cluster, max_attempts)
+        return
     if jobs == 1:
         _init_worker_inline(job)
         for i in range(max_attempts):
@@ -335,6 +340,33 @@ def _attempts(job: dict, jobs: int, max_attempts: int):
     finally:
         pool.terminate()  # the consumer may stop early: attempts still running are not needed
         pool.join()
+
+
+def _cluster_attempts(job: dict, cluster, max_attempts: int):
+    sent = cluster.shared({k: v for k, v in job.items()})  # once into the object store, not once per attempt
+    window, done, nxt = 2 * cluster.cpus(), {}, 0
+    try:
+        for i in range(max_attempts):
+            while nxt < max_attempts and cluster.pending() + len(done) < window:
+                cluster.submit(nxt, _cluster_attempt, sent, nxt)
+                nxt += 1
+            while i not in done:
+                key, inst = cluster.next_done()
+                done[key] = inst
+            inst = done.pop(i)
+            if isinstance(inst, ToolError):
+                raise inst
+            yield inst
+    finally:
+        cluster.cancel()  # the consumer may stop early: attempts still running are not needed
+
+
+def _cluster_attempt(job: dict, attempt: int) -> Instance:
+    """On a worker: return attempt ``attempt`` of ``job``, its domain read from a local copy of the text."""
+    from iflax_tools.cluster import received
+
+    _init_worker_inline(dict(job, domain_path=received("domain.pddl", job["domain_text"])))
+    return _run_attempt(attempt)
 
 
 def _init_worker_inline(job: dict) -> None:

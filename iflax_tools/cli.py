@@ -122,6 +122,11 @@ engine_option = click.option(
     help="Planner engine: warm (translator in this process, search binary per task; the default, "
          "or $IFLAX_ENGINE) or driver (Fast Downward's fast-downward.py per task, the reference).",
 )
+cluster_option = click.option(
+    "--cluster", envvar="IFLAX_CLUSTER", default=None, metavar="ADDRESS",
+    help="Plan each problem of the batch as a task on a Ray cluster: local (a Ray instance here with --jobs "
+         "CPUs), auto, or HOST:PORT of a running head ($IFLAX_CLUSTER). Files are written here, as without it.",
+)
 output_option = click.option(
     "-o", "--output", type=click.Path(dir_okay=False), default=None,
     help="Write the artifact here (atomically) instead of stdout.",

@@ -15,6 +15,7 @@ UNSOLVED = 12  # no plan found and none proved impossible (every stage gave up)
 OUT_OF_MEMORY = 22
 TIMEOUT = 23
 PLANNER_ERROR = 30  # Fast Downward or VAL crashed, was killed, or could not be run
+CLUSTER_ERROR = 31  # --cluster: no Ray, no cluster at the address, or a task lost after every retry
 BAD_INPUT = 40  # malformed PDDL, empty stdin, unreadable or unknown record
 DOMAIN_NOT_FOUND = 41  # no domain file for the problem, or an unknown domain name
 MODEL_ERROR = 42  # missing or corrupt model file, or a model built for another domain
@@ -32,6 +33,7 @@ EXIT_CODES = {
     OUT_OF_MEMORY: "the planner ran out of memory",
     TIMEOUT: "the wall-clock budget ran out",
     PLANNER_ERROR: "Fast Downward or VAL failed, crashed or was killed",
+    CLUSTER_ERROR: "--cluster: ray missing, no Ray cluster at the address, or a task lost after every retry",
     BAD_INPUT: "malformed input: PDDL, JSON record, plan file or empty stdin",
     DOMAIN_NOT_FOUND: "no domain file found for the problem",
     MODEL_ERROR: "missing or corrupt model, or a model for another domain or vocabulary",

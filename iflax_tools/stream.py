@@ -1,12 +1,14 @@
 """Many problems through one tool process: DIR/<stem>.* outputs, resume by skipping done ones, N at a time.
 
 Each problem runs in a forked child when ``jobs`` > 1 (its own budget, its own planner processes; children
-die with this process); with one job they run here, one after the other. A problem is done when its report
-file exists: tools write it last, atomically, so a killed run leaves no half-done problem that looks done.
+die with this process); with one job they run here, one after the other; with a cluster (`cluster.py`) each is
+one Ray task, and only its result comes back here to be written. A problem is done when its report file exists:
+tools write it last, atomically, so a killed run leaves no half-done problem that looks done.
 """
 
 from __future__ import annotations
 
+import json
 import multiprocessing
 import os
 import sys
@@ -19,6 +21,7 @@ from .exitcodes import BAD_INPUT, Interrupted, ToolError
 from .planner import release_signals, set_parent_death_signal, signals_held
 
 REPORT_SUFFIX = ".json"
+NO_PLAN = (exitcodes.UNSOLVED, exitcodes.UNSOLVABLE)
 JOIN_TIMEOUT_S = 5.0
 
 
@@ -48,19 +51,39 @@ class Batch:
         self.skipped = len(self.records) - len(out)
         return out
 
-    def run(self, process) -> int:
-        """Call ``process(record) -> exit code`` on every record not done; return the batch's exit code:
-        0 when every processed problem succeeded, else the code of the first failed one in input order."""
+    def run(self, solve, land, ship=None, cluster=None) -> int:
+        """Plan every record not done: ``solve(record) -> result`` here (or, with ``cluster``, the call
+        ``ship(record) -> (fn, args)`` on a worker), then ``land(record, result) -> exit code`` here, which writes
+        the files. Return the batch's exit code: 0 when every processed problem succeeded, else the first error
+        other than no plan (11, 12) in input order, else the first no-plan code."""
         todo = self.todo()
-        if self.jobs == 1 or len(todo) <= 1:
+        if cluster is not None:
+            self._run_on(cluster, ship, land, todo)
+        elif self.jobs == 1 or len(todo) <= 1:
             for rec in todo:
-                self.codes[stem(rec)] = _guarded(process, rec)
+                self.codes[stem(rec)] = _guarded(lambda r: land(r, solve(r)), rec)
         else:
-            self._run_forked(process, todo)
-        for rec in todo:
-            if self.codes.get(stem(rec), exitcodes.OK) != exitcodes.OK:
-                return self.codes[stem(rec)]
-        return exitcodes.OK
+            self._run_forked(lambda r: land(r, solve(r)), todo)
+        failed = [self.codes[stem(r)] for r in todo if self.codes.get(stem(r), exitcodes.OK) != exitcodes.OK]
+        errors = [c for c in failed if c not in NO_PLAN]
+        return (errors or failed or [exitcodes.OK])[0]
+
+    def _run_on(self, cluster, ship, land, todo: list) -> None:
+        by_stem = {stem(r): r for r in todo}
+        queue, window = list(todo), 2 * cluster.cpus()  # a few queued per CPU; the rest waits here, not in Ray
+        while queue or cluster.pending():
+            while queue and cluster.pending() < window:
+                rec = queue.pop(0)
+                try:
+                    fn, args = ship(rec)
+                    cluster.submit(stem(rec), fn, *args)
+                except ToolError as err:  # refused here, before any planning, as without a cluster
+                    self.codes[stem(rec)] = _report(rec, err)
+            if cluster.pending():
+                name, result = cluster.next_done()
+                rec = by_stem[name]
+                self.codes[name] = _report(rec, result) if isinstance(result, ToolError) else \
+                    _guarded(lambda r: land(r, result), rec)
 
     def _run_forked(self, process, todo: list) -> None:
         mp = multiprocessing.get_context("fork")
@@ -98,12 +121,28 @@ class Batch:
         return f"{len(self.records)} problems: " + ", ".join(parts + [f"{self.skipped} already done"])
 
 
+def write_outputs(rec: dict, info: dict, out_dir, plan_dir=None) -> None:
+    """Write PLAN_DIR/<stem>.plan (when solved; PLAN_DIR defaults to OUT_DIR), then OUT_DIR/<stem>.json, the
+    report that marks the problem done; returns None."""
+    from .files import atomic_write
+    from .planner import format_plan
+
+    name = stem(rec)
+    if info["status"] == "solved":
+        atomic_write(Path(plan_dir or out_dir) / f"{name}.plan", format_plan(info["plan"]))
+    atomic_write(Path(out_dir) / f"{name}{REPORT_SUFFIX}", json.dumps(info, sort_keys=True) + "\n")
+
+
 def _guarded(process, rec: dict) -> int:
     try:
         return process(rec)
     except ToolError as err:
-        sys.stderr.write(f"{stem(rec)}: {err}\n")
-        return err.code
+        return _report(rec, err)
+
+
+def _report(rec: dict, err: ToolError) -> int:
+    sys.stderr.write(f"{stem(rec)}: {err}\n")
+    return err.code
 
 
 def _child(process, rec: dict) -> None:

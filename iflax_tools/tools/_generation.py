@@ -11,12 +11,12 @@ import importlib
 
 import click
 
-from ..cli import emit, tool
+from ..cli import cluster_option, emit, tool
 from ..exitcodes import BAD_INPUT, ToolError
 
 
 def generation_options(problem_files: str, level_basis: str, clock: bool = False):
-    """Return a decorator adding the shared options, in this order: --level, --count, --seed, --jobs,
+    """Return a decorator adding the shared options, in this order: --level, --count, --seed, --jobs, --cluster,
     --time-scale, (--clock when ``clock``), --no-check, --max-attempts, --draws, -o/--output (as ``out_dir``)."""
     options = [
         click.option("--level", default="any", show_default=True,
@@ -26,6 +26,7 @@ def generation_options(problem_files: str, level_basis: str, clock: bool = False
         click.option("--seed", type=int, default=0, show_default=True,
                      help="Base seed; same seed and options, same files."),
         click.option("--jobs", type=int, default=1, show_default=True, help="Planner checks run in parallel."),
+        cluster_option,
         click.option("--time-scale", type=float, default=1.0, show_default=True,
                      help="Multiply the level bands (seconds) by this, for a faster or slower machine."),
     ]
@@ -77,24 +78,28 @@ def size_bands(table: dict, size: int, level: str):
 def run_generation(make_instance, domain_path, domain_name: str, *, options: dict, bands, min_plan_length,
                    level: str, count: int, seed: int, jobs: int, time_scale: float, no_check: bool,
                    max_attempts, out_dir, clock: str = "cpu", any_time_limit: float = 60.0,
-                   draws=None) -> None:
+                   draws=None, cluster=None) -> None:
     """Generate and write the set(s) of ``out_dir`` (with ``options`` and the level in each manifest), or
     print one problem when there is no ``out_dir``; returns None. ``any_time_limit`` (seconds, before
-    ``time_scale``) is the check of --level any when there are no bands; with bands, their last edge."""
+    ``time_scale``) is the check of --level any when there are no bands; with bands, their last edge.
+    ``cluster``: an address (--cluster) whose Ray cluster plans the draws."""
     from generators import common
+
+    from .. import cluster as cluster_mod
 
     check_level(level)
     if out_dir is None and (count != 1 or level == common.ALL):
         raise ToolError("--count > 1 and --level all need -o DIR", BAD_INPUT)
     if level == common.ALL and "{level}" not in out_dir:
         raise ToolError("--level all needs an -o path with {level} in it, e.g. -o 'test/10x10-{level}'", BAD_INPUT)
-    found = common.generate(
-        make_instance, domain_path,
-        count=count, level=level, bands=bands, min_plan_length=min_plan_length,
-        time_scale=time_scale, base_seed=seed, jobs=jobs, check=not no_check,
-        max_attempts=max_attempts, any_time_limit=(bands[-1] if bands else any_time_limit) * time_scale,
-        clock=clock, draws=draws,
-    )
+    with cluster_mod.connected(cluster if not no_check else None, jobs) as where:
+        found = common.generate(
+            make_instance, domain_path,
+            count=count, level=level, bands=bands, min_plan_length=min_plan_length,
+            time_scale=time_scale, base_seed=seed, jobs=jobs, check=not no_check,
+            max_attempts=max_attempts, any_time_limit=(bands[-1] if bands else any_time_limit) * time_scale,
+            clock=clock, draws=draws, cluster=where,
+        )
     if out_dir is None:
         emit(found.instances[0].text)
         return

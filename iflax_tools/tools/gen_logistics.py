@@ -15,7 +15,7 @@ from ._generation import generation_options, run_generation
                    "locations, 6-10 packages per city, 3-5 goals).")
 @generation_options("difficultlogistics_problem_<i>.pddl", "bands per preset")
 @tool
-def main(preset, level, count, seed, jobs, time_scale, no_check, max_attempts, draws, out_dir):
+def main(preset, level, count, seed, jobs, cluster, time_scale, no_check, max_attempts, draws, out_dir):
     """Generate LogisticsPlus problems with the published benchmark's layout, by preset and level."""
     from generators import logisticsplus
 
@@ -27,6 +27,7 @@ def main(preset, level, count, seed, jobs, time_scale, no_check, max_attempts, d
         logisticsplus.DOMAIN, options={"preset": preset, **_plain(options)}, bands=logisticsplus.BANDS[preset],
         min_plan_length=logisticsplus.min_plan_length_of, level=level, count=count, seed=seed, jobs=jobs,
         time_scale=time_scale, no_check=no_check, max_attempts=max_attempts, draws=draws, out_dir=out_dir,
+        cluster=cluster,
     )
 
 

@@ -15,7 +15,7 @@ ANY_TIME_LIMIT = 60.0  # seconds, for --level any on a size without bands
 @click.option("--size", type=int, required=True, help="Grid side n (an n x n grid, no outer wall ring).")
 @generation_options("sokomindplus_problem_<i>.pddl", "sizes 10, 15, 18, 20")
 @tool
-def main(size, level, count, seed, jobs, time_scale, no_check, max_attempts, draws, out_dir):
+def main(size, level, count, seed, jobs, cluster, time_scale, no_check, max_attempts, draws, out_dir):
     """Generate SokoMindPlus problems with the published benchmark's distribution and levels."""
     from generators import sokomindplus
 
@@ -28,6 +28,7 @@ def main(size, level, count, seed, jobs, time_scale, no_check, max_attempts, dra
         sokomindplus.DOMAIN, options=options, bands=bands, min_plan_length=sokomindplus.min_plan_length(size),
         any_time_limit=ANY_TIME_LIMIT, level=level, count=count, seed=seed, jobs=jobs,
         time_scale=time_scale, no_check=no_check, max_attempts=max_attempts, draws=draws, out_dir=out_dir,
+        cluster=cluster,
     )
 
 

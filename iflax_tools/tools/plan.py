@@ -1,10 +1,12 @@
 """`plan`: the full-problem Fast Downward baseline, validated on the problem it solved."""
 
+from pathlib import Path
+
 import click
 
-from .. import exitcodes
-from ..cli import domain_option, emit, engine_option, output_option, tool, write_json
-from ..pddl_task import load_task
+from .. import cluster as cluster_mod, exitcodes, stream
+from ..cli import cluster_option, domain_option, emit, engine_option, output_option, tool, write_json
+from ..pddl_task import load_task, read_text
 from ..planner import ALIAS, ALIASES, format_plan, plan
 from ..validator import validate
 
@@ -14,43 +16,100 @@ STATUS_EXIT = {
     "timeout": exitcodes.TIMEOUT,
     "memout": exitcodes.OUT_OF_MEMORY,
     "error": exitcodes.PLANNER_ERROR,
+    "invalid": exitcodes.INVALID_PLAN,
 }
 
 
 @click.command(name="plan")
 @domain_option
-@click.argument("problem", type=click.Path(allow_dash=True))
+@click.argument("problems", nargs=-1, required=True, type=click.Path(allow_dash=True))
 @click.option("--time-limit", type=float, default=60.0, show_default=True, help="Wall-clock seconds.")
 @click.option("--report", type=click.Path(dir_okay=False), default=None, help="JSON report file (default: stderr).")
 @click.option("--alias", type=click.Choice(ALIASES), default=ALIAS, show_default=True,
               help="Fast Downward configuration: satisficing lama-first, or optimal A* with LM-cut.")
 @click.option("--memory-limit", type=int, default=None, help="Planner memory limit in MiB (default: none).")
+@click.option("--out-dir", type=click.Path(file_okay=False), default=None,
+              help="Plan every PROBLEM: DIR/<stem>.plan (when solved) and DIR/<stem>.json; done ones are skipped.")
+@click.option("--plan-dir", type=click.Path(file_okay=False), default=None,
+              help="With --out-dir: write the plans here instead (the reports stay in DIR).")
+@click.option("--jobs", type=int, default=1, show_default=True,
+              help="With --out-dir: problems planned at once (with --cluster local: the local instance's CPUs).")
+@cluster_option
 @engine_option
 @output_option
 @tool
-def main(problem, domain, time_limit, report, alias, memory_limit, engine, output):
-    """Plan PROBLEM ('-' for stdin) with lama-first (or --alias) on the full problem; plan on stdout."""
+def main(problems, domain, time_limit, report, alias, memory_limit, out_dir, plan_dir, jobs, cluster, engine,
+         output):
+    """Plan PROBLEM ('-' for stdin) with lama-first (or --alias) on the full problem; plan on stdout.
+    Many PROBLEMS go with --out-dir DIR; the exit code is then 0 when all are solved, else the first failure's."""
     if time_limit <= 0 or (memory_limit is not None and memory_limit <= 0):
         raise exitcodes.ToolError("--time-limit and --memory-limit must be > 0", exitcodes.BAD_INPUT)
-    task = load_task(problem, domain)
+    if jobs < 1:
+        raise exitcodes.ToolError(f"--jobs must be >= 1, got {jobs}", exitcodes.BAD_INPUT)
+    options = {"time_limit": time_limit, "alias": alias, "memory_limit": memory_limit, "engine": engine}
+    if out_dir is None:
+        if len(problems) > 1 or plan_dir:
+            raise exitcodes.ToolError("many problems and --plan-dir go with --out-dir DIR", exitcodes.BAD_INPUT)
+        info = plan_problem(load_task(problems[0], domain), options)
+        if info["status"] == "solved":
+            emit(format_plan(info["plan"]), output)
+        write_json(info, report)
+        if info["status"] != "solved":
+            raise exitcodes.ToolError(f"{info['status']}: {info.get('message') or problems[0]}",
+                                      STATUS_EXIT[info["status"]])
+        return
+    if output or report or "-" in problems:
+        raise exitcodes.ToolError("--out-dir writes DIR/<stem>.plan and .json from files: drop -o, --report and -",
+                                  exitcodes.BAD_INPUT)
+    batch = stream.Batch([{"problem": p} for p in problems], out_dir, jobs)
+    if plan_dir:
+        Path(plan_dir).mkdir(parents=True, exist_ok=True)
+    with cluster_mod.connected(cluster, jobs) as where:
+        code = batch.run(lambda rec: plan_problem(load_task(rec["problem"], domain), options),
+                         lambda rec, info: land(rec, info, out_dir, plan_dir),
+                         lambda rec: ship(rec, domain, options), where)
+    if code != exitcodes.OK:
+        raise exitcodes.ToolError(batch.summary(), code)
+    click.echo(f"plan: {batch.summary()}", err=True)
+
+
+def plan_problem(task, options: dict) -> dict:
+    """Return the report of planning ``task`` whole (with "plan" when solved and valid on it)."""
     source = task.path if task.path != "-" else task.to_pddl()
-    result = plan(task.domain.path, source, time_limit, memory_limit, engine=engine, alias=alias)
-    method = "lama" if alias == ALIAS else alias
+    result = plan(task.domain.path, source, options["time_limit"], options["memory_limit"],
+                  engine=options["engine"], alias=options["alias"])
+    method = "lama" if options["alias"] == ALIAS else options["alias"]
     info = {"format": "iflax-plan-report", "version": 1, "method": method, "stage": "full",
-            "problem": task.path, "domain": task.domain.path, **result.to_json()}
+            "problem": task.path, "domain": task.domain.path, "host": cluster_mod.host(), **result.to_json()}
     info["plan_length"] = len(result.plan)
-    code = STATUS_EXIT[result.status]
     if result.solved:
         verdict = validate(task.domain.path, source, result.plan)
         info["valid"] = verdict.valid
         if not verdict.valid:
             info["status"], info["message"] = "invalid", verdict.reason
-            code = exitcodes.INVALID_PLAN
-        else:
-            emit(format_plan(result.plan), output)
-    write_json(info, report)
-    if code != exitcodes.OK:
-        raise exitcodes.ToolError(f"{info['status']}: {info.get('message') or problem}", code)
+    return info
+
+
+def ship(rec: dict, domain, options: dict) -> tuple:
+    """Return (fn, args): `plan_problem` of one problem as a call for a worker, the files' texts in it."""
+    task = load_task(rec["problem"], domain)  # bad input is refused here, before anything is sent
+    return plan_shipped, ((task.path, read_text(task.path), task.domain.path, read_text(task.domain.path)), options)
+
+
+def plan_shipped(files: tuple, options: dict) -> dict:
+    """On a worker: return the report of `plan_problem` on local copies of ``files`` (problem path and text,
+    domain path and text), naming the original paths."""
+    problem_path, problem_text, domain_path, domain_text = files
+    local = cluster_mod.received(Path(problem_path).name, problem_text)
+    info = plan_problem(load_task(local, cluster_mod.received("domain.pddl", domain_text)), options)
+    return {**info, "problem": problem_path, "domain": domain_path}
+
+
+def land(rec: dict, info: dict, out_dir, plan_dir) -> int:
+    """Write the problem's plan and report (`stream.write_outputs`); return its exit code."""
+    stream.write_outputs(rec, info, out_dir, plan_dir)
+    click.echo(f"plan: {stream.stem(rec)}: {info['status']} ({info['wall_time']:.2f} s, {info['host']})", err=True)
+    return STATUS_EXIT[info["status"]]
 
 
 if __name__ == "__main__":

@@ -5,15 +5,17 @@ from pathlib import Path
 
 import click
 
-from .. import exitcodes, stream
-from ..cli import (atomic_write, domain_option, emit, engine_option, output_option, parse_records, read_input, tool,
-                   write_json)
+from .. import cluster as cluster_mod, exitcodes, stream
+from ..cli import (cluster_option, domain_option, emit, engine_option, output_option, parse_records, read_input,
+                   tool, write_json)
 from ..exitcodes import BAD_INPUT, ToolError
 from ..expansion import GAMMA, Q_MAX
 from ..pipeline import METHODS, MODES, Settings, run
+from ..pddl_task import read_text
 from ..planner import format_plan
 from ..scored import from_record, from_text, is_record
 
+SENT_FIELDS = ("problem", "domain", "objects", "scores", "goal_objects", "scoring_time", "score_time")
 STATUS_EXIT = {"solved": exitcodes.OK, "unsolved": exitcodes.UNSOLVED, "unsolvable": exitcodes.UNSOLVABLE}
 METHOD_HELP = "; ".join(f"{m.name}: {m.description}" for m in METHODS.values())
 
@@ -38,6 +40,7 @@ problem, 12 when no stage found one, 11 when the full problem was proved unsolva
 e.g. `pddl2graph *.pddl | score | plan3r --out-dir DIR`): each problem is planned with its own budget and
 written to DIR/<stem>.plan (when solved) and DIR/<stem>.json (its report); a problem whose report exists is
 skipped, so a rerun resumes; exit 0 when every problem is solved, else 12 (or the first input error's code).
+With --cluster ADDRESS each problem of a stream is one task on a Ray cluster (see README, "On a cluster").
 Methods: {METHOD_HELP}. Budgets: T1 = share x B (iflax 0.5, flax 1/6, ploi 1), T2 = B - T1.""")
 @domain_option
 @click.argument("records", type=click.Path(allow_dash=True), default="-")
@@ -58,12 +61,16 @@ Methods: {METHOD_HELP}. Budgets: T1 = share x B (iflax 0.5, flax 1/6, ploi 1), T
                    "adds end_to_end_time, the wall seconds from then to the report (any --ssp re-plan left out).")
 @click.option("--out-dir", type=click.Path(file_okay=False), default=None,
               help="Plan every record of the input: DIR/<stem>.plan and DIR/<stem>.json; done ones are skipped.")
-@click.option("--jobs", type=int, default=1, show_default=True, help="With --out-dir: problems planned at once.")
+@click.option("--plan-dir", type=click.Path(file_okay=False), default=None,
+              help="With --out-dir: write the plans here instead (the reports stay in DIR).")
+@click.option("--jobs", type=int, default=1, show_default=True,
+              help="With --out-dir: problems planned at once (with --cluster local: the local instance's CPUs).")
+@cluster_option
 @engine_option
 @output_option
 @tool
 def main(records, domain, method, budget, t1, t2, q_max, gamma, rule, mode, fallback_full, ssp, report, clock_start,
-         out_dir, jobs, engine, output):
+         out_dir, plan_dir, jobs, cluster, engine, output):
     check_schedule(budget, q_max, gamma, t1, t2)
     if jobs < 1:
         raise ToolError(f"--jobs must be >= 1, got {jobs}", BAD_INPUT)
@@ -72,6 +79,8 @@ def main(records, domain, method, budget, t1, t2, q_max, gamma, rule, mode, fall
     settings = Settings(method, budget, t1, t2, q_max, gamma, rule, mode, fallback_full, ssp, engine)
     log = lambda msg: click.echo(f"plan3r: {msg}", err=True)  # noqa: E731
     if out_dir is None:
+        if plan_dir:
+            raise ToolError("--plan-dir goes with --out-dir", BAD_INPUT)
         lines = len(text.strip().splitlines())
         if not is_record(text) or lines == 1:
             info, code, problem = plan_one(from_text(text, records, domain), settings, started, log)
@@ -88,7 +97,12 @@ def main(records, domain, method, budget, t1, t2, q_max, gamma, rule, mode, fall
     if output or report or clock_start is not None:
         raise ToolError("--out-dir writes DIR/<stem>.plan and .json: drop -o, --report and --clock-start", BAD_INPUT)
     batch = stream.Batch(parse_records(text, records), out_dir, jobs)
-    code = batch.run(lambda rec: plan_to_files(rec, domain, settings, out_dir, log))
+    if plan_dir:
+        Path(plan_dir).mkdir(parents=True, exist_ok=True)
+    solve = lambda rec: solve_record(rec, domain, settings, log)  # noqa: E731
+    land = lambda rec, info: land_record(rec, info, out_dir, plan_dir, log)  # noqa: E731
+    with cluster_mod.connected(cluster, jobs) as where:
+        code = batch.run(solve, land, lambda rec: ship_record(rec, domain, settings), where)
     if code != exitcodes.OK:
         raise ToolError(batch.summary(), code)
     click.echo(f"plan3r: {batch.summary()}", err=True)
@@ -102,22 +116,43 @@ def plan_one(scored, settings: Settings, started: float, log) -> tuple:
         require_rules(scored.task).relaxation(settings.rule)  # an unknown rule is bad input before any planning
     info = run(scored.task, scored.scores, settings, log)
     info["scoring_time"] = scored.scoring_time
+    info["host"] = cluster_mod.host()
     # The task's whole wall time with its share of scoring; the opt-in SSP re-plan is not part of it.
     elapsed = time.monotonic() - started - info.get("ssp_time", 0.0)
     info["wall_time"] = round(elapsed + (scored.scoring_time or 0.0), 3)
     return info, STATUS_EXIT[info["status"]], scored.task.path
 
 
-def plan_to_files(rec: dict, domain, settings: Settings, out_dir: str, log) -> int:
-    """Plan one record of a stream; write DIR/<stem>.plan (if solved), then DIR/<stem>.json; return its exit code."""
-    started = time.monotonic()
-    stem = stream.stem(rec)
-    info, code, _ = plan_one(from_record(rec, domain), settings, started, log)
-    if info["status"] == "solved":
-        atomic_write(Path(out_dir) / f"{stem}.plan", format_plan(info["plan"]))
-    write_json(info, Path(out_dir) / f"{stem}.json")
-    log(f"{stem}: {info['status']} (stage {info['stage']}, {info['planning_time']:.2f} s)")
-    return code
+def solve_record(rec: dict, domain, settings: Settings, log) -> dict:
+    """Return the report of planning one record of a stream (its problem read where this runs)."""
+    info, _, _ = plan_one(from_record(rec, domain), settings, time.monotonic(), log)
+    return info
+
+
+def ship_record(rec: dict, domain, settings: Settings) -> tuple:
+    """Return (fn, args): `solve_record` as a call for a worker, with the problem and domain texts in it. The
+    record is read here first, so bad input is refused before anything is sent."""
+    task = from_record(rec, domain).task
+    problem_text = rec.get("problem_text") or read_text(task.path)
+    sent = {k: rec[k] for k in SENT_FIELDS if k in rec}  # not the graph: the worker needs only the scores
+    files = (task.path, problem_text, task.domain.path, read_text(task.domain.path))
+    return solve_shipped, (sent, files, settings)
+
+
+def solve_shipped(rec: dict, files: tuple, settings: Settings) -> dict:
+    """On a worker: return the report of `solve_record` on local copies of ``files`` (problem path and text,
+    domain path and text), naming the original paths as the report would without a cluster."""
+    problem_path, problem_text, domain_path, domain_text = files
+    local = dict(rec, problem=cluster_mod.received(Path(problem_path).name, problem_text))
+    info = solve_record(local, cluster_mod.received("domain.pddl", domain_text), settings, lambda msg: None)
+    return {**info, "problem": problem_path, "domain": domain_path}
+
+
+def land_record(rec: dict, info: dict, out_dir, plan_dir, log) -> int:
+    """Write the problem's plan and report (`stream.write_outputs`); return its exit code."""
+    stream.write_outputs(rec, info, out_dir, plan_dir)
+    log(f"{stream.stem(rec)}: {info['status']} (stage {info['stage']}, {info['planning_time']:.2f} s, {info['host']})")
+    return STATUS_EXIT[info["status"]]
 
 
 if __name__ == "__main__":
