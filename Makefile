@@ -453,14 +453,14 @@ coverage: $$(foreach l,$$(LEVERS),$$(PUB)/val/$$(l).jsonl) $(PUB)/labels/val.jso
 
 # make pick: coverage of every bilevel epoch's and offline checkpoint's model on the validation set; prints the
 # best of each (median admitted/oracle, then mean) as SHIP_EPOCH= SHIP_CKPT= for `make ship`.
-PICK := $(RUNS)/$(DOMAIN)-pick
+PICK := $(RUNS)/$(DOMAIN)-pick$(seed_suffix)
 pick: $(PUB)/graphs/val.jsonl $(PUB)/labels/val.jsonl
 	@mkdir -p $(PICK) $(RESULTS)
 	@for m in $(wildcard $(RUN)/epoch-*/model.npz) $(wildcard $(OFFLINE)/ckpt-*.npz); do \
 	  n=$$(echo $$m | sed -E 's|.*/epoch-([0-9]+)/model.npz|epoch-\1|; s|.*/(ckpt-[0-9]+).npz|\1|'); \
 	  [ -f $(PICK)/$$n.jsonl ] || score -m $$m $(PUB)/graphs/val.jsonl -o $(PICK)/$$n.jsonl; done
 	coverage $$(for f in $(PICK)/*.jsonl; do echo "$$(basename $$f .jsonl)=$$f"; done) --labels $(PUB)/labels/val.jsonl \
-	  --markdown $(RESULTS)/$(DOMAIN)-pick.md -o $(PICK)/coverage.json
+	  --markdown $(RESULTS)/$(DOMAIN)-pick$(seed_suffix).md -o $(PICK)/coverage.json
 	@python3 -c "import json, sys; rows = [json.loads(x) for x in open(sys.argv[1])]; \
 	  best = lambda p: min((r for r in rows if r['model'].startswith(p)), key=lambda r: (r['summary']['ratio_median'], r['summary']['ratio_mean']), default=None); \
 	  print(' '.join(f\"{k}={b['model'].split('-')[1]}\" for k, p in (('SHIP_EPOCH', 'epoch-'), ('SHIP_CKPT', 'ckpt-')) if (b := best(p))))" \

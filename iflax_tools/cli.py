@@ -127,6 +127,35 @@ cluster_option = click.option(
     help="Plan each problem of the batch as a task on a Ray cluster: local (a Ray instance here with --jobs "
          "CPUs), auto, or HOST:PORT of a running head ($IFLAX_CLUSTER). Files are written here, as without it.",
 )
+
+
+def batch_options(what: str):
+    """Return a decorator adding --out-dir, --plan-dir, --jobs and --cluster: a batch of ``what`` into DIR."""
+    options = [
+        click.option("--out-dir", type=click.Path(file_okay=False), default=None,
+                     help=f"Plan every {what}: DIR/<stem>.plan (when solved) and DIR/<stem>.json; done ones are "
+                          "skipped."),
+        click.option("--plan-dir", type=click.Path(file_okay=False), default=None,
+                     help="With --out-dir: write the plans here instead (the reports stay in DIR)."),
+        click.option("--jobs", type=int, default=1, show_default=True,
+                     help="With --out-dir: problems planned at once (with --cluster local: the local instance's "
+                          "CPUs)."),
+        cluster_option,
+    ]
+    return stacked(options)
+
+
+def stacked(options: list):
+    """Return a decorator applying click ``options`` so that --help lists them in the given order."""
+
+    def decorate(fn):
+        for option in reversed(options):
+            fn = option(fn)
+        return fn
+
+    return decorate
+
+
 output_option = click.option(
     "-o", "--output", type=click.Path(dir_okay=False), default=None,
     help="Write the artifact here (atomically) instead of stdout.",

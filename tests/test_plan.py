@@ -116,3 +116,19 @@ def test_killed_planner_is_a_planner_error_and_leaves_nothing(tmp_path):
     assert not out.exists()
     assert json.loads((tmp_path / "r.json").read_text())["status"] == "error"
     assert fd_processes_of(str(tmp_path)) == []
+
+
+def test_many_problems_into_a_folder_resume_and_give_the_worst_code(tmp_path):
+    out, problems = tmp_path / "out", [TEST_DATA / "pigeons-3.pddl", TEST_DATA / "pigeons-unsolvable.pddl"]
+    res = invoke("--domain", PIGEONS, *problems, "--out-dir", out, "--plan-dir", tmp_path / "plans")
+    assert res.exit_code == exitcodes.UNSOLVABLE and res.stdout == ""
+    assert sorted(p.name for p in out.iterdir()) == ["pigeons-3.json", "pigeons-unsolvable.json"]
+    assert [p.name for p in (tmp_path / "plans").iterdir()] == ["pigeons-3.plan"]
+    again = invoke("--domain", PIGEONS, *problems, "--out-dir", out)
+    assert "2 already done" in again.stderr
+
+
+@pytest.mark.parametrize("extra", [[], ["--plan-dir", "p"]])
+def test_many_problems_or_a_plan_dir_need_an_out_dir(extra):
+    res = invoke("--domain", PIGEONS, TEST_DATA / "pigeons-3.pddl", TEST_DATA / "pigeons-3.pddl", *extra)
+    assert res.exit_code == exitcodes.BAD_INPUT and "--out-dir" in res.stderr and res.stdout == ""

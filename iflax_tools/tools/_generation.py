@@ -11,7 +11,7 @@ import importlib
 
 import click
 
-from ..cli import cluster_option, emit, tool
+from ..cli import cluster_option, emit, stacked, tool
 from ..exitcodes import BAD_INPUT, ToolError
 
 
@@ -46,12 +46,7 @@ def generation_options(problem_files: str, level_basis: str, clock: bool = False
                           "without it one problem goes to stdout."),
     ]
 
-    def decorate(fn):
-        for option in reversed(options):
-            fn = option(fn)
-        return fn
-
-    return decorate
+    return stacked(options)
 
 
 def check_level(level: str) -> None:

@@ -5,7 +5,7 @@ from pathlib import Path
 import click
 
 from .. import cluster as cluster_mod, exitcodes, stream
-from ..cli import cluster_option, domain_option, emit, engine_option, output_option, tool, write_json
+from ..cli import batch_options, domain_option, emit, engine_option, output_option, tool, write_json
 from ..pddl_task import load_task, read_text
 from ..planner import ALIAS, ALIASES, format_plan, plan
 from ..validator import validate
@@ -28,13 +28,7 @@ STATUS_EXIT = {
 @click.option("--alias", type=click.Choice(ALIASES), default=ALIAS, show_default=True,
               help="Fast Downward configuration: satisficing lama-first, or optimal A* with LM-cut.")
 @click.option("--memory-limit", type=int, default=None, help="Planner memory limit in MiB (default: none).")
-@click.option("--out-dir", type=click.Path(file_okay=False), default=None,
-              help="Plan every PROBLEM: DIR/<stem>.plan (when solved) and DIR/<stem>.json; done ones are skipped.")
-@click.option("--plan-dir", type=click.Path(file_okay=False), default=None,
-              help="With --out-dir: write the plans here instead (the reports stay in DIR).")
-@click.option("--jobs", type=int, default=1, show_default=True,
-              help="With --out-dir: problems planned at once (with --cluster local: the local instance's CPUs).")
-@cluster_option
+@batch_options("PROBLEM")
 @engine_option
 @output_option
 @tool

@@ -6,7 +6,7 @@ from pathlib import Path
 import click
 
 from .. import cluster as cluster_mod, exitcodes, stream
-from ..cli import (cluster_option, domain_option, emit, engine_option, output_option, parse_records, read_input,
+from ..cli import (batch_options, domain_option, emit, engine_option, output_option, parse_records, read_input,
                    tool, write_json)
 from ..exitcodes import BAD_INPUT, ToolError
 from ..expansion import GAMMA, Q_MAX
@@ -59,13 +59,7 @@ Methods: {METHOD_HELP}. Budgets: T1 = share x B (iflax 0.5, flax 1/6, ploi 1), T
 @click.option("--clock-start", type=float, default=None,
               help="Unix time at which the user's pipeline began (`date +%s.%N` before `pddl2graph`): the report "
                    "adds end_to_end_time, the wall seconds from then to the report (any --ssp re-plan left out).")
-@click.option("--out-dir", type=click.Path(file_okay=False), default=None,
-              help="Plan every record of the input: DIR/<stem>.plan and DIR/<stem>.json; done ones are skipped.")
-@click.option("--plan-dir", type=click.Path(file_okay=False), default=None,
-              help="With --out-dir: write the plans here instead (the reports stay in DIR).")
-@click.option("--jobs", type=int, default=1, show_default=True,
-              help="With --out-dir: problems planned at once (with --cluster local: the local instance's CPUs).")
-@cluster_option
+@batch_options("record of the input")
 @engine_option
 @output_option
 @tool
