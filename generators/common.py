@@ -343,7 +343,7 @@ def _attempts(job: dict, jobs: int, max_attempts: int, cluster=None):
 
 
 def _cluster_attempts(job: dict, cluster, max_attempts: int):
-    sent = cluster.shared({k: v for k, v in job.items()})  # once into the object store, not once per attempt
+    sent = cluster.shared(job)  # once into the object store, not once per attempt
     window, done, nxt = 2 * cluster.cpus(), {}, 0
     try:
         for i in range(max_attempts):

@@ -93,11 +93,6 @@ class Cluster:
                                   CLUSTER_ERROR)
         return key, (ToolError(value[1], value[0]) if kind == "error" else value)
 
-    def result(self, key, fn, *args):
-        """Run one call and wait for it; return its result (or its ToolError value, as `next_done`)."""
-        self.submit(key, fn, *args)
-        return self.next_done()[1]
-
     def cancel(self) -> None:
         """Cancel the tasks not collected yet (their workers are stopped); returns None."""
         for ref in self._pending:

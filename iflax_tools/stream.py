@@ -18,7 +18,8 @@ from pathlib import Path
 
 from . import exitcodes
 from .exitcodes import BAD_INPUT, Interrupted, ToolError
-from .planner import release_signals, set_parent_death_signal, signals_held
+from .files import atomic_write
+from .planner import format_plan, release_signals, set_parent_death_signal, signals_held
 
 REPORT_SUFFIX = ".json"
 NO_PLAN = (exitcodes.UNSOLVED, exitcodes.UNSOLVABLE)
@@ -124,9 +125,6 @@ class Batch:
 def write_outputs(rec: dict, info: dict, out_dir, plan_dir=None) -> None:
     """Write PLAN_DIR/<stem>.plan (when solved; PLAN_DIR defaults to OUT_DIR), then OUT_DIR/<stem>.json, the
     report that marks the problem done; returns None."""
-    from .files import atomic_write
-    from .planner import format_plan
-
     name = stem(rec)
     if info["status"] == "solved":
         atomic_write(Path(plan_dir or out_dir) / f"{name}.plan", format_plan(info["plan"]))
