@@ -291,7 +291,7 @@ endif
 eval-rules:
 	@$(MAKE) --no-print-directory $(call eval_targets,$(filter ploi:%,$(METHODS)) $(RULE_METHODS),$(EVAL_RULES_SET))
 	collect-results $(EVAL)/reports --sets "$(EVAL_RULES_SET)" --methods "ploi $(foreach m,$(RULE_METHODS),$(call field,1,$(m)))" \
-	  -o $(EVAL_RESULT)-rules.jsonl
+	  --keep $(EVAL_RESULT)-rules.jsonl -o $(EVAL_RESULT)-rules.jsonl
 	tables $(EVAL_RESULT)-rules.jsonl $(PAPER_ARG) -o $(EVAL_RESULT)-rules.md
 endif
 
@@ -318,10 +318,11 @@ $(EVAL)/batch/%: FORCE
 	    --out-dir $(EVAL)/reports/$* --jobs $(JOBS) $(CLUSTER_ARG) || rc=$$?; [ $$rc -eq 0 ] || [ $$rc -eq 12 ] || [ $$rc -eq 11 ]
 FORCE:
 
+# The committed rows are the record: a checkout's new reports replace their own rows and leave the others (--keep).
 results:
 	@mkdir -p $(RESULTS)
 	collect-results $(EVAL)/reports $(if $(filter generated,$(TESTS)),--manifests $(DATA)/test) \
-	  --sets "$(foreach s,$(EVAL_SPECS),$(call field,1,$(s)))" -o $(EVAL_RESULT).jsonl
+	  --sets "$(foreach s,$(EVAL_SPECS),$(call field,1,$(s)))" --keep $(EVAL_RESULT).jsonl -o $(EVAL_RESULT).jsonl
 	tables $(EVAL_RESULT).jsonl $(PAPER_ARG) -o $(EVAL_RESULT).md
 
 # --- this machine's speed against the paper's: full-problem LAMA on the published easy sets with SPEED_SCALE x the

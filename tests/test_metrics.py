@@ -5,6 +5,7 @@ import json
 import pytest
 from click.testing import CliRunner
 
+from iflax_tools.exitcodes import BAD_INPUT
 from iflax_tools.metrics import planning_time, ssp_term, summarize
 from iflax_tools.tools.collect_results import main as collect_cmd
 from iflax_tools.tools.curves import main as curves_cmd
@@ -77,6 +78,29 @@ def test_sets_come_in_the_order_given(tmp_path):
                                            "-o", str(rows)])
     assert res.exit_code == 0, res.output
     assert [json.loads(x)["set"] for x in rows.read_text().splitlines()] == ["10x10_easy", "10x10_medium"]
+
+
+def test_keep_adds_new_reports_to_earlier_rows(tmp_path):
+    """A fresh checkout that evaluated one set replaces that set's rows and keeps the committed rows of the others."""
+    d = tmp_path / "reports" / "12x12_easy" / "lama"
+    d.mkdir(parents=True)
+    (d / "t.json").write_text(json.dumps(report(t=2.0)))
+    earlier = tmp_path / "rows.jsonl"
+    old = {"set": "12x12_easy", "method": "lama", "seed": 0, "task": "t", "wall_time": 9.0}
+    other = dict(old, set="10x10_easy")
+    dropped = dict(old, set="15x15_easy")
+    earlier.write_text("".join(json.dumps(r) + "\n" for r in (old, other, dropped)))
+    args = [str(tmp_path / "reports"), "--sets", "10x10_easy 12x12_easy", "--keep", str(earlier), "-o", str(earlier)]
+    res = CliRunner().invoke(collect_cmd, args)
+    assert res.exit_code == 0, res.output
+    rows = [json.loads(x) for x in earlier.read_text().splitlines()]
+    assert [(r["set"], r["wall_time"]) for r in rows] == [("10x10_easy", 9.0), ("12x12_easy", 2.0)]
+    missing = tmp_path / "none.jsonl"
+    res = CliRunner().invoke(collect_cmd, [str(tmp_path / "reports"), "--keep", str(missing), "-o", str(missing)])
+    assert res.exit_code == 0 and len(missing.read_text().splitlines()) == 1
+    missing.write_text("{not json\n")
+    res = CliRunner().invoke(collect_cmd, [str(tmp_path / "reports"), "--keep", str(missing)])
+    assert res.exit_code == BAD_INPUT and "cannot read the rows to keep" in res.stderr
 
 
 def test_seeds_give_mean_and_spread_and_end_to_end_time_is_averaged(tmp_path):

@@ -73,9 +73,10 @@ LEVER_TRAIN_k16-s2 = $(TRAIN_ARGS) --epochs 300 --seed 2
 # The shipped scorers (make train / make offline with these): the defaults (our generated 8x8 training set,
 # positive weight 10) with K = 16 message-passing rounds; see docs/results.md "Scorer levers".
 SHIP_ARGS := INIT_ARGS="--steps 16"
-# The published test splits (make eval, TESTS=published): NAME:BUDGET, the paper's budgets; the relaxation-rule
-# ablation on 15x15 expert, as the paper's.
-PUB_TEST_SETS := $(foreach lv,easy medium hard expert,10x10_$(lv):5 12x12_$(lv):20 15x15_$(lv):40)
+# The published test splits (make eval, TESTS=published): NAME:BUDGET, the paper's budgets, size by size (the
+# tables' order); the relaxation-rule ablation on 15x15 expert, as the paper's.
+PUB_TEST_SETS := $(foreach lv,easy medium hard expert,10x10_$(lv):5) $(foreach lv,easy medium hard expert,12x12_$(lv):20) \
+                 $(foreach lv,easy medium hard expert,15x15_$(lv):40)
 PUB_RULES_SET := 15x15_expert
 # make speed-ratio: the easy sets on which the paper's LAMA solves everything (its WPT is then its mean time).
 PUB_SPEED_SETS := 10x10_easy 12x12_easy

@@ -1,7 +1,10 @@
 """`collect-results`: flatten evaluation reports ROOT/<set>/<method>[@sN]/<task>.json into result rows (JSON lines).
 
 A method folder `iflax@s2` holds the reports of the method `iflax` with the scorer of seed 2; a plain `iflax`
-is seed 0 (and a method without a scorer, such as LAMA, has only that)."""
+is seed 0 (and a method without a scorer, such as LAMA, has only that).
+
+`--keep FILE` carries over the rows of an earlier collection (the committed results file) that no report under ROOT
+replaces, so a checkout that evaluates some sets adds them to the record instead of dropping the others."""
 
 import json
 from pathlib import Path
@@ -13,6 +16,17 @@ from ..exitcodes import BAD_INPUT, ToolError
 
 ROW_FIELDS = ("status", "stage", "wall_time", "planning_time", "scoring_time", "end_to_end_time", "budget",
               "selection_ratio", "evaluated", "ssp_evaluated_necessary", "plan_length")
+
+
+def _row_key(row: dict) -> tuple:
+    return row["set"], row["method"], row["seed"], row["task"]
+
+
+def _kept_rows(path: Path) -> list:
+    try:
+        return [json.loads(line) for line in path.read_text().splitlines() if line.strip()]
+    except (json.JSONDecodeError, OSError) as err:
+        raise ToolError(f"cannot read the rows to keep from {path}: {err}", BAD_INPUT) from None
 
 
 def _manifest_rows(manifests: Path, set_name: str) -> dict:
@@ -29,17 +43,23 @@ def _manifest_rows(manifests: Path, set_name: str) -> dict:
               help="Folder with <set>/manifest.json, to add each task's full-problem time and level.")
 @click.option("--sets", default=None, help="Space-separated set names to keep, in table order (default: all, by name).")
 @click.option("--methods", default=None, help="Space-separated method labels to keep, in table order.")
+@click.option("--keep", type=click.Path(dir_okay=False), default=None,
+              help="Earlier rows (JSON lines) to keep where no report under ROOT replaces them; a missing file is none.")
 @click.option("-o", "--output", type=click.Path(dir_okay=False), default=None)
 @tool
-def main(root, manifests, sets, methods, output):
+def main(root, manifests, sets, methods, keep, output):
     """Write one JSON line per (set, method, task) found under ROOT."""
     keep_sets = sets.split() if sets else None
     keep_methods = methods.split() if methods else None
+
+    def wanted(set_name, method):
+        return (not keep_sets or set_name in keep_sets) and (not keep_methods or method in keep_methods)
+
     rows = []
     for path in sorted(Path(root).glob("*/*/*.json")):
         set_name, task = path.parent.parent.name, path.stem
         method, _, seed = path.parent.name.partition("@s")
-        if (keep_sets and set_name not in keep_sets) or (keep_methods and method not in keep_methods):
+        if not wanted(set_name, method):
             continue
         try:
             report = json.loads(path.read_text())
@@ -51,6 +71,9 @@ def main(root, manifests, sets, methods, output):
             info = _manifest_rows(Path(manifests), set_name).get(task, {})
             row["full_time"] = info.get("time", info.get("full_time"))
         rows.append(row)
+    if keep and Path(keep).exists():
+        found = {_row_key(r) for r in rows}
+        rows += [r for r in _kept_rows(Path(keep)) if _row_key(r) not in found and wanted(r["set"], r["method"])]
     if not rows:
         raise ToolError(f"no reports under {root}", BAD_INPUT)
     order = {m: i for i, m in enumerate(keep_methods or [])}
