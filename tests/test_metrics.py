@@ -122,6 +122,18 @@ def test_seeds_give_mean_and_spread_and_end_to_end_time_is_averaged(tmp_path):
     assert "iFlax (3 seeds) FR" in text and "| Total | 2 | 6 |" in text
 
 
+def test_pooled_row_leaves_out_a_seed_that_missed_a_set(tmp_path):
+    """Seed 1 ran only the first set: pooling it would mix other tasks into the spread, so the pooled row is seed 0's
+    over both sets and says so."""
+    rows = tmp_path / "rows.jsonl"
+    lines = [{"set": s, "method": "iflax", "seed": seed, "task": f"t{i}", **report(t=t)}
+             for s, t, seeds in (("10x10_easy", 1.0, (0, 1)), ("15x15_easy", 3.0, (0,))) for seed in seeds for i in range(2)]
+    rows.write_text("".join(json.dumps(r) + "\n" for r in lines))
+    text = CliRunner().invoke(tables_cmd, [str(rows)]).stdout
+    assert "| *All tasks pooled* | | 4 | 0.000 (seeds with every set: 1 of 2) | 2.00 | – |" in text
+    assert "| 10x10_easy | 5 | 2 | 0.000 ± 0.000 | 1.00 ± 0.00 |" in text
+
+
 def test_epoch_metrics_and_curves(tmp_path):
     for kind in ("bilevel", "offline"):
         for e in (1, 2):

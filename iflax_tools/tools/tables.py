@@ -72,10 +72,14 @@ def render_tables(rows: list) -> str:
         pct = [statistics.fmean(st["wpt_pct"] for st in seed_stats) for seed_stats in per]
         avg += [_fmt(statistics.fmean(fr)), f"{statistics.fmean(pct):.2f} %", ""]
     out.append("| *Average over sets* | | | " + " | ".join(avg) + " |")
-    n_all = max(p[0]["tasks"] for p in pooled.values())
-    out.append(f"| *All tasks pooled* | | {n_all} | " + " | ".join(
-        f"{_cell(pooled[m], 'failure_rate')} | {_cell(pooled[m], 'wpt', 2)} | {_cell(pooled[m], 'end_to_end', 2)}"
-        for m in methods) + " |")
+    n_all = max(p[0]["tasks"] for p, _ in pooled.values())
+    cells = []
+    for m in methods:
+        summaries, left_out = pooled[m]
+        note = f" (seeds with every set: {len(summaries)} of {len(summaries) + left_out})" if left_out else ""
+        cells.append(f"{_cell(summaries, 'failure_rate')}{note} | {_cell(summaries, 'wpt', 2)} | "
+                     f"{_cell(summaries, 'end_to_end', 2)}")
+    out.append(f"| *All tasks pooled* | | {n_all} | " + " | ".join(cells) + " |")
     out += ["", "### Object-selection ratio (OSR, solved tasks) and SSP", "",
             "| Set | " + " | ".join(f"{n} OSR | {n} SSP" for n in names) + " |",
             "|---|" + "---|---|" * len(methods)]
@@ -138,12 +142,13 @@ def _seed_stats(groups) -> dict:
 
 
 def _pooled(groups, sets, method):
-    """Return one summary per seed of ``method`` over every set's tasks."""
-    by_seed = {}
-    for s in sets:
-        for seed, g in groups.get((s, method), {}).items():
-            by_seed.setdefault(seed, []).extend(g)
-    return [summarize(g) for _, g in sorted(by_seed.items())]
+    """Return one summary per seed of ``method`` over every set's tasks, for the seeds that ran every set of the
+    method (a seed missing a set would pool other tasks), and how many seeds that leaves out."""
+    runs = [groups[(s, method)] for s in sets if (s, method) in groups]
+    seeds = set().union(*runs)
+    complete = sorted(seed for seed in seeds if all(seed in by_seed for by_seed in runs))
+    pooled = [summarize([r for by_seed in runs for r in by_seed[seed]]) for seed in complete]
+    return pooled, len(seeds) - len(complete)
 
 
 @click.command(name="tables")
