@@ -4,6 +4,7 @@ codes, and the Makefile's loop runs through it. Real planner, real model, real R
 
 import json
 import os
+import secrets
 import signal
 import socket
 import subprocess
@@ -36,6 +37,10 @@ def head(tmp_path_factory):
     """Return the address of a Ray head with 2 CPUs started for this module (stopped after it)."""
     port = free_port()
     log = open(tmp_path_factory.mktemp("ray") / "head.log", "w")
+    # A head from `ray start` wants a token that exists before it starts (a fresh machine has no ~/.ray/auth_token):
+    # one for this module, which the tools started here inherit.
+    saved_token = os.environ.get("RAY_AUTH_TOKEN")
+    os.environ["RAY_AUTH_TOKEN"] = secrets.token_hex(32)
     env = dict(os.environ, RAY_AUTH_MODE="token", RAY_USAGE_STATS_ENABLED="0")
     proc = subprocess.Popen(
         [str(RAY), "start", "--head", f"--port={port}", "--node-ip-address=127.0.0.1", "--num-cpus=2",
@@ -57,6 +62,10 @@ def head(tmp_path_factory):
         os.killpg(proc.pid, signal.SIGKILL)
         proc.wait()
     log.close()
+    if saved_token is None:
+        os.environ.pop("RAY_AUTH_TOKEN")
+    else:
+        os.environ["RAY_AUTH_TOKEN"] = saved_token
 
 
 @pytest.fixture(scope="module")
