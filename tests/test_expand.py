@@ -25,7 +25,7 @@ def test_perfect_scores_give_a_valid_plan(tmp_path):
 def test_stuck_state_is_json_with_both_sets_and_exit_12(tmp_path):
     rec = tmp_path / "rec.json"
     uniform_record(MAZE, 0.5, rec)
-    # The first call in a process loads the in-process translator (~0.03 s here), which a 0.05 s budget cannot
+    # The first call in a process loads the in-process translator (0.08 s here, later ones 0.002 s), which a 0.05 s budget cannot
     # spare: pay it once, then measure the stuck state.
     CliRunner().invoke(main, [str(rec), "--budget", "0.05"])
     result = CliRunner().invoke(main, [str(rec), "--budget", "0.05"])

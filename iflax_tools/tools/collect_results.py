@@ -11,7 +11,7 @@ from pathlib import Path
 
 import click
 
-from ..cli import emit, tool
+from ..cli import emit, read_records, tool
 from ..exitcodes import BAD_INPUT, ToolError
 
 ROW_FIELDS = ("status", "stage", "wall_time", "planning_time", "scoring_time", "end_to_end_time", "budget",
@@ -23,10 +23,11 @@ def _row_key(row: dict) -> tuple:
 
 
 def _kept_rows(path: Path) -> list:
+    """Return the rows of an earlier collection; a ToolError that names them as the rows to keep."""
     try:
-        return [json.loads(line) for line in path.read_text().splitlines() if line.strip()]
-    except (json.JSONDecodeError, OSError) as err:
-        raise ToolError(f"cannot read the rows to keep from {path}: {err}", BAD_INPUT) from None
+        return read_records(str(path))
+    except ToolError as err:
+        raise ToolError(f"cannot read the rows to keep: {err}", err.code) from None
 
 
 def _manifest_rows(manifests: Path, set_name: str) -> dict:
