@@ -23,7 +23,7 @@ def _row_key(row: dict) -> tuple:
 
 
 def _kept_rows(path: Path) -> list:
-    """Return the rows of an earlier collection; a ToolError that names them as the rows to keep."""
+    """Return the rows of an earlier collection (a ToolError naming them as the rows to keep if unreadable)."""
     try:
         return read_records(str(path))
     except ToolError as err:
