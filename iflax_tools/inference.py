@@ -52,17 +52,6 @@ def graph_arrays(record: dict) -> tuple:
     return nodes, edges, senders, receivers
 
 
-def collate(graphs: list) -> tuple:
-    """Return several graphs' arrays as one disjoint graph, edge indices offset by the nodes before."""
-    offsets = np.cumsum([0] + [g[0].shape[0] for g in graphs[:-1]])
-    return (
-        np.concatenate([g[0] for g in graphs]),
-        np.concatenate([g[1] for g in graphs]),
-        np.concatenate([g[2] + off for g, off in zip(graphs, offsets)]),
-        np.concatenate([g[3] + off for g, off in zip(graphs, offsets)]),
-    )
-
-
 def _mlp(w: dict, name: str, x):
     h = np.maximum(x @ w[f"{name}.0.weight"].T + w[f"{name}.0.bias"], 0)
     h = h @ w[f"{name}.2.weight"].T + w[f"{name}.2.bias"]
@@ -86,17 +75,16 @@ def logits(weights: dict, steps: int, nodes, edges, senders, receivers):
 
 
 def score_records(model, records: list) -> list:
-    """Return one list of scores in (0, 1) per record, from one forward pass over all of them
-    (``model`` is a model_file.ModelFile)."""
-    if not records:
-        return []
-    z = logits(model.weights, model.hparams["steps"], *collate([graph_arrays(r) for r in records]))
+    """Return one list of scores in (0, 1) per record (``model`` is a model_file.ModelFile).
+
+    Each record gets a forward pass of its own: a record's scores are then the same bits whatever else is in the
+    batch, on any CPU (BLAS kernels round differently for matrices of different heights)."""
+    steps = model.hparams["steps"]
+    return [sigmoid_scores(logits(model.weights, steps, *graph_arrays(r))) for r in records]
+
+
+def sigmoid_scores(z) -> list:
+    """Return the scores in (0, 1) of float32 logits, computed in float64 and kept off 0 and 1."""
     with np.errstate(over="ignore"):  # exp overflows to inf for very negative logits: the score is then 0
-        p = 1.0 / (1.0 + np.exp(-z.astype(np.float64)))
-    p = np.clip(p, SCORE_EPS, 1 - SCORE_EPS).tolist()
-    out, start = [], 0
-    for rec in records:
-        n = len(rec["objects"])
-        out.append(p[start:start + n])
-        start += n
-    return out
+        p = 1.0 / (1.0 + np.exp(-np.asarray(z).astype(np.float64)))
+    return np.clip(p, SCORE_EPS, 1 - SCORE_EPS).tolist()

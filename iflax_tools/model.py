@@ -133,18 +133,12 @@ class Model:
         return self.net(*collate([graph_tensors(r) for r in records], device))
 
     def score(self, records: list, device="cpu") -> list:
-        """Return one list of scores in (0, 1) per record, from one forward pass over all of them."""
-        if not records:
-            return []
+        """Return one list of scores in (0, 1) per record, each from a forward pass of its own (batch-invariant,
+        as `inference.score_records`)."""
         self.net.to(device).eval()
         with torch.no_grad():
-            p = torch.sigmoid(self.logits(records, device).double()).clamp(SCORE_EPS, 1 - SCORE_EPS).cpu()
-        out, start = [], 0
-        for rec in records:
-            n = len(rec["objects"])
-            out.append([float(x) for x in p[start:start + n]])
-            start += n
-        return out
+            return [torch.sigmoid(self.logits([r], device).double()).clamp(SCORE_EPS, 1 - SCORE_EPS).cpu().tolist()
+                    for r in records]
 
 
 def init_model(domain_name: str, vocabulary: dict, hidden=16, steps=3, seed=0) -> Model:

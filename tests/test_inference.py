@@ -2,6 +2,7 @@
 file's two formats (.npz, legacy torch .pt) with `convert-model` between them."""
 
 import json
+import os
 import subprocess
 import sys
 
@@ -36,6 +37,18 @@ def torch_scores(data: model_file.ModelFile, recs: list) -> list:
     return Model.from_file(data).score(recs)
 
 
+def float32_tolerance(hparams: dict, scores) -> np.ndarray:
+    """Return, per score, a bound on the difference between two float32 forward passes of the same network.
+
+    A logit z carries float32 rounding of about eps32·(1 + |z|) per Linear layer it went through, times √n for
+    a dot product of n terms whose errors add like a random walk (n ≤ 6H, the edge update's input). A score
+    is σ(z), and σ' ≤ 1/4. Measured on the shipped models: 15-50 eps32·(1 + |z|), under a tenth of this bound."""
+    p = np.clip(np.asarray(scores, dtype=np.float64), 1e-12, 1 - 1e-12)
+    z = np.log(p / (1 - p))
+    layers = 2 * (2 + 2 * hparams["steps"]) + 1  # encoders, each step's edge and node MLPs, the decoder
+    return 0.25 * np.finfo(np.float32).eps * (1 + np.abs(z)) * layers * np.sqrt(6 * hparams["hidden"])
+
+
 @pytest.mark.parametrize("domain", DOMAINS)
 @pytest.mark.parametrize("which", ["untrained", "shipped"])
 def test_numpy_scores_equal_torch_scores(records, domain, which):
@@ -47,9 +60,10 @@ def test_numpy_scores_equal_torch_scores(records, domain, which):
         data = init_model(dom.name, vocabulary(dom), seed=5).to_file()
     ours, theirs = inference.score_records(data, recs), torch_scores(data, recs)
     assert [len(s) for s in ours] == [len(r["objects"]) for r in recs]
-    np.testing.assert_allclose(np.concatenate(ours), np.concatenate(theirs), rtol=0, atol=1e-5)
-    alone = inference.score_records(data, recs[1:])[0]  # batching offsets the second graph's edges
-    np.testing.assert_allclose(alone, ours[1], rtol=0, atol=1e-6)
+    ours, theirs = np.concatenate(ours), np.concatenate(theirs)
+    assert np.all(np.abs(ours - theirs) <= float32_tolerance(data.hparams, theirs))
+    alone = inference.score_records(data, recs[1:])[0]
+    assert alone == inference.score_records(data, recs)[1]  # batch-invariant: the same bits on any CPU
 
 
 def test_score_never_imports_torch(records, tmp_path):
@@ -67,8 +81,9 @@ def test_score_never_imports_torch(records, tmp_path):
     assert proc.stdout.strip() == "[]"
     scored = [json.loads(line) for line in out.read_text().splitlines()]
     assert scored[0]["model"] == str(ROOT / "data" / "models" / "mazenamo.npz")
-    np.testing.assert_allclose(scored[0]["scores"], torch_scores(model_file.read(scored[0]["model"]),
-                                                                  records["mazenamo"][:1])[0], atol=1e-5)
+    model = model_file.read(scored[0]["model"])
+    theirs = np.asarray(torch_scores(model, records["mazenamo"][:1])[0])
+    assert np.all(np.abs(np.asarray(scored[0]["scores"]) - theirs) <= float32_tolerance(model.hparams, theirs))
 
 
 @pytest.fixture
@@ -145,5 +160,22 @@ def test_score_on_cuda_request_matches_numpy(records):
     line = "".join(dumps(r) for r in recs)
     cpu, cuda = (CliRunner().invoke(score.main, ["--device", d], input=line) for d in ("cpu", "cuda"))
     assert cpu.exit_code == 0 and cuda.exit_code == 0, cpu.output + cuda.output
+    hparams = model_file.read(ROOT / "data" / "models" / "sokomindplus.npz").hparams
     for a, b in zip(cpu.stdout.splitlines(), cuda.stdout.splitlines()):
-        np.testing.assert_allclose(json.loads(a)["scores"], json.loads(b)["scores"], atol=1e-5)
+        ours, theirs = np.asarray(json.loads(a)["scores"]), np.asarray(json.loads(b)["scores"])
+        assert np.all(np.abs(ours - theirs) <= float32_tolerance(hparams, theirs))
+
+
+@pytest.mark.parametrize("coretype", ["Prescott", "Haswell"])
+def test_scores_hold_under_other_blas_kernels(records, tmp_path, coretype):
+    """Another CPU's kernels (OpenBLAS's, chosen by OPENBLAS_CORETYPE) stay within the float32 bound."""
+    graphs = tmp_path / "graphs.jsonl"
+    graphs.write_text("".join(dumps(r) for r in records["mazenamo"]))
+    env = {**os.environ, "OPENBLAS_CORETYPE": coretype}
+    proc = subprocess.run([str(ROOT / "bin" / "score"), str(graphs)], capture_output=True, text=True, env=env,
+                          timeout=120)
+    assert proc.returncode == 0, proc.stderr
+    model = model_file.read(ROOT / "data" / "models" / "mazenamo.npz")
+    for line, ours in zip(proc.stdout.splitlines(), inference.score_records(model, records["mazenamo"])):
+        theirs = np.asarray(json.loads(line)["scores"])
+        assert np.all(np.abs(theirs - np.asarray(ours)) <= float32_tolerance(model.hparams, ours))

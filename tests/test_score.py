@@ -85,8 +85,8 @@ def test_batching_does_not_mix_graphs(model, graph_line, tmp_path):
     (tmp_path / "two.jsonl").write_text(graph_line + dumps(other))
     both = [json.loads(x)["scores"] for x in invoke("-m", model, tmp_path / "two.jsonl").stdout.splitlines()]
     alone = json.loads(invoke("-m", model, input=graph_line).stdout)["scores"]
-    assert both[0] == pytest.approx(alone, abs=1e-6)
-    assert both[1] != pytest.approx(both[0], abs=1e-6)
+    assert both[0] == alone  # each record is scored alone: the same bits whatever else is in the batch
+    assert both[1] != pytest.approx(both[0], abs=1e-3)
 
 
 def test_cuda_request_falls_back_or_runs(model, graph_line):
