@@ -35,6 +35,8 @@ class Attempt:
     objects: list = field(default_factory=list)
     message: str = ""
     proof: str | None = None  # how an unsolvable verdict was reached (planner.PlanResult.proof)
+    start: float | None = None  # seconds from the run's start (Context.t0) to the call's start
+    split: dict = field(default_factory=dict)  # planner.PlanResult.split(): translate/search time, grounded size
 
     @property
     def solved(self) -> bool:
@@ -42,10 +44,11 @@ class Attempt:
         return self.status == "solved"
 
     def record(self) -> dict:
-        """Return the call as the report lists it (no plan, no object list)."""
+        """Return the call as the report lists it (no plan, no object list; the split's fields inline)."""
         d = asdict(self)
         d.pop("plan")
         d.pop("objects")
+        d.update(d.pop("split"))
         return d
 
 
@@ -59,6 +62,7 @@ class Context:
     on_call: object = None  # callable(Attempt) or None
     source: str = ""  # the full problem for VAL: its path, or its PDDL text
     engine: str | None = None  # planner engine (planner.ENGINES); None: planner.DEFAULT_ENGINE
+    t0: float = field(default_factory=time.monotonic)  # the run's start: calls record their start from it
 
     def __post_init__(self):
         if not self.source:
@@ -80,7 +84,8 @@ class Context:
             if not verdict.valid:
                 status, message = "invalid", verdict.reason
         out = Attempt(branch, len(names), status, round(time.monotonic() - start, 3), result.evaluated, q,
-                      result.plan if status == "solved" else [], names, message, result.proof)
+                      result.plan if status == "solved" else [], names, message, result.proof,
+                      round(start - self.t0, 3), result.split())
         if self.on_call:
             self.on_call(out)
         return out

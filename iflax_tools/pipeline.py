@@ -81,7 +81,7 @@ def run(task: Task, scores: dict | None, settings: Settings, log=None) -> dict:
     start = time.monotonic()
     end = start + settings.budget
     calls = []
-    ctx = Context(task, scores or {}, rules, on_call=calls.append, engine=settings.engine)
+    ctx = Context(task, scores or {}, rules, on_call=calls.append, engine=settings.engine, t0=start)
     notes = []
     if METHODS[method].recovery != "none" and rules is None:
         notes.append(f"domain '{task.domain.name}' has no rules: recovery is Rollback only")
@@ -148,7 +148,8 @@ def relaxed_plan_objects(ctx: Context, rule: str | None, deadline: float, branch
     result = planner.plan(ctx.task.domain.path, relaxed, deadline - t0, engine=ctx.engine)
     if ctx.on_call:
         ctx.on_call(Attempt(branch, len(relaxed.objects), result.status, round(time.monotonic() - t0, 3),
-                            result.evaluated, message=result.message, proof=result.proof))
+                            result.evaluated, message=result.message, proof=result.proof,
+                            start=round(t0 - ctx.t0, 3), split=result.split()))
     if not result.solved:
         return None
     return sorted(plan_objects(ctx.task, result.plan), key=natural_key)

@@ -48,6 +48,24 @@ _PR_SET_PDEATHSIG = 1  # <linux/prctl.h>
 _SETPRIV = shutil.which("setpriv")  # util-linux: sets the parent-death signal of a command it then execs
 
 
+# The per-call time split and grounded size that every report's planner calls carry.
+SPLIT = ("translate_time", "search_time", "atoms", "variables", "facts", "operators")
+# The translator's own log lines for the grounded size (the driver prints all four; the warm engine's child
+# reads the SAS task's sizes directly and only the atoms from its log).
+SIZE_PATTERNS = {"atoms": r"(\d+) relevant atoms", "variables": r"Translator variables: (\d+)",
+                 "facts": r"Translator facts: (\d+)", "operators": r"Translator operators: (\d+)"}
+
+
+def grounded_size(log: str) -> dict:
+    """Return the grounded size that a translator log states (field -> int; absent lines give no entry)."""
+    out = {}
+    for key, pattern in SIZE_PATTERNS.items():
+        value = _number(pattern, log)
+        if value is not None:
+            out[key] = value
+    return out
+
+
 @dataclass
 class PlanResult:
     """What one planner call did: status, plan lines and search statistics."""
@@ -63,11 +81,20 @@ class PlanResult:
     message: str = ""
     proof: str | None = None  # for unsolvable: "reachability" (relaxed exploration), "translator" or None (search)
     engine: str = ""
+    # The grounded size: the translator's relevant atoms, and the SAS task's variables, facts and operators.
+    atoms: int | None = None
+    variables: int | None = None
+    facts: int | None = None
+    operators: int | None = None
 
     @property
     def solved(self) -> bool:
         """Return True when a plan was found."""
         return self.status == SOLVED
+
+    def split(self) -> dict:
+        """Return where the call's time went and what it grounded (`SPLIT`'s fields; None where not reached)."""
+        return {k: getattr(self, k) for k in SPLIT}
 
     def to_json(self) -> dict:
         """Return the result as plain JSON types."""
@@ -220,8 +247,10 @@ def _plan_by_driver(domain_path, problem, time_limit: float, memory_limit_mb: in
         return result
 
 
-def result_from_output(code: int, out: str, plan_file: str, wall: float, translate_time=None) -> PlanResult:
-    """Return the PlanResult of a finished FD run (driver or search binary): status, plan, statistics."""
+def result_from_output(code: int, out: str, plan_file: str, wall: float, translate_time=None,
+                       size: dict | None = None) -> PlanResult:
+    """Return the PlanResult of a finished FD run (driver or search binary): status, plan, statistics;
+    ``size`` is the grounded size when the output does not state it (the search binary's)."""
     status = FD_STATUS.get(code, ERROR)
     steps = []
     if status == SOLVED and os.path.isfile(plan_file):
@@ -242,6 +271,7 @@ def result_from_output(code: int, out: str, plan_file: str, wall: float, transla
         search_time=_number(r"Search time: ([\d.]+)s", out, float),
         fd_exit_code=code,
         message=message,
+        **{**grounded_size(out), **(size or {})},
     )
 
 

@@ -80,7 +80,8 @@ def _translate_child(domain_path: str, problem, sas_file: str, log_file: str, co
         out = os.open(log_file, os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o644)
         os.dup2(out, 1)
         os.dup2(out, 2)
-        verdict = _translate(domain_path, problem, sas_file)
+        sys.stdout = sys.stderr = open(out, "w", closefd=False)  # even where sys.stdout was not fd 1 (pytest)
+        verdict = _translate(domain_path, problem, sas_file, log_file)
     except MemoryError:
         verdict = {"status": MEMOUT, "message": "the translator ran out of memory"}
     except BaseException as err:  # noqa: BLE001 - anything else is the translator's error, reported as such
@@ -96,7 +97,7 @@ class _Refuted(Exception):
     pass
 
 
-def _translate(domain_path: str, problem, sas_file: str) -> dict:
+def _translate(domain_path: str, problem, sas_file: str, log_file: str) -> dict:
     from fast_downward.translate import main as translator, normalize, options
     from fast_downward.translate.pddl_parser import parsing_functions
     from fast_downward.translate.pddl_parser.pddl_file import parse_pddl_file
@@ -118,10 +119,19 @@ def _translate(domain_path: str, problem, sas_file: str) -> dict:
         sas_task = translator.pddl_to_sas(task)
     except _Refuted as verdict:
         return {"status": UNSOLVABLE, "proof": "translator", "message": str(verdict),
-                "translate_time": round(time.monotonic() - start, 4)}
+                "translate_time": round(time.monotonic() - start, 4), "size": _logged_size(log_file)}
     with open(sas_file, "w") as f:
         sas_task.output(f)
-    return {"status": "translated", "translate_time": round(time.monotonic() - start, 4)}
+    ranges = sas_task.variables.ranges
+    size = {**_logged_size(log_file), "variables": len(ranges), "facts": sum(ranges),
+            "operators": len(sas_task.operators)}
+    return {"status": "translated", "translate_time": round(time.monotonic() - start, 4), "size": size}
+
+
+def _logged_size(log_file: str) -> dict:
+    sys.stdout.flush()  # the translator prints to this child's stdout, which is the log file
+    with open(log_file) as f:
+        return planner.grounded_size(f.read())
 
 
 def _wait_translation(pid: int, conn: int, deadline: float) -> dict | None:
@@ -196,7 +206,8 @@ def plan(domain_path, problem, time_limit: float, memory_limit_mb: int | None = 
             return PlanResult(verdict["status"], evaluated=0 if verdict["status"] == UNSOLVABLE else None,
                               wall_time=translated - start, translate_time=verdict.get("translate_time"),
                               fd_exit_code=10 if verdict["status"] == UNSOLVABLE else None,
-                              message=verdict.get("message", ""), proof=verdict.get("proof"))
+                              message=verdict.get("message", ""), proof=verdict.get("proof"),
+                              **verdict.get("size", {}))
         return _search(tmp, sas_file, deadline, start, verdict, time_limit, memory_limit_mb, alias)
 
 
@@ -216,7 +227,7 @@ def _search(tmp, sas_file, deadline, start, verdict, time_limit, memory_limit_mb
     wall = time.monotonic() - start
     if code is None:
         return PlanResult(TIMEOUT, wall_time=wall, translate_time=verdict.get("translate_time"),
-                          message=f"killed at the {time_limit:g} s deadline (searching)")
+                          message=f"killed at the {time_limit:g} s deadline (searching)", **verdict.get("size", {}))
     if code == -signal.SIGXCPU or code == 128 + signal.SIGXCPU:
         code = 23  # the CPU backstop: FD's own "search out of time"
-    return planner.result_from_output(code, out, plan_file, wall, verdict.get("translate_time"))
+    return planner.result_from_output(code, out, plan_file, wall, verdict.get("translate_time"), verdict.get("size"))

@@ -4,7 +4,7 @@ import json
 
 from click.testing import CliRunner
 
-from iflax_tools import exitcodes
+from iflax_tools import exitcodes, planner
 from iflax_tools.planner import parse_plan
 from iflax_tools.tools.expand import main
 from iflax_tools.validator import validate
@@ -36,6 +36,8 @@ def test_stuck_state_is_json_with_both_sets_and_exit_12(tmp_path):
     # every object at 0.5, cannot be planned in 0.05 s: stuck there, with the goal objects as O_n-1
     assert state["trace"][0]["status"] == "unsolvable" and state["trace"][-1]["status"] == "timeout"
     assert state["previous"] == ["p2", "r"] and len(state["current"]) > 2 and state["q"] < 0.81
+    assert [c["status"] for c in state["calls"]] == [t["status"] for t in state["trace"]]
+    assert all(set(planner.SPLIT) <= set(c) and c["start"] >= 0 for c in state["calls"])
 
 
 def test_record_without_scores_is_bad_input(tmp_path):

@@ -95,6 +95,19 @@ def test_warm_and_driver_agree_on_solvability(verdicts):
     assert not disagree, disagree[:5]
 
 
+def test_both_engines_report_the_same_grounded_size_and_a_time_split(verdicts):
+    _, verdicts = verdicts
+    searched = [(d, w) for _, _, d, w in decided(verdicts) if w.proof is None]
+    assert len(searched) >= 10
+    for d, w in searched:
+        assert {k: getattr(d, k) for k in ("atoms", "variables", "facts", "operators")} == \
+               {k: getattr(w, k) for k in ("atoms", "variables", "facts", "operators")}
+        assert w.atoms > 0 and w.variables > 0 and w.facts >= w.variables
+        assert 0 < w.translate_time and 0 <= w.search_time and w.translate_time + w.search_time <= w.wall_time
+    refuted = [w for *_, w in verdicts if w.proof == warm_engine.REACHABILITY]
+    assert refuted and all(w.split() == dict.fromkeys(planner.SPLIT) for w in refuted)  # no translator ran
+
+
 def test_every_warm_plan_is_valid_on_the_full_problem(verdicts):
     least, verdicts = verdicts
     solved = [(t, w) for t, _, _, w in verdicts if w.solved]

@@ -34,14 +34,15 @@ def main(record, domain, budget, q_max, gamma, engine, output):
     """
     check_schedule(budget, q_max, gamma)
     scored = from_text(read_input(record), record, domain, require_scores=True)
-    ctx = Context(scored.task, scored.scores, engine=engine)
+    calls = []
     start = time.monotonic()
+    ctx = Context(scored.task, scored.scores, on_call=calls.append, engine=engine, t0=start)
     outcome = iterative_expansion(ctx, scored.task.goal_objects(), start + budget, q_max, gamma)
     if outcome.solved:
         emit(format_plan(outcome.plan), output)
         return
     state = {"format": "iflax-expansion-state", "version": 1, "problem": scored.task.path,
-             "domain": scored.task.domain.path, **outcome.to_json(),
+             "domain": scored.task.domain.path, **outcome.to_json(), "calls": [c.record() for c in calls],
              "wall_time": round(time.monotonic() - start, 3)}
     emit(json.dumps(state, sort_keys=True) + "\n", output)
     raise ToolError(f"{outcome.status} after {len(outcome.trace)} sub-tasks (q={outcome.q:.4g})",
