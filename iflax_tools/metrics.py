@@ -10,6 +10,43 @@ from __future__ import annotations
 import math
 
 STAGES = ("expansion", "repair", "restart", "rollback", "fallback", "full", "none")
+RECOVERY_STAGES = ("repair", "restart", "rollback")  # a task solved by one of these was rescued from stuck
+
+
+def recovery_facts(report: dict) -> dict:
+    """Return what recovery did in a plan report (or a result row, which carries these fields already):
+    stuck (bool), stuck_at and relax_ready (seconds into the run: when expansion gave up, when the relaxed
+    plan came back; None where there was none) and branches (branch -> how it ended)."""
+    if "calls" not in report:
+        return {k: report.get(k) for k in ("stuck", "stuck_at", "relax_ready", "branches")}
+    stuck = report.get("stuck") or {}
+    relax = [c for c in report["calls"] if c.get("branch") == "relax" and c.get("start") is not None]
+    return {
+        "stuck": bool(stuck),
+        "stuck_at": stuck.get("at"),
+        "relax_ready": round(relax[0]["start"] + relax[0]["time"], 3) if relax else None,
+        "branches": {name: b.get("status") for name, b in (report.get("branches") or {}).items()} or None,
+    }
+
+
+def recovery_summary(reports: list, budget: float | None = None) -> dict:
+    """Return the stuck tasks, how many a recovery branch rescued (solved in time), the rescue rate, the
+    branches' wins, and the mean wait for the relaxed plan after expansion gave up (0 when it was ready)."""
+    facts = [(r, recovery_facts(r)) for r in reports]
+    if all(f["stuck"] is None for _, f in facts):  # rows collected before reports said
+        return dict.fromkeys(("stuck", "rescued", "rescue_rate", "wins", "relax_wait"))
+    stuck = [(r, f) for r, f in facts if f["stuck"]]
+    rescued = [r for r, _ in stuck if solved(r, budget if budget is not None else r.get("budget"))
+               and r.get("stage") in RECOVERY_STAGES]
+    waits = [max(f["relax_ready"] - f["stuck_at"], 0.0) for _, f in stuck
+             if f["relax_ready"] is not None and f["stuck_at"] is not None]
+    return {
+        "stuck": len(stuck),
+        "rescued": len(rescued),
+        "rescue_rate": len(rescued) / len(stuck) if stuck else None,
+        "wins": {b: sum(r.get("stage") == b for r in rescued) for b in RECOVERY_STAGES},
+        "relax_wait": sum(waits) / len(waits) if waits else None,
+    }
 
 
 def solved(report: dict, budget: float | None = None) -> bool:
@@ -61,4 +98,5 @@ def summarize(reports: list, budget: float | None = None) -> dict:
         "osr": sum(osr) / len(osr) if osr else None,
         "ssp": sum(ssp_term(r) if solved(r, b) else 0.0 for r, b in zip(reports, budgets)) / n,
         "stages": stages,
+        **recovery_summary(reports, budget),
     }

@@ -62,10 +62,12 @@ class Settings:
     fallback_full: bool = False
     ssp: bool = False
     engine: str | None = None  # planner engine; None: planner.DEFAULT_ENGINE
+    t1_share: float | None = None  # T1 = t1_share·B (None: the method's share); --t1 in seconds overrides it
+    early_relax: bool = False  # 3R: plan the relaxed problem from t = 0, beside expansion (it needs no scores)
 
     def budgets(self) -> tuple:
-        """Return (T1, T2): T1 = share·B for the method unless given, T2 = B - T1 unless given."""
-        share = METHODS[self.method].t1_share
+        """Return (T1, T2): T1 = share·B (this run's share, else the method's) unless given, T2 = B - T1 unless given."""
+        share = self.t1_share if self.t1_share is not None else METHODS[self.method].t1_share
         t1 = self.t1 if self.t1 is not None else share * self.budget
         t2 = self.t2 if self.t2 is not None else max(self.budget - t1, 0.0)
         return t1, t2
@@ -125,15 +127,25 @@ def _run_scored(ctx: Context, method: str, settings: Settings, start: float, end
     base = ctx.task.goal_objects()
     recovery = METHODS[method].recovery
     exp_deadline = start + t1
-    outcome = iterative_expansion(ctx, base, exp_deadline, settings.q_max, settings.gamma)
+    early = None
+    if recovery == "3r" and settings.early_relax and ctx.rules is not None:
+        early = _Branches(ctx, None, settings, end)  # the relaxed plan's deadline: the run's end at the latest
+        early.start("relax")
+    try:
+        outcome = iterative_expansion(ctx, base, exp_deadline, settings.q_max, settings.gamma)
+    except BaseException:
+        early and early.terminate_all()
+        raise
     if outcome.solved or outcome.status != "stuck" or recovery == "none":
+        early and early.terminate_all()
         return _outcome_result(outcome, "expansion", stuck=None)
     stuck = {k: getattr(outcome, k) for k in ("current", "previous", "q", "n", "trace")}
+    stuck["at"] = round(time.monotonic() - start, 3)  # seconds into the run: when recovery took over
     log(f"expansion stuck at step {outcome.n} (q={outcome.q:.4g}, {len(outcome.current)} objects): recovering")
     if recovery == "flax":
         return _flax_repair(ctx, outcome, settings, end, stuck)
     deadline = time.monotonic() + t2
-    winner, branches = recover_3r(ctx, outcome, settings, deadline, log)
+    winner, branches = recover_3r(ctx, outcome, settings, deadline, log, early)
     if winner is None:
         return {"solved": False, "stage": "none", "plan": [], "objects": [], "evaluated": None,
                 "unsolvable": False, "branches": branches, "stuck": stuck}
@@ -255,14 +267,16 @@ class _Branches:
             conn.close()
 
 
-def recover_3r(ctx: Context, stuck: Outcome, settings: Settings, deadline: float, log) -> tuple:
-    """Return (winning branch result or None, per-branch summaries) of parallel Repair/Restart/Rollback."""
-    branches = _Branches(ctx, stuck, settings, deadline)
+def recover_3r(ctx: Context, stuck: Outcome, settings: Settings, deadline: float, log, early=None) -> tuple:
+    """Return (winning branch result or None, per-branch summaries) of parallel Repair/Restart/Rollback;
+    ``early`` holds the relaxed-plan process when it was started beside expansion (--early-relax)."""
+    branches = early or _Branches(ctx, stuck, settings, deadline)
+    branches.stuck, branches.deadline = stuck, deadline
     results, summaries = {}, {}
     winner = None
     try:
         branches.start("rollback")
-        if ctx.rules is not None:
+        if ctx.rules is not None and early is None:
             branches.start("relax")
         grace = deadline + JOIN_TIMEOUT_S  # the planner's own deadline ends each branch; this only guards hangs
         while branches.live and time.monotonic() < grace:
@@ -357,7 +371,7 @@ def _report(task: Task, ctx: Context, method: str, settings: Settings, result: d
         "q_max": settings.q_max, "gamma": settings.gamma,
         "rule": (ctx.rules.relaxation(settings.rule)[0] if ctx.rules and ctx.rules.relaxations else None),
         "rules": ctx.rules.path if ctx.rules else None,
-        "fallback_full": settings.fallback_full,
+        "fallback_full": settings.fallback_full, "early_relax": settings.early_relax,
         "notes": notes,
     }
     return report

@@ -46,6 +46,38 @@ def test_summarize():
     assert s["stages"]["expansion"] == 1 and s["stages"]["restart"] == 1 and s["stages"]["none"] == 1
 
 
+def stuck_report(stage, at=0.5, relax_ready=None, t=1.0, status="solved"):
+    """A report whose expansion got stuck ``at`` seconds in, with the relaxed plan's call when it had one."""
+    calls = [{"branch": "expansion", "start": 0.0, "time": at, "status": "timeout"}]
+    if relax_ready is not None:
+        calls.append({"branch": "relax", "start": 0.0, "time": relax_ready, "status": "solved"})
+    return {**report(status=status, stage=stage, t=t), "stuck": {"at": at}, "calls": calls,
+            "branches": {"rollback": {"status": "stuck"}, "restart": {"status": status}}}
+
+
+def test_recovery_summary_counts_rescues_wins_and_the_wait_for_the_relaxed_plan():
+    rows = [report(), stuck_report("restart", at=0.5, relax_ready=0.9), stuck_report("rollback", relax_ready=0.2),
+            stuck_report("none", status="unsolved"), stuck_report("restart", t=5.5)]  # the last one came too late
+    s = summarize(rows)
+    assert s["stuck"] == 4 and s["rescued"] == 2 and s["rescue_rate"] == pytest.approx(0.5)
+    assert s["wins"] == {"repair": 0, "restart": 1, "rollback": 1}
+    assert s["relax_wait"] == pytest.approx((0.4 + 0.0) / 2)  # a relaxed plan ready before the stuck waits 0
+    assert summarize([report()])["stuck"] is None  # rows from before reports said: unknown, not zero
+
+
+def test_collected_rows_carry_the_recovery_facts_into_a_table(tmp_path):
+    d = tmp_path / "reports" / "val" / "iflax"
+    d.mkdir(parents=True)
+    for i, r in enumerate([stuck_report("restart", relax_ready=0.9), stuck_report("none", status="unsolved"), report()]):
+        (d / f"t{i}.json").write_text(json.dumps({**r, "stuck": r.get("stuck")}))
+    rows = tmp_path / "rows.jsonl"
+    assert CliRunner().invoke(collect_cmd, [str(tmp_path / "reports"), "-o", str(rows)]).exit_code == 0
+    first = json.loads(rows.read_text().splitlines()[0])
+    assert first["stuck"] is True and first["stuck_at"] == 0.5 and first["relax_ready"] == 0.9
+    text = CliRunner().invoke(tables_cmd, [str(rows)]).stdout
+    assert "| val | 1 / 2 (0.50) | 0.40 | 0 / 1 / 0 |" in text
+
+
 def _write_tree(root):
     for method, status in (("lama", "unsolved"), ("iflax", "solved")):
         for task in ("t0", "t1"):

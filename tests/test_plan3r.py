@@ -67,6 +67,34 @@ def test_scores_omitting_a_critical_obstacle_are_recovered_by_a_named_branch(tmp
 
 
 @requires_shared
+@pytest.mark.parametrize("early", [False, True])
+def test_the_relaxed_plan_starts_at_the_stuck_or_beside_expansion(tmp_path, early):
+    rec = tmp_path / "rec.json"
+    plan_based_record(maze(0), hit=1.0, miss=0.0, path=rec, omit=("o42",))
+    proc, info = plan3r(rec, "--budget", "40", "--t1", "0.05", "--engine", "driver",
+                        *(["--early-relax"] if early else []), tmp_path=tmp_path)
+    assert_valid(info, proc)
+    assert info["early_relax"] is early and info["stage"] in ("repair", "restart", "rollback")
+    (relax,) = [c for c in info["calls"] if c["branch"] == "relax"]
+    assert relax["status"] == "solved" and relax["translate_time"] > 0 and relax["operators"] > 0
+    stuck_at = info["stuck"]["at"]
+    assert stuck_at >= 0.05
+    assert (relax["start"] < 0.05) if early else (relax["start"] >= stuck_at)
+
+
+def test_t1_share_sets_the_expansion_budget(tmp_path):
+    rec = tmp_path / "rec.json"
+    plan_based_record(MAZE, path=rec)
+    proc, info = plan3r(rec, "--budget", "12", "--t1-share", "0.25", tmp_path=tmp_path)
+    assert_valid(info, proc)
+    assert (info["t1"], info["t2"]) == (3.0, 9.0)
+    proc, info = plan3r(rec, "--budget", "12", "--t1-share", "0.25", "--t1", "2", tmp_path=tmp_path)
+    assert (info["t1"], info["t2"]) == (2.0, 10.0)  # seconds given: they rule
+    result = CliRunner().invoke(main, [str(rec), "--t1-share", "1.5"])
+    assert result.exit_code == exitcodes.BAD_INPUT and "--t1-share" in result.output
+
+
+@requires_shared
 def test_adversarial_scores_still_give_a_valid_plan_through_recovery(tmp_path):
     rec = tmp_path / "rec.json"
     uniform_record(maze(0), 0.99, rec)

@@ -13,6 +13,7 @@ import click
 
 from ..cli import emit, read_records, tool
 from ..exitcodes import BAD_INPUT, ToolError
+from ..metrics import recovery_facts
 
 ROW_FIELDS = ("status", "stage", "wall_time", "planning_time", "scoring_time", "end_to_end_time", "budget",
               "selection_ratio", "evaluated", "ssp_evaluated_necessary", "plan_length")
@@ -67,7 +68,7 @@ def main(root, manifests, sets, methods, keep, output):
         except json.JSONDecodeError:
             raise ToolError(f"malformed report {path}", BAD_INPUT) from None
         row = {"set": set_name, "method": method, "seed": int(seed or 0), "task": task,
-               **{k: report.get(k) for k in ROW_FIELDS}}
+               **{k: report.get(k) for k in ROW_FIELDS}, **recovery_facts(report)}
         if manifests:
             info = _manifest_rows(Path(manifests), set_name).get(task, {})
             row["full_time"] = info.get("time", info.get("full_time"))

@@ -48,6 +48,11 @@ Methods: {METHOD_HELP}. Budgets: T1 = share x B (iflax 0.5, flax 1/6, ploi 1), T
 @click.option("--budget", type=float, default=60.0, show_default=True, help="Total wall-clock budget B (seconds).")
 @click.option("--t1", type=float, default=None, help="Expansion budget (default: the method's share of B).")
 @click.option("--t2", type=float, default=None, help="Recovery budget per branch (default: B - T1).")
+@click.option("--t1-share", type=float, default=None,
+              help="T1 as a share of B, in (0, 1] (default: the method's; --t1 in seconds overrides it).")
+@click.option("--early-relax", is_flag=True,
+              help="iflax: plan the relaxed problem from t = 0 in its own process, beside expansion, so that "
+                   "Repair and Restart can start as soon as expansion is stuck.")
 @click.option("--q-max", type=float, default=Q_MAX, show_default=True, help="First score threshold.")
 @click.option("--gamma", type=float, default=GAMMA, show_default=True, help="Threshold decay per step.")
 @click.option("--rule", default=None, help="Relaxation rule for Repair/Restart (default: the domain's default).")
@@ -63,14 +68,18 @@ Methods: {METHOD_HELP}. Budgets: T1 = share x B (iflax 0.5, flax 1/6, ploi 1), T
 @engine_option
 @output_option
 @tool
-def main(records, domain, method, budget, t1, t2, q_max, gamma, rule, mode, fallback_full, ssp, report, clock_start,
-         out_dir, plan_dir, jobs, cluster, engine, output):
+def main(records, domain, method, budget, t1, t2, t1_share, early_relax, q_max, gamma, rule, mode, fallback_full, ssp,
+         report, clock_start, out_dir, plan_dir, jobs, cluster, engine, output):
     check_schedule(budget, q_max, gamma, t1, t2)
+    if t1_share is not None and not 0 < t1_share <= 1:
+        raise ToolError(f"--t1-share must be in (0, 1], got {t1_share:g}", BAD_INPUT)
     if jobs < 1:
         raise ToolError(f"--jobs must be >= 1, got {jobs}", BAD_INPUT)
     text = read_input(records)
     started = time.monotonic()  # after the input arrived: in a pipe, waiting for `score` is scoring time
-    settings = Settings(method, budget, t1, t2, q_max, gamma, rule, mode, fallback_full, ssp, engine)
+    settings = Settings(method=method, budget=budget, t1=t1, t2=t2, q_max=q_max, gamma=gamma, rule=rule, mode=mode,
+                        fallback_full=fallback_full, ssp=ssp, engine=engine, t1_share=t1_share,
+                        early_relax=early_relax)
     log = lambda msg: click.echo(f"plan3r: {msg}", err=True)  # noqa: E731
     if out_dir is None:
         if plan_dir:

@@ -98,7 +98,33 @@ def render_tables(rows: list) -> str:
         if any(counts):
             label = "Unsolved" if stage == "none" else stage.capitalize()
             out.append(f"| {label} | " + " | ".join(str(c) for c in counts) + " |")
+    out += _recovery_table(sets, methods, names, groups)
     return "\n".join(out) + "\n"
+
+
+def _recovery_table(sets, methods, names, groups) -> list:
+    """Return the lines of the recovery table (stuck tasks, rescued, rate, relaxed-plan wait, wins), all seeds
+    pooled, for the methods whose rows say when expansion got stuck; none when no method's do."""
+    pooled = {(s, m): summarize([r for g in groups.get((s, m), {}).values() for r in g]) for s in sets for m in methods}
+    shown = [m for m in methods if any((pooled[(s, m)].get("stuck") or 0) > 0 for s in sets)]
+    if not shown:
+        return []
+    out = ["", "### Recovery: stuck tasks and how many recovery rescued (all seeds pooled)", "",
+           "Cell: rescued / stuck (rescue rate); wait: mean seconds from stuck to the relaxed plan (0: it was "
+           "ready); wins: Repair / Restart / Rollback.", "",
+           "| Set | " + " | ".join(f"{names[methods.index(m)]} rescued | wait (s) | wins" for m in shown) + " |",
+           "|---|" + "---|---|---|" * len(shown)]
+    for label, keys in [(s, [s]) for s in sets] + [("*All sets*", sets)]:
+        cells = []
+        for m in shown:
+            st = summarize([r for s in keys for g in groups.get((s, m), {}).values() for r in g])
+            if not st.get("stuck"):
+                cells += ["–" if st.get("stuck") is None else "0 / 0", "–", "–"]
+                continue
+            cells += [f"{st['rescued']} / {st['stuck']} ({st['rescue_rate']:.2f})", _fmt(st["relax_wait"], 2),
+                      " / ".join(str(st["wins"][b]) for b in ("repair", "restart", "rollback"))]
+        out.append(f"| {label} | " + " | ".join(cells) + " |")
+    return out
 
 
 def render_beside_paper(rows: list, paper: list) -> str:
