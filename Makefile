@@ -182,7 +182,7 @@ $(E)/model.npz: $(E)/labels.jsonl
 	else cp $(PREV_MODEL) $@; echo '{"examples": 0}' > $(E)/train-metrics.json; fi
 
 $(E)/metrics.json: $(E)/model.npz
-	epoch-metrics $(E) -o $@
+	epoch-metrics $(E) --offline $(OFFLINE) -o $@
 	cat $(RUN)/epoch-*/metrics.json > $(RUN)/metrics.jsonl
 endif
 

@@ -21,10 +21,10 @@ def loop(tmp_path_factory):
     for split, seed, count in (("train", 11, 8), ("test/tiny", 12, 4)):
         subprocess.run([str(ROOT / "bin" / "gen-maze"), "--size", "6", "--level", "any", "--count", str(count),
                         "--seed", str(seed), "-o", str(data / split)], check=True, capture_output=True, timeout=300)
+    make("offline", *common)  # first, so that the epochs' metrics compare their labels with its
     make("epoch", *common)
     first_model = (runs / "mazenamo-bilevel" / "epoch-01" / "model.npz").read_bytes()
     make("epoch", *common)
-    make("offline", *common)
     make("eval", *common)
     return tmp, runs, results, first_model
 
@@ -45,6 +45,12 @@ def test_two_epochs_write_every_artifact(loop):
         assert (ep / "model.npz").stat().st_size > 0
         metrics = json.loads((ep / "metrics.json").read_text())
         assert metrics["tasks"] == 8 and "time_planning" in metrics
+        assert 0 < metrics["label_jaccard"] <= 1 and metrics["offline_positives"] > 0
+        assert metrics["evaluated"] > 0 and metrics["offline_evaluated"] > 0
+        stuck = [r for r in solved if r["stuck"]]
+        assert metrics["stuck"] == len(stuck)
+        assert sum(sum(c.values()) for c in metrics["branch_outcomes"].values()) == \
+               sum(len(r["branches"]) for r in solved)
     assert (run / "epoch-02" / "model.npz").read_bytes() != first_model
     assert len((run / "metrics.jsonl").read_text().splitlines()) == 2
 
