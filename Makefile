@@ -7,11 +7,16 @@ VENV := .venv
 PY := $(VENV)/bin/python
 export PATH := $(CURDIR)/bin:$(PATH)
 
+# Exit codes the recipes accept, by name (iflax_tools/exitcodes.py; tests/test_exitcodes.py holds them equal).
+EXIT_OK := 0
+EXIT_UNSOLVABLE := 11
+EXIT_UNSOLVED := 12
+
 # Keep every intermediate artifact (graphs, scores, reports): they are what a user opens to inspect a run.
 .SECONDARY:
 
 .PHONY: install test test-all bench bench-warm bench-cluster clean data epoch one-epoch train offline ship eval eval-reports FORCE \
-        eval-rules results curves val-curves demo coverage val-fr pick speed-ratio
+        eval-rules results curves val-curves demo coverage val-fr pick speed-ratio levers-3r
 
 install: $(VENV)/.installed
 
@@ -92,6 +97,9 @@ OFFLINE_MODEL = $(if $(wildcard $(OFFLINE)/model.npz),$(OFFLINE)/model.npz,$(or 
 PUBLISHED ?= ../shared/benchmarks/flax
 TRAIN_SET ?= ours
 INIT_ARGS ?=# score --init options of the bilevel loop's and the offline baseline's initial model (--hidden, --steps)
+INIT_MODEL ?=# a model file to start both from instead (e.g. the offline scorer: bilevel training from it)
+TRAIN_PLAN_ARGS ?=# plan3r options of the training planner (e.g. --method ploi: bilevel without 3R; --early-relax)
+LABEL_ARGS ?=# label options of the pseudo-labels (e.g. --needed: only the objects the plan cannot do without)
 set_dir = $(if $(filter ours,$(1)),$(DATA)/train,$(PUBLISHED)/train/$(PUB_FAMILY)/$(1))
 set_tasks = $(sort $(basename $(notdir $(wildcard $(call set_dir,$(1))/*.pddl))))
 train_tasks = $(filter-out $(notdir $(filter $(1)/%,$(PUB_VAL_TASKS))),$(call set_tasks,$(1)))
@@ -135,7 +143,7 @@ $(RUN)/graphs.jsonl: | $(TRAIN_INPUTS)
 	pddl2graph $(TRAIN_TASKS:%=$(TRAIN_DIR)/%.pddl) -o $@
 $(RUN)/init.npz:
 	@mkdir -p $(@D)
-	score --init --domain $(DOMAIN) --seed $(SEED) $(INIT_ARGS) -o $@
+	$(if $(INIT_MODEL),cp $(INIT_MODEL) $@,score --init --domain $(DOMAIN) --seed $(SEED) $(INIT_ARGS) -o $@)
 
 next_epoch = n=1; while [ -f $(1)/epoch-$$(printf %02d $$n)/metrics.json ]; do n=$$((n+1)); done; printf %02d $$n
 
@@ -162,17 +170,17 @@ $(E)/scores.jsonl: $(PREV_MODEL) $(RUN)/graphs.jsonl
 ifeq ($(CLUSTER),)
 $(E)/reports/%.json: $(E)/scores.jsonl
 	@mkdir -p $(E)/reports $(E)/plans
-	@rc=0; plan3r --mode train --budget $(TRAIN_BUDGET) $(E)/scores/$*.json -o $(E)/plans/$*.plan \
-	  --report $@ 2> $(E)/reports/$*.log || rc=$$?; [ $$rc -eq 0 ] || [ $$rc -eq 12 ] || { cat $(E)/reports/$*.log >&2; exit $$rc; }
+	@rc=0; plan3r --mode train --budget $(TRAIN_BUDGET) $(TRAIN_PLAN_ARGS) $(E)/scores/$*.json -o $(E)/plans/$*.plan \
+	  --report $@ 2> $(E)/reports/$*.log || rc=$$?; [ $$rc -eq $(EXIT_OK) ] || [ $$rc -eq $(EXIT_UNSOLVED) ] || { cat $(E)/reports/$*.log >&2; exit $$rc; }
 
 $(E)/labels.jsonl: $(TASKS:%=$(E)/reports/%.json)
-	label --skip-unsolved $^ -o $@
+	label $(LABEL_ARGS) --skip-unsolved $^ -o $@
 else
 # On a cluster the epoch's tasks are one batch; plan3r skips those whose report exists, so a stopped epoch resumes.
 $(E)/labels.jsonl: $(E)/scores.jsonl
-	@rc=0; plan3r --mode train --budget $(TRAIN_BUDGET) $< --out-dir $(E)/reports --plan-dir $(E)/plans \
-	  --jobs $(JOBS) $(CLUSTER_ARG) || rc=$$?; [ $$rc -eq 0 ] || [ $$rc -eq 12 ]
-	label --skip-unsolved $(TASKS:%=$(E)/reports/%.json) -o $@
+	@rc=0; plan3r --mode train --budget $(TRAIN_BUDGET) $(TRAIN_PLAN_ARGS) $< --out-dir $(E)/reports --plan-dir $(E)/plans \
+	  --jobs $(JOBS) $(CLUSTER_ARG) || rc=$$?; [ $$rc -eq $(EXIT_OK) ] || [ $$rc -eq $(EXIT_UNSOLVED) ]
+	label $(LABEL_ARGS) --skip-unsolved $(TASKS:%=$(E)/reports/%.json) -o $@
 endif
 
 # An epoch in which no task was solved has nothing to learn from: the model carries over unchanged.
@@ -307,7 +315,7 @@ eval_pipeline = $(if $(filter none,$(call method_scorer,$(call r_label,$(1)))),$
 $(EVAL)/reports/%.json: | $(foreach v,$(filter SCORER_%,$(.VARIABLES)),$($(v)))
 	@mkdir -p $(@D)
 	@rc=0; start=$$(date +%s.%N); { $(call eval_pipeline,$*,$@) > /dev/null; } 2> $(@:.json=.log) || rc=$$?; \
-	[ $$rc -eq 0 ] || [ $$rc -eq 12 ] || { cat $(@:.json=.log) >&2; exit $$rc; }
+	[ $$rc -eq $(EXIT_OK) ] || [ $$rc -eq $(EXIT_UNSOLVED) ] || { cat $(@:.json=.log) >&2; exit $$rc; }
 
 eval_set_inputs = $(foreach t,$(call eval_tasks,$(1)),$(call test_dir,$(1))/$(t).pddl)
 $(EVAL)/batch/%: FORCE
@@ -315,7 +323,7 @@ $(EVAL)/batch/%: FORCE
 	@rc=0; pddl2graph $(call eval_set_inputs,$(call r_set,$*)) \
 	  $(if $(filter none,$(call method_scorer,$(call r_label,$*))),,| score -m $(call model_of,$(call method_scorer,$(call r_label,$*)),$(call r_seed,$*))) \
 	  | plan3r $(call method_args,$(call r_label,$*)) --budget $(call scaled,$(call set_budget,$(call r_set,$*))) --ssp \
-	    --out-dir $(EVAL)/reports/$* --jobs $(JOBS) $(CLUSTER_ARG) || rc=$$?; [ $$rc -eq 0 ] || [ $$rc -eq 12 ] || [ $$rc -eq 11 ]
+	    --out-dir $(EVAL)/reports/$* --jobs $(JOBS) $(CLUSTER_ARG) || rc=$$?; [ $$rc -eq $(EXIT_OK) ] || [ $$rc -eq $(EXIT_UNSOLVED) ] || [ $$rc -eq $(EXIT_UNSOLVABLE) ]
 FORCE:
 
 # The committed rows are the record: a checkout's new reports replace their own rows and leave the others (--keep).
@@ -360,7 +368,7 @@ $(VAL_DIR)/scores.jsonl: $(VAL)/graphs.jsonl
 $(VAL_DIR)/reports/%.json: $(VAL_DIR)/scores.jsonl
 	@mkdir -p $(@D)
 	@rc=0; plan3r --budget $(call scaled,$(VAL_BUDGET)) --ssp $(VAL_DIR)/scores/$*.json --report $@ > /dev/null \
-	  2> $(@:.json=.log) || rc=$$?; [ $$rc -eq 0 ] || [ $$rc -eq 12 ] || { cat $(@:.json=.log) >&2; exit $$rc; }
+	  2> $(@:.json=.log) || rc=$$?; [ $$rc -eq $(EXIT_OK) ] || [ $$rc -eq $(EXIT_UNSOLVED) ] || { cat $(@:.json=.log) >&2; exit $$rc; }
 $(VAL_DIR)/summary.json: $(VAL_TASKS:%=$(VAL_DIR)/reports/%.json)
 	epoch-metrics --reports $(VAL_DIR)/reports --budget $(call scaled,$(VAL_BUDGET)) -o $@
 endif
@@ -471,7 +479,7 @@ pick: $(PUB)/graphs/val.jsonl $(PUB)/labels/val.jsonl
 val-fr: $$(foreach l,$$(LEVERS),$$(PUB)/val/$$(l).jsonl)
 	@for l in $(LEVERS); do for m in $(VAL_METHODS); do d=$(VAL_FR)/$$l/$$m; mkdir -p $$d; \
 	  plan3r --method $$m --budget $(call scaled,$(VAL_BUDGET)) --out-dir $$d $(PUB)/val/$$l.jsonl \
-	    2> $$d.log || [ $$? -eq 12 ]; epoch-metrics --reports $$d --budget $(call scaled,$(VAL_BUDGET)) -o $$d.summary.json; \
+	    2> $$d.log || [ $$? -eq $(EXIT_UNSOLVED) ]; epoch-metrics --reports $$d --budget $(call scaled,$(VAL_BUDGET)) -o $$d.summary.json; \
 	  python3 -c "import json,sys; d=json.load(open(sys.argv[1])); print(sys.argv[2], sys.argv[3], 'FR', d['failure_rate'], 'WPT', round(d['wpt'], 2))" \
 	    $$d.summary.json $$l $$m; done; done
 endif
@@ -487,3 +495,5 @@ demo: install
 	render $(DEMO)/maze/*.pddl --plan $(DEMO)/plan.txt --scores $(DEMO)/scored.jsonl -o $(DEMO)/maze.svg
 	render $(DEMO)/maze/*.pddl --plan $(DEMO)/plan.txt --ascii
 	@echo "demo: plan in $(DEMO)/plan.txt, report in $(DEMO)/report.json, picture in $(DEMO)/maze.svg" >&2
+
+include mk/recovery.mk

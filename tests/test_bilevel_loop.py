@@ -82,3 +82,18 @@ def test_pick_names_the_best_epoch_and_checkpoint_and_ship_copies_them(loop):
     run = runs / "mazenamo-bilevel"
     assert shipped.read_bytes() == (run / f"epoch-{picked['SHIP_EPOCH']}" / "model.npz").read_bytes()
     assert offline.read_bytes() == (runs / "mazenamo-offline" / f"ckpt-{picked['SHIP_CKPT']}.npz").read_bytes()
+
+
+def test_training_options_reach_the_loops_tools(loop):
+    """INIT_MODEL starts the loop from a given model, TRAIN_PLAN_ARGS reach the training planner, LABEL_ARGS `label`."""
+    tmp, runs, _, _ = loop
+    offline = runs / "mazenamo-offline" / "model.npz"
+    run = tmp / "runs-options" / "mazenamo-bilevel"
+    make("epoch", f"DATA={tmp / 'data'}", f"RUNS={tmp / 'runs-options'}", "TRAIN_BUDGET=4", "STEP_EPOCHS=1",
+         f"INIT_MODEL={offline}", "TRAIN_PLAN_ARGS=--method ploi", "LABEL_ARGS=--needed --call-limit 2")
+    assert (run / "init.npz").read_bytes() == offline.read_bytes()
+    reports = [json.loads(p.read_text()) for p in sorted((run / "epoch-01" / "reports").glob("*.json"))]
+    assert len(reports) == 8 and {r["method"] for r in reports} == {"ploi"} and not any(r["stuck"] for r in reports)
+    labels = [json.loads(x) for x in (run / "epoch-01" / "labels.jsonl").read_text().splitlines()]
+    assert labels and all(lab["source"].endswith("+needed") for lab in labels)
+    assert len(labels) == sum(r["status"] == "solved" for r in reports)
