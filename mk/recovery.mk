@@ -1,11 +1,14 @@
-# --- 3R recovery levers on a validation set (make levers-3r): each lever is a set of plan3r options, run with
-# every scorer seed of R3_SEEDS on the problems of R3_VAL, one problem at a time unless the lever says otherwise.
+# --- 3R recovery levers on validation sets (make levers-3r): each lever is a set of plan3r options, run with every
+# scorer seed of R3_SEEDS on every set of R3_SETS, one problem at a time unless the lever says otherwise.
 # Reports: R3_DIR/reports/<set>/<lever>[@sN]/<task>.json; a rerun plans only the problems without a report.
 # The table (FR, WPT, OSR, SSP, stuck tasks, rescues, branch wins, the wait for the relaxed plan) goes to
-# results/<domain>-levers-3r.md. Validation problems only: never a test split.
-R3_VAL ?= $(DATA)/val12
-R3_SET ?= $(notdir $(R3_VAL))
-R3_BUDGET ?= 5
+# R3_RESULT.md. Validation problems only, never a test split; a set's budget is one at which the shipped
+# scorers fail 15-40 % of it (docs/results.md, "Recovery levers").
+R3_SETS ?= val12 pubval10
+R3_FILES_val12 = $(sort $(wildcard $(DATA)/val12/*.pddl))# 24 generated 12x12 mazes, seed 300
+R3_BUDGET_val12 ?= 5
+R3_FILES_pubval10 = $(PUB_VAL_TASKS:%=$(PUBLISHED)/train/$(PUB_FAMILY)/%.pddl)# the held-out 10x10 training tasks
+R3_BUDGET_pubval10 ?= 0.75
 R3_SEEDS ?= 0 1 2
 R3_DIR ?= $(RUNS)/$(DOMAIN)-levers-3r
 R3_RESULT ?= $(RESULTS)/$(DOMAIN)-levers-3r
@@ -18,27 +21,30 @@ R3_ARGS_t1-3 := --t1-share 0.3333
 R3_ARGS_early-t1-4 := --early-relax --t1-share 0.25
 R3_ARGS_jobs2 :=
 R3_JOBS_jobs2 := 2
-R3_SCORER_flax3r := offline# a lever with R3_SCORER_<lever> = offline plans with the offline scorer (Flax3R)
+R3_SCORER_flax3r := offline# plans with the offline scorer (Flax3R) instead of the bilevel one
 
 r3_model = $(call seeded,$(if $(filter offline,$(R3_SCORER_$(1))),$(SHIPPED_OFFLINE),$(SHIPPED)),$(2))
-r3_dir = $(R3_DIR)/reports/$(R3_SET)/$(1)$(if $(filter 0,$(2)),,@s$(2))
+r3_dir = $(R3_DIR)/reports/$(1)/$(2)$(if $(filter 0,$(3)),,@s$(3))
 
-$(R3_DIR)/graphs.jsonl: $(R3_VAL)/manifest.json
-	@mkdir -p $(@D)
-	pddl2graph $(sort $(wildcard $(R3_VAL)/*.pddl)) -o $@
+define r3_set_rule
+$(R3_DIR)/graphs-$(1).jsonl:
+	@mkdir -p $$(@D)
+	pddl2graph $(R3_FILES_$(1)) -o $$@
+endef
 
 define r3_rule
-$(call r3_dir,$(1),$(2))/.done: $(R3_DIR)/graphs.jsonl
+$(call r3_dir,$(1),$(2),$(3))/.done: $(R3_DIR)/graphs-$(1).jsonl
 	@mkdir -p $$(@D)
-	score -m $(call r3_model,$(1),$(2)) $$< -o $$(@D).scores.jsonl
-	rc=0; plan3r --method iflax --budget $(R3_BUDGET) $(R3_ARGS_$(1)) $$(@D).scores.jsonl --out-dir $$(@D) \
-	  --jobs $(or $(R3_JOBS_$(1)),1) 2> $$(@D).log || rc=$$$$?; [ $$$$rc -eq $(EXIT_OK) ] || [ $$$$rc -eq $(EXIT_UNSOLVED) ]
+	score -m $(call r3_model,$(2),$(3)) $$< -o $$(@D).scores.jsonl
+	rc=0; plan3r --method iflax --budget $(R3_BUDGET_$(1)) $(R3_ARGS_$(2)) $$(@D).scores.jsonl --out-dir $$(@D) \
+	  --jobs $(or $(R3_JOBS_$(2)),1) 2> $$(@D).log || rc=$$$$?; [ $$$$rc -eq $(EXIT_OK) ] || [ $$$$rc -eq $(EXIT_UNSOLVED) ]
 	touch $$@
 endef
-$(foreach l,$(R3_LEVERS),$(foreach n,$(R3_SEEDS),$(eval $(call r3_rule,$(l),$(n)))))
+$(foreach s,$(R3_SETS),$(eval $(call r3_set_rule,$(s))))
+$(foreach s,$(R3_SETS),$(foreach l,$(R3_LEVERS),$(foreach n,$(R3_SEEDS),$(eval $(call r3_rule,$(s),$(l),$(n))))))
 
 # Seeds outermost: a stop leaves every lever with the same seeds measured.
-levers-3r: $(foreach n,$(R3_SEEDS),$(foreach l,$(R3_LEVERS),$(call r3_dir,$(l),$(n))/.done))
-	collect-results $(R3_DIR)/reports --methods "$(R3_LEVERS)" --keep $(R3_RESULT).jsonl -o $(R3_RESULT).jsonl
+levers-3r: $(foreach n,$(R3_SEEDS),$(foreach l,$(R3_LEVERS),$(foreach s,$(R3_SETS),$(call r3_dir,$(s),$(l),$(n))/.done)))
+	collect-results $(R3_DIR)/reports --sets "$(R3_SETS)" --methods "$(R3_LEVERS)" --keep $(R3_RESULT).jsonl -o $(R3_RESULT).jsonl
 	tables $(R3_RESULT).jsonl -o $(R3_RESULT).md
 	cat $(R3_RESULT).md
