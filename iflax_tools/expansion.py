@@ -17,7 +17,8 @@ Q_MAX = 0.81  # first threshold (the reference implementation's)
 GAMMA = 0.9  # threshold decay per expansion step
 
 # What an attempt's outcome means for the expansion loop.
-EXPAND = ("unsolvable", "invalid", "error")  # go on with a larger set
+CAPPED = "capped"  # the call ran out of its own effort cap (Context.call_cap), not of the budget
+EXPAND = ("unsolvable", "invalid", "error", CAPPED)  # go on with a larger set
 STUCK = ("timeout", "memout")  # the budget is spent: recovery's turn
 
 
@@ -63,6 +64,7 @@ class Context:
     source: str = ""  # the full problem for VAL: its path, or its PDDL text
     engine: str | None = None  # planner engine (planner.ENGINES); None: planner.DEFAULT_ENGINE
     t0: float = field(default_factory=time.monotonic)  # the run's start: calls record their start from it
+    call_cap: float | None = None  # seconds one expansion step may take before expansion moves on (None: no cap)
 
     def __post_init__(self):
         if not self.source:
@@ -72,13 +74,17 @@ class Context:
         """Return an object's score (0 when the record gave none)."""
         return float(self.scores.get(obj, 0.0))
 
-    def attempt(self, objects, deadline: float, branch: str, q: float | None = None) -> Attempt:
-        """Return the outcome of planning the sub-task on ``objects`` until ``deadline`` (time.monotonic)."""
+    def attempt(self, objects, deadline: float, branch: str, q: float | None = None, capped: bool = False) -> Attempt:
+        """Return the outcome of planning the sub-task on ``objects`` until ``deadline`` (time.monotonic); with
+        ``capped``, for at most ``call_cap`` seconds, and a call that runs out of those ends 'capped'."""
         sub = self.task.restrict(objects)
         names = sorted(sub.objects, key=natural_key)
         start = time.monotonic()
-        result = planner.plan(self.task.domain.path, sub, deadline - start, engine=self.engine)
+        cap_end = start + self.call_cap if capped and self.call_cap else deadline
+        result = planner.plan(self.task.domain.path, sub, min(deadline, cap_end) - start, engine=self.engine)
         status, message = result.status, result.message
+        if status == planner.TIMEOUT and cap_end < deadline:
+            status, message = CAPPED, f"stopped at the {self.call_cap:g} s call cap"
         if result.solved:
             verdict = validate(self.task.domain.path, self.source, result.plan)
             if not verdict.valid:
@@ -158,7 +164,7 @@ def iterative_expansion(ctx: Context, base, deadline: float, q_max: float = Q_MA
         if time.monotonic() >= deadline:
             return Outcome("stuck", branch, current=_names(objs), previous=_names(previous), q=q, n=n,
                            previous_planned=previous_planned, trace=trace)
-        a = ctx.attempt(objs, deadline, branch, q)
+        a = ctx.attempt(objs, deadline, branch, q, capped=n < len(steps) - 1)  # the last (largest) set: no cap
         trace.append({"n": n, "q": round(q, 6), "n_objects": a.n_objects, "status": a.status, "time": a.time})
         if a.solved:
             return Outcome("solved", branch, a.plan, a.objects, a.evaluated, q=q, n=n, trace=trace)
@@ -182,7 +188,7 @@ def incremental_expansion(ctx: Context, start, deadline: float, try_start: bool 
             current.add(obj)
         if time.monotonic() >= deadline:
             return Outcome("stuck", branch, current=_names(current), n=n, trace=trace)
-        a = ctx.attempt(current, deadline, branch, ctx.score(obj) if obj else None)
+        a = ctx.attempt(current, deadline, branch, ctx.score(obj) if obj else None, capped=n < len(queue) - 1)
         trace.append({"n": n, "added": obj, "n_objects": a.n_objects, "status": a.status, "time": a.time})
         if a.solved:
             return Outcome("solved", branch, a.plan, a.objects, a.evaluated, n=n, trace=trace)

@@ -64,6 +64,7 @@ class Settings:
     engine: str | None = None  # planner engine; None: planner.DEFAULT_ENGINE
     t1_share: float | None = None  # T1 = t1_share·B (None: the method's share); --t1 in seconds overrides it
     early_relax: bool = False  # 3R: plan the relaxed problem from t = 0, beside expansion (it needs no scores)
+    call_cap: float | None = None  # seconds an expansion step may take before expansion moves on; None: no cap
 
     def budgets(self) -> tuple:
         """Return (T1, T2): T1 = share·B (this run's share, else the method's) unless given, T2 = B - T1 unless given."""
@@ -83,7 +84,8 @@ def run(task: Task, scores: dict | None, settings: Settings, log=None) -> dict:
     start = time.monotonic()
     end = start + settings.budget
     calls = []
-    ctx = Context(task, scores or {}, rules, on_call=calls.append, engine=settings.engine, t0=start)
+    ctx = Context(task, scores or {}, rules, on_call=calls.append, engine=settings.engine, t0=start,
+                  call_cap=settings.call_cap)
     notes = []
     if METHODS[method].recovery != "none" and rules is None:
         notes.append(f"domain '{task.domain.name}' has no rules: recovery is Rollback only")
@@ -371,7 +373,7 @@ def _report(task: Task, ctx: Context, method: str, settings: Settings, result: d
         "q_max": settings.q_max, "gamma": settings.gamma,
         "rule": (ctx.rules.relaxation(settings.rule)[0] if ctx.rules and ctx.rules.relaxations else None),
         "rules": ctx.rules.path if ctx.rules else None,
-        "fallback_full": settings.fallback_full, "early_relax": settings.early_relax,
+        "fallback_full": settings.fallback_full, "early_relax": settings.early_relax, "call_cap": settings.call_cap,
         "notes": notes,
     }
     return report

@@ -210,3 +210,30 @@ def test_clock_start_adds_the_end_to_end_time_of_the_users_pipeline(tmp_path):
     assert info["end_to_end_time"] >= info["wall_time"] + 0.3  # the sleep happened before the pipeline's tools
     res = CliRunner().invoke(main, ["--out-dir", str(tmp_path / "d"), "--clock-start", "0", str(MAZE)])
     assert res.exit_code == exitcodes.BAD_INPUT and "--clock-start" in res.stderr
+
+
+def pigeons_record(tmp_path):
+    """15 pigeons and 15 holes, scored so that the first set lacks hole h14: that sub-task is unsolvable and
+    slow to refute (pigeons-hard), the next one is solved at once."""
+    graph = run_tool("pddl2graph", TEST_DATA / "pigeons-15.pddl", "--domain", TEST_DATA / "pigeons-domain.pddl")
+    assert graph.returncode == 0, graph.stderr
+    rec = json.loads(graph.stdout)
+    rec["scores"] = [0.5 if o == "h14" else 0.9 for o in rec["objects"]]
+    path = tmp_path / "pigeons.json"
+    path.write_text(json.dumps(rec) + "\n")
+    return path
+
+
+def test_a_call_cap_lets_expansion_move_on_from_a_sub_task_it_cannot_refute(tmp_path):
+    rec = pigeons_record(tmp_path)
+    proc, info = plan3r(rec, "--method", "ploi", "--budget", "20", "--call-cap", "5%", tmp_path=tmp_path)
+    assert_valid(info, proc)
+    assert info["call_cap"] == 1.0 and info["stage"] == "expansion"
+    assert [(c["n_objects"], c["status"]) for c in info["calls"]] == [(29, "capped"), (30, "solved")]
+    assert 1.0 <= info["calls"][0]["time"] < 2.0
+    proc, info = plan3r(rec, "--method", "ploi", "--budget", "2", tmp_path=tmp_path)  # no cap: the budget goes there
+    assert proc.returncode == exitcodes.UNSOLVED
+    assert [(c["n_objects"], c["status"]) for c in info["calls"]] == [(29, "timeout")]
+    for bad in ("0", "-1", "x%", "ten"):
+        result = CliRunner().invoke(main, [str(rec), "--call-cap", bad])
+        assert result.exit_code == exitcodes.BAD_INPUT and "--call-cap" in result.output

@@ -11,7 +11,7 @@ from ..exitcodes import ToolError
 from ..expansion import GAMMA, Q_MAX, Context, iterative_expansion
 from ..planner import format_plan
 from ..scored import from_text
-from .plan3r import check_schedule
+from .plan3r import cap_seconds, check_schedule
 
 OUTCOME_EXIT = {"solved": exitcodes.OK, "stuck": exitcodes.UNSOLVED, "exhausted": exitcodes.UNSOLVED,
                 "unsolvable": exitcodes.UNSOLVABLE}
@@ -23,10 +23,12 @@ OUTCOME_EXIT = {"solved": exitcodes.OK, "stuck": exitcodes.UNSOLVED, "exhausted"
 @click.option("--budget", type=float, default=30.0, show_default=True, help="Wall-clock seconds for the whole expansion.")
 @click.option("--q-max", type=float, default=Q_MAX, show_default=True, help="First score threshold.")
 @click.option("--gamma", type=float, default=GAMMA, show_default=True, help="Threshold decay per step.")
+@click.option("--call-cap", default=None, metavar="SECONDS|N%",
+              help="Effort cap of one step (every set but the last), as plan3r's: a capped step moves on.")
 @engine_option
 @output_option
 @tool
-def main(record, domain, budget, q_max, gamma, engine, output):
+def main(record, domain, budget, q_max, gamma, call_cap, engine, output):
     """Expand from the goal objects of a scored RECORD ('-': stdin) until a sub-task has a valid plan.
 
     Writes the plan (sas_plan format; exit 0), or the stuck state as JSON (current set O_n, previous set
@@ -36,7 +38,8 @@ def main(record, domain, budget, q_max, gamma, engine, output):
     scored = from_text(read_input(record), record, domain, require_scores=True)
     calls = []
     start = time.monotonic()
-    ctx = Context(scored.task, scored.scores, on_call=calls.append, engine=engine, t0=start)
+    ctx = Context(scored.task, scored.scores, on_call=calls.append, engine=engine, t0=start,
+                  call_cap=cap_seconds(call_cap, budget))
     outcome = iterative_expansion(ctx, scored.task.goal_objects(), start + budget, q_max, gamma)
     if outcome.solved:
         emit(format_plan(outcome.plan), output)

@@ -1,5 +1,6 @@
 """`plan3r`: the whole planning pipeline (expansion + parallel 3R recovery) on a scored graph record."""
 
+import math
 import time
 from pathlib import Path
 
@@ -33,6 +34,20 @@ def check_schedule(budget, q_max, gamma, t1=None, t2=None):
         raise ToolError(f"--gamma must be in (0, 1), got {gamma:g}", BAD_INPUT)
 
 
+def cap_seconds(text: str | None, budget: float) -> float | None:
+    """Return a --call-cap value in seconds: SECONDS, or N% of the budget; a ToolError (BAD_INPUT) unless > 0."""
+    if text is None:
+        return None
+    try:
+        value = float(text[:-1]) * budget / 100 if text.endswith("%") else float(text)
+    except ValueError:
+        value = math.nan
+    if not value > 0:
+        raise ToolError(f"--call-cap must be seconds or a share of the budget (e.g. 0.5 or 10%), > 0: got {text}",
+                        BAD_INPUT)
+    return round(value, 6)
+
+
 @click.command(name="plan3r", help=f"""Plan scored graph RECORDS ('-': stdin) or a plain PDDL problem.
 
 One record: writes the plan (sas_plan format) on stdout or -o; exit 0 only for a plan validated on the full
@@ -53,6 +68,9 @@ Methods: {METHOD_HELP}. Budgets: T1 = share x B (iflax 0.5, flax 1/6, ploi 1), T
 @click.option("--early-relax", is_flag=True,
               help="iflax: plan the relaxed problem from t = 0 in its own process, beside expansion, so that "
                    "Repair and Restart can start as soon as expansion is stuck.")
+@click.option("--call-cap", default=None, metavar="SECONDS|N%",
+              help="Effort cap of one expansion step (every set but the last): seconds, or a share of B such as "
+                   "'10%'. A step that runs out of it is left as 'capped' and expansion goes on with the next set.")
 @click.option("--q-max", type=float, default=Q_MAX, show_default=True, help="First score threshold.")
 @click.option("--gamma", type=float, default=GAMMA, show_default=True, help="Threshold decay per step.")
 @click.option("--rule", default=None, help="Relaxation rule for Repair/Restart (default: the domain's default).")
@@ -68,8 +86,8 @@ Methods: {METHOD_HELP}. Budgets: T1 = share x B (iflax 0.5, flax 1/6, ploi 1), T
 @engine_option
 @output_option
 @tool
-def main(records, domain, method, budget, t1, t2, t1_share, early_relax, q_max, gamma, rule, mode, fallback_full, ssp,
-         report, clock_start, out_dir, plan_dir, jobs, cluster, engine, output):
+def main(records, domain, method, budget, t1, t2, t1_share, early_relax, call_cap, q_max, gamma, rule, mode,
+         fallback_full, ssp, report, clock_start, out_dir, plan_dir, jobs, cluster, engine, output):
     check_schedule(budget, q_max, gamma, t1, t2)
     if t1_share is not None and not 0 < t1_share <= 1:
         raise ToolError(f"--t1-share must be in (0, 1], got {t1_share:g}", BAD_INPUT)
@@ -79,7 +97,7 @@ def main(records, domain, method, budget, t1, t2, t1_share, early_relax, q_max, 
     started = time.monotonic()  # after the input arrived: in a pipe, waiting for `score` is scoring time
     settings = Settings(method=method, budget=budget, t1=t1, t2=t2, q_max=q_max, gamma=gamma, rule=rule, mode=mode,
                         fallback_full=fallback_full, ssp=ssp, engine=engine, t1_share=t1_share,
-                        early_relax=early_relax)
+                        early_relax=early_relax, call_cap=cap_seconds(call_cap, budget))
     log = lambda msg: click.echo(f"plan3r: {msg}", err=True)  # noqa: E731
     if out_dir is None:
         if plan_dir:
