@@ -1,6 +1,7 @@
 """`coverage`: objects the threshold schedule admits before a known plan's objects are all in."""
 
 import json
+import xml.etree.ElementTree as ET
 
 import pytest
 from click.testing import CliRunner
@@ -60,6 +61,15 @@ def test_cli_writes_rows_table_and_picture(tmp_path):
     assert svg.read_text().startswith("<svg") and svg.read_text().count("<polyline") == 2 * 2 + 1
     table = md.read_text().splitlines()
     assert len(table) == 4 and table[2].startswith("| mine | 1 | 3 | 4 | 1.33 |")
+
+
+def test_the_svg_is_xml_whatever_the_model_is_called(tmp_path):
+    scored, labels = _files(tmp_path)
+    svg = tmp_path / "c.svg"
+    result = CliRunner().invoke(main, [f"R&D<x>={scored}", "--labels", str(labels), "--svg", str(svg)])
+    assert result.exit_code == 0, result.output
+    root = ET.fromstring(svg.read_text())
+    assert any((t.text or "").startswith("■ R&D<x>") for t in root.iter("{http://www.w3.org/2000/svg}text"))
 
 
 def test_cli_refuses_bad_input(tmp_path):

@@ -1,6 +1,7 @@
 """The paper's metrics on hand-made reports, and the result tools that aggregate them."""
 
 import json
+import xml.etree.ElementTree as ET
 
 import pytest
 from click.testing import CliRunner
@@ -184,6 +185,10 @@ def test_epoch_metrics_and_curves(tmp_path):
     assert text.startswith("<svg") and text.count("<polyline") == 6  # 3 panels x 2 series
     assert "iFlax (bilevel)" in text and "Flax3R (offline)" in text
     assert CliRunner().invoke(curves_cmd, ["nolabel"]).exit_code == 40
+    res = CliRunner().invoke(curves_cmd, [f"R&D<x>={tmp_path / 'bilevel'}", "-o", str(svg)])
+    assert res.exit_code == 0, res.output
+    labels = [t.text for t in ET.fromstring(svg.read_text()).iter("{http://www.w3.org/2000/svg}text")]
+    assert "■ R&D<x>" in labels  # escaped in the file, the same text once parsed
 
 
 def test_empty_inputs_are_errors(tmp_path):

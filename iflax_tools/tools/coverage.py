@@ -1,6 +1,7 @@
 """`coverage`: how many objects each model's threshold schedule admits before a known plan's objects are all in."""
 
 import json
+from html import escape
 
 import click
 
@@ -66,7 +67,7 @@ def render_svg(models: list) -> str:
         def xy(x, y):
             return f"{x0 + iw * min(x, x_max) / x_max:.1f},{24 + ih * (1 - y):.1f}"
 
-        parts += [f'<text x="{k * w + w / 2}" y="14" text-anchor="middle">{title}</text>',
+        parts += [f'<text x="{k * w + w / 2}" y="14" text-anchor="middle">{escape(title)}</text>',
                   f'<rect x="{x0}" y="24" width="{iw}" height="{ih}" fill="none" stroke="#999"/>',
                   f'<text x="{x0 - 4}" y="28" text-anchor="end">1</text>',
                   f'<text x="{x0 - 4}" y="{24 + ih}" text-anchor="end">0</text>',
@@ -82,7 +83,7 @@ def render_svg(models: list) -> str:
             parts.append(f'<polyline points="{pts}" fill="none" stroke="{COLOURS[i % len(COLOURS)]}" '
                          f'stroke-width="2"/>')
     for i, (name, rows) in enumerate(models):
-        parts.append(f'<text x="10" y="{h + 14 + 16 * i}" fill="{COLOURS[i % len(COLOURS)]}">■ {name} '
+        parts.append(f'<text x="10" y="{h + 14 + 16 * i}" fill="{COLOURS[i % len(COLOURS)]}">■ {escape(name)} '
                      f'({len(rows)} problems)</text>')
     parts.append(f'<text x="{w + 10}" y="{h + 14}" fill="#999">- - oracle (left panel)</text>')
     parts.append("</svg>")

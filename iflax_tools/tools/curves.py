@@ -1,6 +1,7 @@
 """`curves`: validation FR, OSR and SSP per epoch, bilevel vs offline training, as one SVG."""
 
 import json
+from html import escape
 from pathlib import Path
 
 import click
@@ -31,7 +32,7 @@ def render_svg(series: list) -> str:
         x0 = k * w
         values = [d.get(key) for _, _, pts in series for _, d in pts if d.get(key) is not None]
         top = max(values + [1e-9]) * 1.1
-        parts.append(f'<text x="{x0 + w / 2}" y="14" text-anchor="middle">{title}</text>')
+        parts.append(f'<text x="{x0 + w / 2}" y="14" text-anchor="middle">{escape(title)}</text>')
         parts.append(f'<rect x="{x0 + pad}" y="20" width="{w - pad - 10}" height="{h - 40}" fill="none" stroke="#999"/>')
         parts.append(f'<text x="{x0 + pad - 4}" y="24" text-anchor="end">{top:.2f}</text>')
         parts.append(f'<text x="{x0 + pad - 4}" y="{h - 20}" text-anchor="end">0</text>')
@@ -43,7 +44,7 @@ def render_svg(series: list) -> str:
                 coords = " ".join(f"{x:.1f},{y:.1f}" for x, y in xy)
                 parts.append(f'<polyline points="{coords}" fill="none" stroke="{colour}" stroke-width="2"/>')
     for i, (label, colour, _) in enumerate(series):
-        parts.append(f'<text x="{10 + 160 * i}" y="{h + 22}" fill="{colour}">■ {label}</text>')
+        parts.append(f'<text x="{10 + 160 * i}" y="{h + 22}" fill="{colour}">■ {escape(label)}</text>')
     parts.append("</svg>")
     return "\n".join(parts) + "\n"
 
