@@ -12,8 +12,10 @@ the fewest evaluated states wins (ties: the branch order below).
 from __future__ import annotations
 
 import multiprocessing
+import shutil
 import signal
 import sys
+import tempfile
 import time
 from dataclasses import dataclass
 from multiprocessing.connection import wait
@@ -32,6 +34,7 @@ class Method:
     uses_scores: bool
     recovery: str  # none / flax (one sequential repair) / 3r (parallel Repair, Restart, Rollback)
     t1_share: float  # T1 = t1_share * budget unless --t1 is given
+    early_relax: bool = False  # 3r: the relaxed plan from t = 0, beside expansion, unless told otherwise
 
 
 METHODS = {
@@ -39,7 +42,9 @@ METHODS = {
     "ploi": Method("ploi", "score-guided expansion until the budget runs out, no recovery", True, "none", 1.0),
     "flax": Method("flax", "expansion for B/6, then one relaxation repair (+ complementary rules), "
                            "then expansion from the repaired set for the rest of the budget", True, "flax", 1 / 6),
-    "iflax": Method("iflax", "expansion for T1, then parallel Repair/Restart/Rollback for T2", True, "3r", 0.5),
+    # T1 = B/6 with the relaxed plan from t = 0: chosen on validation (docs/results.md, "Recovery that recovers").
+    "iflax": Method("iflax", "expansion for T1 = B/6 while the relaxed plan is made beside it, then parallel "
+                             "Repair/Restart/Rollback for T2", True, "3r", 1 / 6, early_relax=True),
 }
 MODES = ("deploy", "train")
 BRANCHES = ("repair", "restart", "rollback")  # also the tie-break order in train mode
@@ -63,8 +68,12 @@ class Settings:
     ssp: bool = False
     engine: str | None = None  # planner engine; None: planner.DEFAULT_ENGINE
     t1_share: float | None = None  # T1 = t1_share·B (None: the method's share); --t1 in seconds overrides it
-    early_relax: bool = False  # 3R: plan the relaxed problem from t = 0, beside expansion (it needs no scores)
+    early_relax: bool | None = None  # 3R: the relaxed plan from t = 0, beside expansion; None: the method's
     call_cap: float | None = None  # seconds an expansion step may take before expansion moves on; None: no cap
+
+    def relax_early(self) -> bool:
+        """Return whether 3R's relaxed plan starts at t = 0 (this run's choice, else the method's)."""
+        return METHODS[self.method].early_relax if self.early_relax is None else self.early_relax
 
     def budgets(self) -> tuple:
         """Return (T1, T2): T1 = share·B (this run's share, else the method's) unless given, T2 = B - T1 unless given."""
@@ -130,7 +139,7 @@ def _run_scored(ctx: Context, method: str, settings: Settings, start: float, end
     recovery = METHODS[method].recovery
     exp_deadline = start + t1
     early = None
-    if recovery == "3r" and settings.early_relax and ctx.rules is not None:
+    if recovery == "3r" and settings.relax_early() and ctx.rules is not None:
         early = _Branches(ctx, None, settings, end)  # the relaxed plan's deadline: the run's end at the latest
         early.start("relax")
     try:
@@ -213,8 +222,11 @@ def _raise_on_sigterm(signum, frame):
     raise SystemExit(128 + signum)
 
 
-def _branch_main(name: str, ctx: Context, stuck: Outcome, sketch, settings: Settings, deadline: float, conn):
-    """Run one branch in a child process; send each planner call, then the result, over ``conn``."""
+def _branch_main(name: str, ctx: Context, stuck: Outcome, sketch, settings: Settings, deadline: float, conn,
+                 tmp: str):
+    """Run one branch in a child process; send each planner call, then the result, over ``conn``. Its planner
+    calls make their temporary directories inside ``tmp``, which the parent removes once the branch is gone."""
+    tempfile.tempdir = tmp
     planner.set_parent_death_signal()  # a SIGKILLed plan3r takes its branches (and so their planners) along
     signal.signal(signal.SIGTERM, _raise_on_sigterm)
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # the parent decides; Ctrl-C reaches it and it terminates us
@@ -241,32 +253,37 @@ class _Branches:
 
     def start(self, name: str, sketch=None) -> None:
         reader, writer = self.mp.Pipe(duplex=False)
+        # A branch terminated mid-call can leave its planner's temporary directory (SIGTERM may land between
+        # mkdtemp and the cleanup's registration): each branch works in a directory of its own that we remove.
+        tmp = tempfile.mkdtemp(prefix=f"iflax-{name}-")
         sys.stdout.flush()
         sys.stderr.flush()
         p = self.mp.Process(target=_branch_main, name=f"iflax-{name}", daemon=True,
-                            args=(name, self.ctx, self.stuck, sketch, self.settings, self.deadline, writer))
+                            args=(name, self.ctx, self.stuck, sketch, self.settings, self.deadline, writer, tmp))
         with planner.signals_held():
             p.start()
         writer.close()
-        self.live[name] = (p, reader)
+        self.live[name] = (p, reader, tmp)
 
     def finish(self, name: str) -> None:
-        p, conn = self.live.pop(name)
+        p, conn, tmp = self.live.pop(name)
         conn.close()
         p.join(JOIN_TIMEOUT_S)
+        shutil.rmtree(tmp, ignore_errors=True)
 
     def terminate_all(self) -> None:
         """Send SIGTERM to every live branch, then join each (SIGKILL only if one does not exit in time)."""
-        for p, _ in self.live.values():
+        for p, _, _ in self.live.values():
             if p.is_alive():
                 p.terminate()
         for name in list(self.live):
-            p, conn = self.live.pop(name)
+            p, conn, tmp = self.live.pop(name)
             p.join(JOIN_TIMEOUT_S)
             if p.is_alive():
                 p.kill()
                 p.join()
             conn.close()
+            shutil.rmtree(tmp, ignore_errors=True)
 
 
 def recover_3r(ctx: Context, stuck: Outcome, settings: Settings, deadline: float, log, early=None) -> tuple:
@@ -282,7 +299,7 @@ def recover_3r(ctx: Context, stuck: Outcome, settings: Settings, deadline: float
             branches.start("relax")
         grace = deadline + JOIN_TIMEOUT_S  # the planner's own deadline ends each branch; this only guards hangs
         while branches.live and time.monotonic() < grace:
-            conns = {conn: name for name, (_, conn) in branches.live.items()}
+            conns = {conn: name for name, (_, conn, _) in branches.live.items()}
             for conn in wait(list(conns), timeout=max(grace - time.monotonic(), 0.01)):
                 name = conns[conn]
                 try:
@@ -373,7 +390,7 @@ def _report(task: Task, ctx: Context, method: str, settings: Settings, result: d
         "q_max": settings.q_max, "gamma": settings.gamma,
         "rule": (ctx.rules.relaxation(settings.rule)[0] if ctx.rules and ctx.rules.relaxations else None),
         "rules": ctx.rules.path if ctx.rules else None,
-        "fallback_full": settings.fallback_full, "early_relax": settings.early_relax, "call_cap": settings.call_cap,
+        "fallback_full": settings.fallback_full, "early_relax": settings.relax_early() if method == "iflax" else False, "call_cap": settings.call_cap,
         "notes": notes,
     }
     return report

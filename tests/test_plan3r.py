@@ -72,7 +72,7 @@ def test_the_relaxed_plan_starts_at_the_stuck_or_beside_expansion(tmp_path, earl
     rec = tmp_path / "rec.json"
     plan_based_record(maze(0), hit=1.0, miss=0.0, path=rec, omit=("o42",))
     proc, info = plan3r(rec, "--budget", "40", "--t1", "0.05", "--engine", "driver",
-                        *(["--early-relax"] if early else []), tmp_path=tmp_path)
+                        "--early-relax" if early else "--no-early-relax", tmp_path=tmp_path)
     assert_valid(info, proc)
     assert info["early_relax"] is early and info["stage"] in ("repair", "restart", "rollback")
     (relax,) = [c for c in info["calls"] if c["branch"] == "relax"]

@@ -56,7 +56,7 @@ e.g. `pddl2graph *.pddl | score | plan3r --out-dir DIR`): each problem is planne
 written to DIR/<stem>.plan (when solved) and DIR/<stem>.json (its report); a problem whose report exists is
 skipped, so a rerun resumes; exit 0 when every problem is solved, else 12 (or the first input error's code).
 With --cluster ADDRESS each problem of a stream is one task on a Ray cluster (see README, "On a cluster").
-Methods: {METHOD_HELP}. Budgets: T1 = share x B (iflax 0.5, flax 1/6, ploi 1), T2 = B - T1.""")
+Methods: {METHOD_HELP}. Budgets: T1 = share x B (iflax 1/6, flax 1/6, ploi 1), T2 = B - T1.""")
 @domain_option
 @click.argument("records", type=click.Path(allow_dash=True), default="-")
 @click.option("--method", type=click.Choice(list(METHODS)), default="iflax", show_default=True)
@@ -65,9 +65,9 @@ Methods: {METHOD_HELP}. Budgets: T1 = share x B (iflax 0.5, flax 1/6, ploi 1), T
 @click.option("--t2", type=float, default=None, help="Recovery budget per branch (default: B - T1).")
 @click.option("--t1-share", type=float, default=None,
               help="T1 as a share of B, in (0, 1] (default: the method's; --t1 in seconds overrides it).")
-@click.option("--early-relax", is_flag=True,
+@click.option("--early-relax/--no-early-relax", default=None,
               help="iflax: plan the relaxed problem from t = 0 in its own process, beside expansion, so that "
-                   "Repair and Restart can start as soon as expansion is stuck.")
+                   "Repair and Restart can start as soon as expansion is stuck (default: on), or only once it is.")
 @click.option("--call-cap", default=None, metavar="SECONDS|N%",
               help="Effort cap of one expansion step (every set but the last): seconds, or a share of B such as "
                    "'10%'. A step that runs out of it is left as 'capped' and expansion goes on with the next set.")
