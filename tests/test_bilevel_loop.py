@@ -48,7 +48,7 @@ def test_two_epochs_write_every_artifact(loop):
         assert 0 < metrics["label_jaccard"] <= 1 and metrics["offline_positives"] > 0
         assert metrics["evaluated"] > 0 and metrics["offline_evaluated"] > 0
         stuck = [r for r in solved if r["stuck"]]
-        assert metrics["stuck"] == len(stuck)
+        assert metrics["stuck"] == len(stuck) and metrics["planned"] == len(labels)
         assert sum(sum(c.values()) for c in metrics["branch_outcomes"].values()) == \
                sum(len(r["branches"]) for r in solved)
     assert (run / "epoch-02" / "model.npz").read_bytes() != first_model

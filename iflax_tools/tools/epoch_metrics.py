@@ -104,6 +104,8 @@ def main(epoch_dir, reports_dir, budget, offline_dir, output):
     reports = _load_reports(folder)
     line = summarize(reports, budget)
     line["branch_outcomes"] = branch_outcomes(reports)
+    # In train mode every branch runs to T2's end, so a task can be planned (and labelled) past the budget.
+    line["planned"] = sum(r.get("status") == "solved" for r in reports)
     if epoch_dir and offline_dir and Path(offline_dir).is_dir():
         line.update(against_offline(Path(epoch_dir), reports, Path(offline_dir)))
     if epoch_dir:
