@@ -13,21 +13,32 @@ R3_SEEDS ?= 0 1 2
 R3_DIR ?= $(RUNS)/$(DOMAIN)-levers-3r
 R3_RESULT ?= $(RESULTS)/$(DOMAIN)-levers-3r
 R3_LEVERS ?= base early t1-6 t1-4 t1-3 jobs2
-R3_ARGS_base :=
-R3_ARGS_early := --early-relax
-R3_ARGS_t1-6 := --t1-share 0.1667
-R3_ARGS_t1-4 := --t1-share 0.25
-R3_ARGS_t1-3 := --t1-share 0.3333
+# Every lever spells out T1 and the relaxed plan's start, so that it means the same whatever iflax's defaults are
+# (before these levers: T1 = B/2, the relaxed plan after the stuck; now `default` = T1 = B/6 and the relaxed plan
+# from t = 0).
+OLD := --t1-share 0.5 --no-early-relax
+R3_ARGS_base := $(OLD)
+R3_ARGS_early := --early-relax --t1-share 0.5
+R3_ARGS_t1-6 := --no-early-relax --t1-share 0.1667
+R3_ARGS_t1-4 := --no-early-relax --t1-share 0.25
+R3_ARGS_t1-3 := --no-early-relax --t1-share 0.3333
 R3_ARGS_early-t1-4 := --early-relax --t1-share 0.25
 R3_ARGS_early-t1-6 := --early-relax --t1-share 0.1667
-R3_ARGS_t1-6-cap-10 := --t1-share 0.1667 --call-cap 10%
-R3_ARGS_cap-10 := --call-cap 10%
-R3_ARGS_cap-20 := --call-cap 20%
-R3_ARGS_jobs2 :=
+R3_ARGS_t1-6-cap-10 := --no-early-relax --t1-share 0.1667 --call-cap 10%
+R3_ARGS_cap-10 := $(OLD) --call-cap 10%
+R3_ARGS_cap-20 := $(OLD) --call-cap 20%
+R3_ARGS_jobs2 := $(OLD)
 R3_JOBS_jobs2 := 2
+R3_ARGS_flax3r := $(OLD)
 R3_SCORER_flax3r := offline# plans with the offline scorer (Flax3R) instead of the bilevel one
+R3_ARGS_default :=
+R3_ARGS_flax3r-default :=
+R3_SCORER_flax3r-default := offline
+# A lever with R3_MODEL_<lever> = FILE plans with that scorer (one model: run it with R3_SEEDS=0), e.g. a bilevel
+# run of the training levers: R3_MODEL_b1 = runs/mazenamo-bilevel-b1/epoch-20/model.npz.
+R3_MODEL_b1 ?= $(RUNS)/$(DOMAIN)-bilevel-b1/epoch-20/model.npz
 
-r3_model = $(call seeded,$(if $(filter offline,$(R3_SCORER_$(1))),$(SHIPPED_OFFLINE),$(SHIPPED)),$(2))
+r3_model = $(or $(R3_MODEL_$(1)),$(call seeded,$(if $(filter offline,$(R3_SCORER_$(1))),$(SHIPPED_OFFLINE),$(SHIPPED)),$(2)))
 r3_dir = $(R3_DIR)/reports/$(1)/$(2)$(if $(filter 0,$(3)),,@s$(3))
 
 define r3_set_rule
