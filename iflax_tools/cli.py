@@ -17,6 +17,13 @@ from .files import atomic_write  # also imported from here by the tools
 from .pddl_task import read_text
 
 
+def version_option(fn):
+    """Add --version to a tool's command: it prints "<tool> <package version>" and exits 0."""
+    from . import __version__
+
+    return click.version_option(__version__, "--version", message="%(prog)s %(version)s")(fn)
+
+
 def tool(fn):
     """Wrap a click callback: ToolError -> one stderr line and its exit code; SIGPIPE exits quietly;
     SIGINT and SIGTERM unwind (so every planner is killed on the way out) and exit 130 / 143."""

@@ -27,3 +27,16 @@ def test_every_tool_has_a_click_main_and_help(name):
     assert callable(module.main)
     res = run_tool(name, "--help")
     assert res.returncode == 0 and "Usage:" in res.stdout and res.stderr == ""
+
+
+def test_every_tool_says_its_version():
+    from click.testing import CliRunner
+
+    from iflax_tools import __version__
+
+    for name, module_name in sorted(TOOLS.items()):
+        result = CliRunner().invoke(importlib.import_module(f"iflax_tools.tools.{module_name}").main, ["--version"],
+                                    prog_name=name)
+        assert result.exit_code == 0 and result.output == f"{name} {__version__}\n", (name, result.output)
+    proc = run_tool("plan3r", "--version")  # and through the bin/ launcher, as a user types it
+    assert proc.returncode == 0 and proc.stdout == f"plan3r {__version__}\n" and proc.stderr == ""

@@ -11,7 +11,7 @@ import importlib
 
 import click
 
-from ..cli import cluster_option, emit, stacked, tool
+from ..cli import cluster_option, emit, stacked, tool, version_option
 from ..exitcodes import BAD_INPUT, ToolError
 
 
@@ -109,6 +109,7 @@ def grid_generator(name: str, module_name: str, doc: str, level_basis: str):
     @click.command(name=name, help=doc)
     @click.option("--size", type=int, required=True, help="Grid side n (an n x n grid, border walls included).")
     @generation_options("<domain>_problem_<i>.pddl", level_basis, clock=True)
+    @version_option
     @tool
     def main(size, level, **options):
         module = importlib.import_module(f"generators.{module_name}")

@@ -11,7 +11,7 @@ from pathlib import Path
 
 import click
 
-from ..cli import emit, read_records, tool
+from ..cli import emit, read_records, tool, version_option
 from ..exitcodes import BAD_INPUT, ToolError
 from ..metrics import recovery_facts
 
@@ -48,6 +48,7 @@ def _manifest_rows(manifests: Path, set_name: str) -> dict:
 @click.option("--keep", type=click.Path(dir_okay=False), default=None,
               help="Earlier rows (JSON lines) to keep where no report under ROOT replaces them; a missing file is none.")
 @click.option("-o", "--output", type=click.Path(dir_okay=False), default=None)
+@version_option
 @tool
 def main(root, manifests, sets, methods, keep, output):
     """Write one JSON line per (set, method, task) found under ROOT."""

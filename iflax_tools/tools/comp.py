@@ -2,7 +2,7 @@
 
 import click
 
-from ..cli import domain_option, emit, output_option, read_input, tool
+from ..cli import domain_option, emit, output_option, read_input, tool, version_option
 from ..exitcodes import BAD_INPUT, ToolError
 from ..pddl_task import load_task
 from ..rules import comp, require_rules, sorted_names
@@ -14,6 +14,7 @@ from ..rules import comp, require_rules, sorted_names
 @click.option("--objects", "objects_file", required=True, type=click.Path(allow_dash=True),
               help="File with object names (one per line, or whitespace-separated); '-' for stdin.")
 @output_option
+@version_option
 @tool
 def main(problem, domain, objects_file, output):
     """Write the closure of the named objects of PROBLEM, one name per line, sorted naturally."""

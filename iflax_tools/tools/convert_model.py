@@ -2,7 +2,7 @@
 
 import click
 
-from ..cli import output_option, tool
+from ..cli import output_option, tool, version_option
 from ..exitcodes import BAD_INPUT, ToolError
 from ..model_file import read, write
 
@@ -10,6 +10,7 @@ from ..model_file import read, write
 @click.command(name="convert-model")
 @click.argument("model", type=click.Path(dir_okay=False))
 @output_option
+@version_option
 @tool
 def main(model, output):
     """Write MODEL's weights, Adam state, vocabulary and history to -o FILE in the .npz model format."""

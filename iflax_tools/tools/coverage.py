@@ -6,7 +6,7 @@ from html import escape
 import click
 
 from .. import coverage
-from ..cli import emit, read_records, tool
+from ..cli import emit, read_records, tool, version_option
 from ..exitcodes import BAD_INPUT, ToolError
 from ..expansion import GAMMA, Q_MAX
 from ..labels import FORMAT as LABEL_FORMAT, align_mask, check_label
@@ -115,6 +115,7 @@ def render_table(summaries: list) -> str:
 @click.option("--svg", type=click.Path(dir_okay=False), default=None, help="Also draw the coverage curves here.")
 @click.option("--markdown", type=click.Path(dir_okay=False), default=None, help="Also write the summary table here.")
 @click.option("-o", "--output", type=click.Path(dir_okay=False), default=None)
+@version_option
 @tool
 def main(scored, label_files, q_max, gamma, svg, markdown, output):
     """Measure each model's scores (a file of scored records per model, named NAME=FILE) against known plans:

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import click
 
-from ..cli import emit, tool
+from ..cli import emit, tool, version_option
 from ..exitcodes import BAD_INPUT, ToolError
 
 PANELS = (("failure_rate", "Failure rate"), ("osr", "Object-selection ratio"), ("ssp", "SSP"))
@@ -52,6 +52,7 @@ def render_svg(series: list) -> str:
 @click.command(name="curves")
 @click.argument("series", nargs=-1, metavar="LABEL=DIR...")
 @click.option("-o", "--output", type=click.Path(dir_okay=False), default=None)
+@version_option
 @tool
 def main(series, output):
     """Plot validation summaries per epoch, one line per LABEL=DIR (DIR/epoch-NN/summary.json)."""

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import click
 
-from ..cli import emit, read_records, tool
+from ..cli import emit, read_records, tool, version_option
 from ..exitcodes import BAD_INPUT, ToolError
 from ..metrics import summarize
 
@@ -93,6 +93,7 @@ def against_offline(epoch_dir: Path, reports: list, offline_dir: Path) -> dict:
               help="The offline baseline's run folder (labels.jsonl, reports/): compare this epoch's labels and "
                    "plans with its full-problem ones (skipped when the folder is absent).")
 @click.option("-o", "--output", type=click.Path(dir_okay=False), default=None)
+@version_option
 @tool
 def main(epoch_dir, reports_dir, budget, offline_dir, output):
     """Print one JSON metrics line for EPOCH_DIR (reports/, train-metrics.json, timings) or --reports DIR:

@@ -6,7 +6,7 @@ import time
 import click
 
 from .. import exitcodes
-from ..cli import domain_option, emit, engine_option, output_option, read_input, tool
+from ..cli import domain_option, emit, engine_option, output_option, read_input, tool, version_option
 from ..exitcodes import ToolError
 from ..expansion import GAMMA, Q_MAX, Context, iterative_expansion
 from ..planner import format_plan
@@ -27,6 +27,7 @@ OUTCOME_EXIT = {"solved": exitcodes.OK, "stuck": exitcodes.UNSOLVED, "exhausted"
               help="Effort cap of one step (every set but the last), as plan3r's: a capped step moves on.")
 @engine_option
 @output_option
+@version_option
 @tool
 def main(record, domain, budget, q_max, gamma, call_cap, engine, output):
     """Expand from the goal objects of a scored RECORD ('-': stdin) until a sub-task has a valid plan.

@@ -4,7 +4,7 @@ import functools
 
 import click
 
-from ..cli import tool
+from ..cli import tool, version_option
 from ..exitcodes import BAD_INPUT, ToolError
 from ._generation import generation_options, run_generation
 
@@ -14,6 +14,7 @@ from ._generation import generation_options, run_generation
               help="train (2 cities, 3-5 locations, 2-4 packages, 1-2 goals) or test (5 cities, 8-12 "
                    "locations, 6-10 packages per city, 3-5 goals).")
 @generation_options("difficultlogistics_problem_<i>.pddl", "bands per preset")
+@version_option
 @tool
 def main(preset, level, count, seed, jobs, cluster, time_scale, no_check, max_attempts, draws, out_dir):
     """Generate LogisticsPlus problems with the published benchmark's layout, by preset and level."""

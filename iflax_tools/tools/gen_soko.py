@@ -4,7 +4,7 @@ import functools
 
 import click
 
-from ..cli import tool
+from ..cli import tool, version_option
 from ..exitcodes import BAD_INPUT, ToolError
 from ._generation import generation_options, run_generation, size_bands
 
@@ -14,6 +14,7 @@ ANY_TIME_LIMIT = 60.0  # seconds, for --level any on a size without bands
 @click.command(name="gen-soko")
 @click.option("--size", type=int, required=True, help="Grid side n (an n x n grid, no outer wall ring).")
 @generation_options("sokomindplus_problem_<i>.pddl", "sizes 10, 15, 18, 20")
+@version_option
 @tool
 def main(size, level, count, seed, jobs, cluster, time_scale, no_check, max_attempts, draws, out_dir):
     """Generate SokoMindPlus problems with the published benchmark's distribution and levels."""

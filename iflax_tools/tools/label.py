@@ -6,7 +6,7 @@ import os
 import click
 
 from .. import exitcodes
-from ..cli import emit, output_option, read_input, read_records, tool
+from ..cli import emit, output_option, read_input, read_records, tool, version_option
 from ..exitcodes import BAD_INPUT, ToolError
 from ..graph import check_graph
 from ..labels import REPORT_FORMAT, label_record, source_of
@@ -62,6 +62,7 @@ def _graph_for(path, problem):
 @click.option("--call-limit", type=float, default=5.0, show_default=True,
               help="With --needed: wall seconds per planner call.")
 @output_option
+@version_option
 @tool
 def main(plans, graph, problem, domain, source, skip_unsolved, needed, call_limit, output):
     """Write one label record per PLAN_OR_REPORT ('-' for stdin): objects used as action arguments get 1."""

@@ -2,7 +2,7 @@
 
 import click
 
-from ..cli import domain_option, emit, output_option, tool
+from ..cli import domain_option, emit, output_option, tool, version_option
 from ..graph import dumps, task_to_graph
 from ..pddl_task import load_task
 
@@ -11,6 +11,7 @@ from ..pddl_task import load_task
 @domain_option
 @click.argument("problems", nargs=-1, type=click.Path(allow_dash=True))
 @output_option
+@version_option
 @tool
 def main(problems, domain, output):
     """Write the graph record of each PROBLEM ('-' or none: stdin) as one JSON line. A problem read from stdin

@@ -5,7 +5,7 @@ from pathlib import Path
 import click
 
 from .. import cluster as cluster_mod, exitcodes, stream
-from ..cli import batch_options, domain_option, emit, engine_option, output_option, tool, write_json
+from ..cli import batch_options, domain_option, emit, engine_option, output_option, tool, write_json, version_option
 from ..pddl_task import load_task, read_text
 from ..planner import ALIAS, ALIASES, format_plan, plan
 from ..validator import validate
@@ -31,6 +31,7 @@ STATUS_EXIT = {
 @batch_options("PROBLEM")
 @engine_option
 @output_option
+@version_option
 @tool
 def main(problems, domain, time_limit, report, alias, memory_limit, out_dir, plan_dir, jobs, cluster, engine,
          output):

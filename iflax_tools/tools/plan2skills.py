@@ -5,7 +5,7 @@ import json
 import click
 
 from .. import exitcodes
-from ..cli import domain_option, emit, output_option, read_input, tool
+from ..cli import domain_option, emit, output_option, read_input, tool, version_option
 from ..planner import parse_plan
 from ..skills import plan_skills
 
@@ -17,6 +17,7 @@ from ..skills import plan_skills
               help="The problem the plan solves: the plan is validated on it first (exit 43 if VAL rejects it), "
                    "the robot's first cell is known, and every cell also gets its [row, col].")
 @output_option
+@version_option
 @tool
 def main(plan_file, problem, domain, output):
     """Write PLAN (sas_plan format, '-': stdin, e.g. from plan3r) as one JSON line per skill: skill (navigate,

@@ -8,7 +8,7 @@ import click
 
 from .. import cluster as cluster_mod, exitcodes, stream
 from ..cli import (batch_options, domain_option, emit, engine_option, output_option, parse_records, read_input,
-                   tool, write_json)
+                   tool, version_option, write_json)
 from ..exitcodes import BAD_INPUT, ToolError
 from ..expansion import GAMMA, Q_MAX
 from ..pipeline import METHODS, MODES, Settings, run
@@ -85,6 +85,7 @@ Methods: {METHOD_HELP}. Budgets: T1 = share x B (iflax 1/6, flax 1/6, ploi 1), T
 @batch_options("record of the input")
 @engine_option
 @output_option
+@version_option
 @tool
 def main(records, domain, method, budget, t1, t2, t1_share, early_relax, call_cap, q_max, gamma, rule, mode,
          fallback_full, ssp, report, clock_start, out_dir, plan_dir, jobs, cluster, engine, output):

@@ -2,7 +2,7 @@
 
 import click
 
-from ..cli import domain_option, emit, output_option, tool
+from ..cli import domain_option, emit, output_option, tool, version_option
 from ..pddl_task import load_task
 from ..rules import relax, require_rules
 
@@ -13,6 +13,7 @@ from ..rules import relax, require_rules
 @click.option("--rule", default=None, help="Relaxation rule name (e.g. RR2); default: the domain's default rule.")
 @click.option("--list", "list_rules", is_flag=True, help="List the domain's relaxation rules instead (name, description).")
 @output_option
+@version_option
 @tool
 def main(problem, domain, rule, list_rules, output):
     """Write PROBLEM ('-' for stdin) relaxed by a rule of its domain, as canonical PDDL."""

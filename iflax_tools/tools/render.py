@@ -4,7 +4,7 @@ import os
 
 import click
 
-from ..cli import domain_option, emit, output_option, read_input, read_records, tool
+from ..cli import domain_option, emit, output_option, read_input, read_records, tool, version_option
 from ..exitcodes import BAD_INPUT, ToolError
 from ..pddl_task import load_task
 from ..planner import parse_plan
@@ -31,6 +31,7 @@ def _record_for(task, path) -> dict:
               help="Scored graph record (JSON lines, from `score`): colour every cell and object by its score.")
 @click.option("--ascii", "as_ascii", is_flag=True, help="Print a text grid instead of SVG.")
 @output_option
+@version_option
 @tool
 def main(problem, domain, plan_path, scores_path, as_ascii, output):
     """Draw PROBLEM ('-' for stdin): walls, boxes, the robot and its heading, the goal; SVG on stdout."""

@@ -5,7 +5,7 @@ import json
 
 import click
 
-from ..cli import emit, output_option, read_input, tool
+from ..cli import emit, output_option, read_input, tool, version_option
 from ..exitcodes import BAD_INPUT, ToolError
 from ..scene import parse_scene, to_pddl
 
@@ -14,6 +14,7 @@ from ..scene import parse_scene, to_pddl
 @click.argument("scene_file", metavar="SCENE", type=click.Path(allow_dash=True), default="-")
 @click.option("--name", default=None, help="Problem name (default: the scene's \"name\", else <domain>_problem).")
 @output_option
+@version_option
 @tool
 def main(scene_file, name, output):
     """Write the PDDL problem of SCENE ('-': stdin; the schema: domains/README.md, "Scenes"). A malformed scene,

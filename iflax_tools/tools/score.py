@@ -9,7 +9,7 @@ from pathlib import Path
 
 import click
 
-from ..cli import atomic_write, emit, output_option, read_records, tool
+from ..cli import atomic_write, emit, output_option, read_records, tool, version_option
 from ..exitcodes import BAD_INPUT, MODEL_ERROR, ToolError
 from ..graph import check_graph, dumps, vocabulary
 from ..pddl_task import PACKAGE_ROOT, domains_dir_for, load_domain
@@ -47,6 +47,7 @@ def resolve_domain(name: str) -> str:
 @click.option("--each", "each_dir", type=click.Path(file_okay=False), default=None,
               help="Also write each scored record to DIR/<problem stem>.json (for per-task make rules).")
 @output_option
+@version_option
 @tool
 def main(graphs, model_path, init, domain, hidden, steps, seed, device, each_dir, output):
     """Write GRAPHS (JSON lines, '-' for stdin) back with "scores" (one per object) and "model" added.

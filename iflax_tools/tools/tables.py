@@ -4,7 +4,7 @@ import statistics
 
 import click
 
-from ..cli import emit, read_records, tool
+from ..cli import emit, read_records, tool, version_option
 from ..metrics import STAGES, summarize
 
 # Display names of the methods, in the paper's column order; unknown labels follow, as written.
@@ -183,6 +183,7 @@ def _pooled(groups, sets, method):
               help="The paper's numbers (JSON lines: set, method, fr, wpt, budget; data/paper/results.jsonl) to set "
                    "beside ours.")
 @click.option("-o", "--output", type=click.Path(dir_okay=False), default=None)
+@version_option
 @tool
 def main(rows_file, paper, output):
     """Render RESULTS (JSON lines from collect-results) as Markdown tables."""

@@ -5,7 +5,7 @@ from pathlib import Path
 
 import click
 
-from ..cli import read_records, tool, write_json
+from ..cli import read_records, tool, write_json, version_option
 from ..exitcodes import BAD_INPUT, ToolError
 from ..graph import FORMAT as GRAPH_FORMAT, check_graph
 from ..labels import FORMAT as LABEL_FORMAT, check_label
@@ -56,6 +56,7 @@ def pair_records(inputs) -> tuple:
 @click.option("--metrics", type=click.Path(dir_okay=False), default=None, help="Metrics JSON file (default: stderr).")
 @click.option("--device", type=click.Choice(["cpu", "cuda"]), default="cpu", show_default=True,
               help="Where to train (cuda falls back to cpu when unavailable).")
+@version_option
 @tool
 def main(files, model_path, output, lr, epochs, batch, pos_weight, seed, clip_norm, metrics, device):
     """Train on FILES (JSON lines of graph and label records, or folders of *.jsonl; '-' for stdin)."""

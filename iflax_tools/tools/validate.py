@@ -3,7 +3,7 @@
 import click
 
 from .. import exitcodes
-from ..cli import domain_option, read_input, tool
+from ..cli import domain_option, read_input, tool, version_option
 from ..pddl_task import load_task
 from ..planner import parse_plan
 from ..validator import validate
@@ -13,6 +13,7 @@ from ..validator import validate
 @domain_option
 @click.argument("problem", type=click.Path(allow_dash=True))
 @click.argument("plan_file", metavar="PLAN", type=click.Path(allow_dash=True))
+@version_option
 @tool
 def main(problem, plan_file, domain):
     """Exit 0 when PLAN solves PROBLEM; else exit 43 with VAL's reason on stderr."""
