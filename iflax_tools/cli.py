@@ -137,7 +137,7 @@ cluster_option = click.option(
 
 
 def batch_options(what: str):
-    """Return a decorator adding --out-dir, --plan-dir, --jobs and --cluster: a batch of ``what`` into DIR."""
+    """Return a decorator adding --out-dir, --plan-dir, --jobs, --cluster and --quiet: a batch of ``what`` into DIR."""
     options = [
         click.option("--out-dir", type=click.Path(file_okay=False), default=None,
                      help=f"Plan every {what}: DIR/<stem>.plan (when solved) and DIR/<stem>.json; done ones are "
@@ -148,6 +148,8 @@ def batch_options(what: str):
                      help="With --out-dir: problems planned at once (with --cluster local: the local instance's "
                           "CPUs)."),
         cluster_option,
+        click.option("--quiet", is_flag=True,
+                     help="With --out-dir: no progress bar (shown only on a terminal) and no per-problem lines."),
     ]
     return stacked(options)
 

@@ -34,7 +34,7 @@ def stem(record: dict) -> str:
 class Batch:
     """Records to process into ``out_dir`` with ``jobs`` at a time, and what became of each."""
 
-    def __init__(self, records: list, out_dir, jobs: int = 1):
+    def __init__(self, records: list, out_dir, jobs: int = 1, quiet: bool = False):
         stems = [stem(r) for r in records]
         if any(not s for s in stems):
             raise ToolError('a record has no "problem" field', BAD_INPUT)
@@ -45,6 +45,11 @@ class Batch:
         self.out_dir.mkdir(parents=True, exist_ok=True)
         self.codes: dict = {}  # stem -> exit code of its problem
         self.skipped = 0
+        # A bar (done / total, solved so far, ETA) only on a terminal, and never with --quiet; where it shows, it
+        # stands in for the per-problem lines (`log_each`).
+        self.shows_bar = not quiet and sys.stderr.isatty()
+        self.log_each = not quiet and not self.shows_bar
+        self._bar = None
 
     def todo(self) -> list:
         """Return the records whose report is not written yet."""
@@ -58,16 +63,31 @@ class Batch:
         the files. Return the batch's exit code: 0 when every processed problem succeeded, else the first error
         other than no plan (11, 12) in input order, else the first no-plan code."""
         todo = self.todo()
-        if cluster is not None:
-            self._run_on(cluster, ship, land, todo)
-        elif self.jobs == 1 or len(todo) <= 1:
-            for rec in todo:
-                self.codes[stem(rec)] = _guarded(lambda r: land(r, solve(r)), rec)
-        else:
-            self._run_forked(lambda r: land(r, solve(r)), todo)
+        if self.shows_bar:
+            from tqdm import tqdm
+
+            self._bar = tqdm(total=len(todo), desc=f"{self.out_dir.name}", unit="problem", file=sys.stderr,
+                             dynamic_ncols=True)
+        try:
+            if cluster is not None:
+                self._run_on(cluster, ship, land, todo)
+            elif self.jobs == 1 or len(todo) <= 1:
+                for rec in todo:
+                    self._done(stem(rec), _guarded(lambda r: land(r, solve(r)), rec))
+            else:
+                self._run_forked(lambda r: land(r, solve(r)), todo)
+        finally:
+            if self._bar is not None:
+                self._bar.close()
         failed = [self.codes[stem(r)] for r in todo if self.codes.get(stem(r), exitcodes.OK) != exitcodes.OK]
         errors = [c for c in failed if c not in NO_PLAN]
         return (errors or failed or [exitcodes.OK])[0]
+
+    def _done(self, name: str, code: int) -> None:
+        self.codes[name] = code
+        if self._bar is not None:
+            self._bar.set_postfix(solved=sum(c == exitcodes.OK for c in self.codes.values()), refresh=False)
+            self._bar.update(1)
 
     def _run_on(self, cluster, ship, land, todo: list) -> None:
         by_stem = {stem(r): r for r in todo}
@@ -79,12 +99,12 @@ class Batch:
                     fn, args = ship(rec)
                     cluster.submit(stem(rec), fn, *args)
                 except ToolError as err:  # refused here, before any planning, as without a cluster
-                    self.codes[stem(rec)] = _report(rec, err)
+                    self._done(stem(rec), _report(rec, err))
             if cluster.pending():
                 name, result = cluster.next_done()
                 rec = by_stem[name]
-                self.codes[name] = _report(rec, result) if isinstance(result, ToolError) else \
-                    _guarded(lambda r: land(r, result), rec)
+                self._done(name, _report(rec, result) if isinstance(result, ToolError) else
+                           _guarded(lambda r: land(r, result), rec))
 
     def _run_forked(self, process, todo: list) -> None:
         mp = multiprocessing.get_context("fork")
@@ -104,7 +124,7 @@ class Batch:
                     p, name = live.pop(sentinel)
                     p.join()
                     code = p.exitcode
-                    self.codes[name] = code if code is not None and code >= 0 else exitcodes.PLANNER_ERROR
+                    self._done(name, code if code is not None and code >= 0 else exitcodes.PLANNER_ERROR)
         finally:
             for p, _ in live.values():
                 p.terminate()

@@ -68,3 +68,43 @@ def test_a_record_whose_problem_is_not_a_path_is_bad_input(tmp_path):
     proc = run_tool("plan3r", "--budget", "5", "--out-dir", tmp_path / "plans", "-", input='{"problem": 1}\n')
     assert proc.returncode == exitcodes.BAD_INPUT and proc.stdout == ""
     assert 'no "problem" field naming a file' in proc.stderr
+
+
+def _stderr_on_a_terminal(args: list, stdin: str) -> str:
+    """Run a tool with its stderr on a pseudo-terminal; return what it wrote there."""
+    import fcntl
+    import os
+    import pty
+    import struct
+    import termios
+
+    master, slave = pty.openpty()
+    fcntl.ioctl(slave, termios.TIOCSWINSZ, struct.pack("HHHH", 24, 100, 0, 0))  # a terminal has a size
+    proc = subprocess.Popen(args, stdin=subprocess.PIPE, stdout=subprocess.DEVNULL, stderr=slave, text=True)
+    os.close(slave)
+    proc.stdin.write(stdin)
+    proc.stdin.close()
+    out = b""
+    while True:
+        try:
+            chunk = os.read(master, 65536)
+        except OSError:  # the terminal's other end closed: the tool is done
+            break
+        if not chunk:
+            break
+        out += chunk
+    os.close(master)
+    assert proc.wait(timeout=120) == 0
+    return out.decode(errors="replace")
+
+
+def test_a_batch_shows_a_progress_bar_on_a_terminal_and_none_when_piped(tmp_path):
+    stream = scored_stream()
+    shown = _stderr_on_a_terminal([f"{BIN}/plan3r", "--budget", "20", "--out-dir", str(tmp_path / "a"), "-"], stream)
+    assert "3/3" in shown and "solved=3" in shown and ("problem/s" in shown or "s/problem" in shown), shown
+    assert "mazenamo_problem_0: solved" not in shown  # the bar stands in for the per-problem lines
+    piped = run_tool("plan3r", "--budget", "20", "--out-dir", tmp_path / "b", "-", input=stream)
+    assert piped.returncode == 0 and "3/3" not in piped.stderr and "mazenamo_problem_0: solved" in piped.stderr
+    quiet = _stderr_on_a_terminal([f"{BIN}/plan3r", "--budget", "20", "--out-dir", str(tmp_path / "c"), "--quiet",
+                                   "-"], stream)
+    assert quiet == ""

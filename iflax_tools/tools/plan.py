@@ -33,7 +33,7 @@ STATUS_EXIT = {
 @output_option
 @version_option
 @tool
-def main(problems, domain, time_limit, report, alias, memory_limit, out_dir, plan_dir, jobs, cluster, engine,
+def main(problems, domain, time_limit, report, alias, memory_limit, out_dir, plan_dir, jobs, cluster, quiet, engine,
          output):
     """Plan PROBLEM ('-' for stdin) with lama-first (or --alias) on the full problem; plan on stdout.
     Many PROBLEMS go with --out-dir DIR; the exit code is then 0 when all are solved, else the first failure's."""
@@ -56,16 +56,17 @@ def main(problems, domain, time_limit, report, alias, memory_limit, out_dir, pla
     if output or report or "-" in problems:
         raise exitcodes.ToolError("--out-dir writes DIR/<stem>.plan and .json from files: drop -o, --report and -",
                                   exitcodes.BAD_INPUT)
-    batch = stream.Batch([{"problem": p} for p in problems], out_dir, jobs)
+    batch = stream.Batch([{"problem": p} for p in problems], out_dir, jobs, quiet)
     if plan_dir:
         Path(plan_dir).mkdir(parents=True, exist_ok=True)
     with cluster_mod.connected(cluster, jobs) as where:
         code = batch.run(lambda rec: plan_problem(load_task(rec["problem"], domain), options),
-                         lambda rec, info: land(rec, info, out_dir, plan_dir),
+                         lambda rec, info: land(rec, info, out_dir, plan_dir, batch.log_each),
                          lambda rec: ship(rec, domain, options), where)
     if code != exitcodes.OK:
         raise exitcodes.ToolError(batch.summary(), code)
-    click.echo(f"plan: {batch.summary()}", err=True)
+    if not quiet:
+        click.echo(f"plan: {batch.summary()}", err=True)
 
 
 def plan_problem(task, options: dict) -> dict:
@@ -100,10 +101,12 @@ def plan_shipped(files: tuple, options: dict) -> dict:
     return {**info, "problem": problem_path, "domain": domain_path}
 
 
-def land(rec: dict, info: dict, out_dir, plan_dir) -> int:
-    """Write the problem's plan and report (`stream.write_outputs`); return its exit code."""
+def land(rec: dict, info: dict, out_dir, plan_dir, say: bool = True) -> int:
+    """Write the problem's plan and report (`stream.write_outputs`), with a line on stderr if ``say``; return its
+    exit code."""
     stream.write_outputs(rec, info, out_dir, plan_dir)
-    click.echo(f"plan: {stream.stem(rec)}: {info['status']} ({info['wall_time']:.2f} s, {info['host']})", err=True)
+    if say:
+        click.echo(f"plan: {stream.stem(rec)}: {info['status']} ({info['wall_time']:.2f} s, {info['host']})", err=True)
     return STATUS_EXIT[info["status"]]
 
 

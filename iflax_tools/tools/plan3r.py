@@ -88,7 +88,7 @@ Methods: {METHOD_HELP}. Budgets: T1 = share x B (iflax 1/6, flax 1/6, ploi 1), T
 @version_option
 @tool
 def main(records, domain, method, budget, t1, t2, t1_share, early_relax, call_cap, q_max, gamma, rule, mode,
-         fallback_full, ssp, report, clock_start, out_dir, plan_dir, jobs, cluster, engine, output):
+         fallback_full, ssp, report, clock_start, out_dir, plan_dir, jobs, cluster, quiet, engine, output):
     check_schedule(budget, q_max, gamma, t1, t2)
     if t1_share is not None and not 0 < t1_share <= 1:
         raise ToolError(f"--t1-share must be in (0, 1], got {t1_share:g}", BAD_INPUT)
@@ -118,16 +118,22 @@ def main(records, domain, method, budget, t1, t2, t1_share, early_relax, call_ca
         raise ToolError(f"{records}: {lines} records; plan a stream with --out-dir DIR", BAD_INPUT)
     if output or report or clock_start is not None:
         raise ToolError("--out-dir writes DIR/<stem>.plan and .json: drop -o, --report and --clock-start", BAD_INPUT)
-    batch = stream.Batch(parse_records(text, records), out_dir, jobs)
+    batch = stream.Batch(parse_records(text, records), out_dir, jobs, quiet)
     if plan_dir:
         Path(plan_dir).mkdir(parents=True, exist_ok=True)
-    solve = lambda rec: solve_record(rec, domain, settings, log)  # noqa: E731
-    land = lambda rec, info: land_record(rec, info, out_dir, plan_dir, log)  # noqa: E731
+    solve = lambda rec: solve_record(rec, domain, settings, log if batch.log_each else _silent)  # noqa: E731
+    land = lambda rec, info: land_record(rec, info, out_dir, plan_dir,  # noqa: E731
+                                         log if batch.log_each else _silent)
     with cluster_mod.connected(cluster, jobs) as where:
         code = batch.run(solve, land, lambda rec: ship_record(rec, domain, settings), where)
     if code != exitcodes.OK:
         raise ToolError(batch.summary(), code)
-    click.echo(f"plan3r: {batch.summary()}", err=True)
+    if not quiet:
+        click.echo(f"plan3r: {batch.summary()}", err=True)
+
+
+def _silent(msg: str) -> None:
+    pass
 
 
 def plan_one(scored, settings: Settings, started: float, log) -> tuple:
