@@ -34,9 +34,9 @@ R3_SCORER_flax3r := offline# plans with the offline scorer (Flax3R) instead of t
 R3_ARGS_default :=
 R3_ARGS_flax3r-default :=
 R3_SCORER_flax3r-default := offline
-# A lever with R3_MODEL_<lever> = FILE plans with that scorer (one model: run it with R3_SEEDS=0), e.g. a bilevel
-# run of the training levers: R3_MODEL_b1 = runs/mazenamo-bilevel-b1/epoch-20/model.npz.
-R3_MODEL_b1 ?= $(RUNS)/$(DOMAIN)-bilevel-b1/epoch-20/model.npz
+# A lever with R3_MODEL_<lever> = FILE plans with that scorer (one model: run it with R3_SEEDS=0), e.g. the scorer
+# of a training lever: b1 is runs/mazenamo-bilevel-b1/epoch-20/model.npz, committed as data/models/mazenamo-bind.npz.
+R3_MODEL_b1 ?= data/models/$(DOMAIN)-bind.npz
 
 r3_model = $(or $(R3_MODEL_$(1)),$(call seeded,$(if $(filter offline,$(R3_SCORER_$(1))),$(SHIPPED_OFFLINE),$(SHIPPED)),$(2)))
 r3_dir = $(R3_DIR)/reports/$(1)/$(2)$(if $(filter 0,$(3)),,@s$(3))

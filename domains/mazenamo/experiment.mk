@@ -80,3 +80,6 @@ PUB_TEST_SETS := $(foreach lv,easy medium hard expert,10x10_$(lv):5) $(foreach l
 PUB_RULES_SET := 15x15_expert
 # make speed-ratio: the easy sets on which the paper's LAMA solves everything (its WPT is then its mean time).
 PUB_SPEED_SETS := 10x10_easy 12x12_easy
+# The scorer trained with a binding planner (docs/results.md, "A training regime in which the planner binds"): 1 s
+# per task, T1 = B/6, the relaxed plan from t = 0, seed 0, epoch 20. `make eval METHODS="iflax-bind:bind:--method=iflax"`.
+SCORER_bind := data/models/mazenamo-bind.npz
