@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import functools
 import json
+import math
 import signal
 import sys
 
@@ -134,6 +135,20 @@ cluster_option = click.option(
     help="Plan each problem of the batch as a task on a Ray cluster: local (a Ray instance here with --jobs "
          "CPUs), auto, or HOST:PORT of a running head ($IFLAX_CLUSTER). Files are written here, as without it.",
 )
+
+
+def cap_seconds(text: str | None, budget: float) -> float | None:
+    """Return a --call-cap value in seconds: SECONDS, or N% of the budget; a ToolError (BAD_INPUT) unless > 0."""
+    if text is None:
+        return None
+    try:
+        value = float(text[:-1]) * budget / 100 if text.endswith("%") else float(text)
+    except ValueError:
+        value = math.nan
+    if not value > 0:
+        raise ToolError(f"--call-cap must be seconds or a share of the budget (e.g. 0.5 or 10%), > 0: got {text}",
+                        BAD_INPUT)
+    return round(value, 6)
 
 
 def batch_options(what: str):

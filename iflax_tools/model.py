@@ -137,8 +137,8 @@ class Model:
         as `inference.score_records`)."""
         self.net.to(device).eval()
         with torch.no_grad():
-            return [torch.sigmoid(self.logits([r], device).double()).clamp(SCORE_EPS, 1 - SCORE_EPS).cpu().tolist()
-                    for r in records]
+            return [torch.sigmoid(self.logits([r], device).double()).clamp(SCORE_EPS, 1 - SCORE_EPS).cpu()
+                    .tolist() for r in records]
 
 
 def init_model(domain_name: str, vocabulary: dict, hidden=16, steps=3, seed=0) -> Model:

@@ -76,7 +76,8 @@ class Settings:
         return METHODS[self.method].early_relax if self.early_relax is None else self.early_relax
 
     def budgets(self) -> tuple:
-        """Return (T1, T2): T1 = share·B (this run's share, else the method's) unless given, T2 = B - T1 unless given."""
+        """Return (T1, T2): T1 = share·B (this run's share, else the method's) unless given; T2 = B - T1 unless
+        given."""
         share = self.t1_share if self.t1_share is not None else METHODS[self.method].t1_share
         t1 = self.t1 if self.t1 is not None else share * self.budget
         t2 = self.t2 if self.t2 is not None else max(self.budget - t1, 0.0)
@@ -134,21 +135,23 @@ def _outcome_result(o: Outcome, stage: str, branches=None, stuck=None) -> dict:
 
 
 def _run_scored(ctx: Context, method: str, settings: Settings, start: float, end: float, log, notes) -> dict:
-    t1, t2 = settings.budgets()
-    base = ctx.task.goal_objects()
     recovery = METHODS[method].recovery
-    exp_deadline = start + t1
     early = None
     if recovery == "3r" and settings.relax_early() and ctx.rules is not None:
         early = _Branches(ctx, None, settings, end)  # the relaxed plan's deadline: the run's end at the latest
         early.start("relax")
     try:
-        outcome = iterative_expansion(ctx, base, exp_deadline, settings.q_max, settings.gamma)
-    except BaseException:
-        early and early.terminate_all()
-        raise
+        return _expand_then_recover(ctx, recovery, settings, start, end, log, early)
+    finally:
+        if early is not None:  # whatever happened (solved, exhausted, interrupted); a no-op once 3R ended it
+            early.terminate_all()
+
+
+def _expand_then_recover(ctx: Context, recovery: str, settings: Settings, start: float, end: float, log,
+                         early) -> dict:
+    t1, t2 = settings.budgets()
+    outcome = iterative_expansion(ctx, ctx.task.goal_objects(), start + t1, settings.q_max, settings.gamma)
     if outcome.solved or outcome.status != "stuck" or recovery == "none":
-        early and early.terminate_all()
         return _outcome_result(outcome, "expansion", stuck=None)
     stuck = {k: getattr(outcome, k) for k in ("current", "previous", "q", "n", "trace")}
     stuck["at"] = round(time.monotonic() - start, 3)  # seconds into the run: when recovery took over
@@ -390,7 +393,8 @@ def _report(task: Task, ctx: Context, method: str, settings: Settings, result: d
         "q_max": settings.q_max, "gamma": settings.gamma,
         "rule": (ctx.rules.relaxation(settings.rule)[0] if ctx.rules and ctx.rules.relaxations else None),
         "rules": ctx.rules.path if ctx.rules else None,
-        "fallback_full": settings.fallback_full, "early_relax": settings.relax_early() if method == "iflax" else False, "call_cap": settings.call_cap,
+        "fallback_full": settings.fallback_full, "call_cap": settings.call_cap,
+        "early_relax": METHODS[method].recovery == "3r" and settings.relax_early(),
         "notes": notes,
     }
     return report

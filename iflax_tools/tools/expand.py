@@ -6,12 +6,13 @@ import time
 import click
 
 from .. import exitcodes
-from ..cli import domain_option, emit, engine_option, output_option, read_input, tool, version_option
+from ..cli import (cap_seconds, domain_option, emit, engine_option, output_option, read_input, tool,
+                   version_option)
 from ..exitcodes import ToolError
 from ..expansion import GAMMA, Q_MAX, Context, iterative_expansion
 from ..planner import format_plan
 from ..scored import from_text
-from .plan3r import cap_seconds, check_schedule
+from .plan3r import check_schedule
 
 OUTCOME_EXIT = {"solved": exitcodes.OK, "stuck": exitcodes.UNSOLVED, "exhausted": exitcodes.UNSOLVED,
                 "unsolvable": exitcodes.UNSOLVABLE}

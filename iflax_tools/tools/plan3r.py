@@ -1,14 +1,13 @@
 """`plan3r`: the whole planning pipeline (expansion + parallel 3R recovery) on a scored graph record."""
 
-import math
 import time
 from pathlib import Path
 
 import click
 
 from .. import cluster as cluster_mod, exitcodes, stream
-from ..cli import (batch_options, domain_option, emit, engine_option, output_option, parse_records, read_input,
-                   tool, version_option, write_json)
+from ..cli import (batch_options, cap_seconds, domain_option, emit, engine_option, output_option, parse_records,
+                   read_input, tool, version_option, write_json)
 from ..exitcodes import BAD_INPUT, ToolError
 from ..expansion import GAMMA, Q_MAX
 from ..pipeline import METHODS, MODES, Settings, run
@@ -32,20 +31,6 @@ def check_schedule(budget, q_max, gamma, t1=None, t2=None):
         raise ToolError(f"--q-max must be in (0, 1], got {q_max:g}", BAD_INPUT)
     if not 0 < gamma < 1:
         raise ToolError(f"--gamma must be in (0, 1), got {gamma:g}", BAD_INPUT)
-
-
-def cap_seconds(text: str | None, budget: float) -> float | None:
-    """Return a --call-cap value in seconds: SECONDS, or N% of the budget; a ToolError (BAD_INPUT) unless > 0."""
-    if text is None:
-        return None
-    try:
-        value = float(text[:-1]) * budget / 100 if text.endswith("%") else float(text)
-    except ValueError:
-        value = math.nan
-    if not value > 0:
-        raise ToolError(f"--call-cap must be seconds or a share of the budget (e.g. 0.5 or 10%), > 0: got {text}",
-                        BAD_INPUT)
-    return round(value, 6)
 
 
 @click.command(name="plan3r", help=f"""Plan scored graph RECORDS ('-': stdin) or a plain PDDL problem.
@@ -121,19 +106,15 @@ def main(records, domain, method, budget, t1, t2, t1_share, early_relax, call_ca
     batch = stream.Batch(parse_records(text, records), out_dir, jobs, quiet)
     if plan_dir:
         Path(plan_dir).mkdir(parents=True, exist_ok=True)
-    solve = lambda rec: solve_record(rec, domain, settings, log if batch.log_each else _silent)  # noqa: E731
-    land = lambda rec, info: land_record(rec, info, out_dir, plan_dir,  # noqa: E731
-                                         log if batch.log_each else _silent)
+    say = log if batch.log_each else (lambda msg: None)  # a terminal's bar stands in for the lines
+    solve = lambda rec: solve_record(rec, domain, settings, say)  # noqa: E731
+    land = lambda rec, info: land_record(rec, info, out_dir, plan_dir, say)  # noqa: E731
     with cluster_mod.connected(cluster, jobs) as where:
         code = batch.run(solve, land, lambda rec: ship_record(rec, domain, settings), where)
     if code != exitcodes.OK:
         raise ToolError(batch.summary(), code)
     if not quiet:
         click.echo(f"plan3r: {batch.summary()}", err=True)
-
-
-def _silent(msg: str) -> None:
-    pass
 
 
 def plan_one(scored, settings: Settings, started: float, log) -> tuple:

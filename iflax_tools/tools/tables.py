@@ -105,8 +105,10 @@ def render_tables(rows: list) -> str:
 def _recovery_table(sets, methods, names, groups) -> list:
     """Return the lines of the recovery table (stuck tasks, rescued, rate, relaxed-plan wait, wins), all seeds
     pooled, for the methods whose rows say when expansion got stuck; none when no method's do."""
-    pooled = {(s, m): summarize([r for g in groups.get((s, m), {}).values() for r in g]) for s in sets for m in methods}
-    shown = [m for m in methods if any((pooled[(s, m)].get("stuck") or 0) > 0 for s in sets)]
+    rows_of = {(label, m): [r for s in keys for g in groups.get((s, m), {}).values() for r in g]
+               for label, keys in [(s, [s]) for s in sets] + [("*All sets*", sets)] for m in methods}
+    pooled = {key: summarize(rows) for key, rows in rows_of.items()}
+    shown = [m for m in methods if (pooled[("*All sets*", m)].get("stuck") or 0) > 0]
     if not shown:
         return []
     out = ["", "### Recovery: stuck tasks and how many recovery rescued (all seeds pooled)", "",
@@ -114,10 +116,10 @@ def _recovery_table(sets, methods, names, groups) -> list:
            "ready); wins: Repair / Restart / Rollback.", "",
            "| Set | " + " | ".join(f"{names[methods.index(m)]} rescued | wait (s) | wins" for m in shown) + " |",
            "|---|" + "---|---|---|" * len(shown)]
-    for label, keys in [(s, [s]) for s in sets] + [("*All sets*", sets)]:
+    for label in [*sets, "*All sets*"]:
         cells = []
         for m in shown:
-            st = summarize([r for s in keys for g in groups.get((s, m), {}).values() for r in g])
+            st = pooled[(label, m)]
             if not st.get("stuck"):
                 cells += ["–" if st.get("stuck") is None else "0 / 0", "–", "–"]
                 continue
