@@ -264,8 +264,8 @@ RULE_METHODS := $(foreach r,$(RULES),iflax-$(r):bilevel:--method=iflax:--rule=$(
 # Scorer seeds: 0 is the shipped models; N the models `make ship SEED=N` writes (data/models/<domain>-sN.npz and
 # <domain>-offline-sN.npz). A scored method's reports of seed N live under <method>@sN/.
 EVAL_SEEDS ?= 0
-# A scorer is offline, bilevel, or a name with SCORER_<name> (a model file) in experiment.mk.
-model_of = $(or $(SCORER_$(1)),$(if $(filter 0,$(2)),$(if $(filter offline,$(1)),$(OFFLINE_MODEL),$(SHIPPED)),$(call seeded,$(if $(filter offline,$(1)),$(SHIPPED_OFFLINE),$(SHIPPED)),$(2))))
+# A scorer is offline, bilevel, or a name with SCORER_<name> (a model file; seed N reads its -sN file) in experiment.mk.
+model_of = $(if $(SCORER_$(1)),$(call seeded,$(SCORER_$(1)),$(2)),$(if $(filter 0,$(2)),$(if $(filter offline,$(1)),$(OFFLINE_MODEL),$(SHIPPED)),$(call seeded,$(if $(filter offline,$(1)),$(SHIPPED_OFFLINE),$(SHIPPED)),$(2))))
 method_spec = $(filter $(1):%,$(METHODS) $(RULE_METHODS))
 method_args = $(subst =, ,$(subst :, ,$(wordlist 3,9,$(subst :, ,$(call method_spec,$(1))))))
 method_scorer = $(call field,2,$(call method_spec,$(1)))

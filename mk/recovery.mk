@@ -37,8 +37,11 @@ R3_SCORER_flax3r-default := offline
 # A lever with R3_MODEL_<lever> = FILE plans with that scorer (one model: run it with R3_SEEDS=0), e.g. the scorer
 # of a training lever: b1 is runs/mazenamo-bilevel-b1/epoch-20/model.npz, committed as data/models/mazenamo-bind.npz.
 R3_MODEL_b1 ?= data/models/$(DOMAIN)-bind.npz
+# bind: the binding-trained scorers (SCORER_bind in experiment.mk, seed N its -sN file) with iflax's defaults.
+R3_ARGS_bind :=
+R3_SCORER_bind := bind
 
-r3_model = $(or $(R3_MODEL_$(1)),$(call seeded,$(if $(filter offline,$(R3_SCORER_$(1))),$(SHIPPED_OFFLINE),$(SHIPPED)),$(2)))
+r3_model = $(or $(R3_MODEL_$(1)),$(call seeded,$(if $(filter offline,$(R3_SCORER_$(1))),$(SHIPPED_OFFLINE),$(or $(SCORER_$(R3_SCORER_$(1))),$(SHIPPED))),$(2)))
 r3_dir = $(R3_DIR)/reports/$(1)/$(2)$(if $(filter 0,$(3)),,@s$(3))
 
 define r3_set_rule
