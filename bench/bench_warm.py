@@ -61,7 +61,7 @@ def measure(problem: Path, budget: float, steps: int, tmp: Path) -> dict:
         row[f"iflax_{engine}"] = {"wall": wall, "status": rep["status"], "planning_time": rep["planning_time"],
                                   "stage": rep["stage"], "calls": len(rep["calls"])}
         report = tmp / f"lama-{engine}.json"
-        code, wall, _ = sh(f"plan {problem} --time-limit {budget} --engine {engine} --report {report} > /dev/null",
+        code, wall, _ = sh(f"plan {problem} --budget {budget} --engine {engine} --report {report} > /dev/null",
                            env)
         rep = json.loads(report.read_text()) if report.exists() else {"status": f"exit {code}"}
         row[f"lama_{engine}"] = {"wall": wall, "status": rep["status"], "plan": rep.get("plan", [])}

@@ -29,10 +29,8 @@ from __future__ import annotations
 
 import hashlib
 import json
-import multiprocessing
 import os
 import resource
-import signal
 import statistics
 import sys
 from dataclasses import asdict, dataclass, field
@@ -40,7 +38,8 @@ from pathlib import Path
 
 from iflax_tools.exitcodes import BAD_INPUT, PLANNER_ERROR, UNSOLVED, ToolError
 from iflax_tools.files import atomic_write
-from iflax_tools.planner import plan, release_signals, signals_held
+from iflax_tools.planner import plan
+from iflax_tools.processes import child_begins, exit_on_sigterm, fork_pool
 
 LEVELS = ("easy", "medium", "hard", "expert")
 ANY = "any"
@@ -115,9 +114,8 @@ _JOB: dict = {}
 def _init_worker(job: dict) -> None:
     _JOB.clear()
     _JOB.update(job)
-    # Pool.terminate sends SIGTERM: raise, so planner.run_killable takes Fast Downward down with us.
-    signal.signal(signal.SIGTERM, lambda *_: sys.exit(1))
-    release_signals()
+    # Pool.terminate sends SIGTERM: raise, so run_killable takes Fast Downward down with us.
+    child_begins(on_sigterm=exit_on_sigterm)
 
 
 def _run_attempt(attempt: int) -> Instance:
@@ -323,9 +321,7 @@ def _attempts(job: dict, jobs: int, max_attempts: int, cluster=None):
         for i in range(max_attempts):
             yield _run_attempt(i)
         return
-    ctx = multiprocessing.get_context("fork")
-    with signals_held():  # workers (and the pool's threads) start with SIGTERM held; _init_worker lets it in
-        pool = ctx.Pool(jobs, initializer=_init_worker, initargs=(job,))
+    pool = fork_pool(jobs, _init_worker, (job,))  # workers start with SIGTERM held; _init_worker lets it in
     try:
         window, nxt = {}, 0
         while nxt < min(jobs * 2, max_attempts):

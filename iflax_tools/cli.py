@@ -137,6 +137,35 @@ cluster_option = click.option(
 )
 
 
+DEFAULT_BUDGET = 60.0  # seconds: plan, expand and plan3r alike
+
+
+def budget_option(help_text: str = "Total wall-clock budget B (seconds).", default: float = DEFAULT_BUDGET,
+                  old_name: str | None = None):
+    """Return the --budget option (seconds; ``old_name`` is kept as an alias of the tool's earlier spelling)."""
+    names = ["--budget"] + ([old_name] if old_name else [])
+    return click.option(*names, "budget", type=float, default=default, show_default=True, help=help_text)
+
+
+def check_schedule(budget, q_max=None, gamma=None, t1=None, t2=None) -> None:
+    """Raise a ToolError (BAD_INPUT) for a non-positive budget or a threshold schedule that cannot work."""
+    if not budget > 0:
+        raise ToolError(f"--budget must be > 0 seconds, got {budget:g}", BAD_INPUT)
+    for name, value in (("--t1", t1), ("--t2", t2)):
+        if value is not None and not value > 0:
+            raise ToolError(f"{name} must be > 0 seconds, got {value:g}", BAD_INPUT)
+    if q_max is not None and not 0 < q_max <= 1:
+        raise ToolError(f"--q-max must be in (0, 1], got {q_max:g}", BAD_INPUT)
+    if gamma is not None and not 0 < gamma < 1:
+        raise ToolError(f"--gamma must be in (0, 1), got {gamma:g}", BAD_INPUT)
+
+
+def check_jobs(jobs: int) -> None:
+    """Raise a ToolError (BAD_INPUT) unless --jobs is at least 1."""
+    if jobs < 1:
+        raise ToolError(f"--jobs must be >= 1, got {jobs}", BAD_INPUT)
+
+
 def cap_seconds(text: str | None, budget: float) -> float | None:
     """Return a --call-cap value in seconds: SECONDS, or N% of the budget; a ToolError (BAD_INPUT) unless > 0."""
     if text is None:

@@ -1,7 +1,7 @@
 """Independent problems on a Ray cluster: one Ray task per problem, its files sent along as data.
 
-ADDRESS is ``local`` (a Ray instance started on this machine, loopback only, with ``--jobs`` CPUs, stopped at the
-end), or what ``ray.init(address=...)`` takes for a running cluster (``auto``, ``HOST:PORT``). A task whose
+ADDRESS is ``local`` (a Ray instance started on this machine with ``--jobs`` CPUs, stopped at the end; every one of
+its servers listens on 127.0.0.1 only, see `LOOPBACK_ENV`), or what ``ray.init(address=...)`` takes for a running cluster (``auto``, ``HOST:PORT``). A task whose
 worker process or node dies is run again on another worker by Ray (up to MAX_RETRIES times); a task that fails
 for its own reasons returns its ToolError as data, so the tool reports it as it would without a cluster. Results
 come back to the submitting process, which alone writes files: nothing is written twice, and a file system shared
@@ -26,6 +26,10 @@ ENV_VAR = "IFLAX_CLUSTER"
 LOCAL = "local"
 MAX_RETRIES = 3  # re-runs of a task whose worker died; a task's own errors are never retried
 PROBE_TIMEOUT_S = 10.0
+# Ray resolves a node address of 127.0.0.1 into the machine's outward address and then listens on every interface;
+# with clustering off (the switch Ray keeps for macOS and Windows, read when ray is imported and inherited by the
+# processes it starts) the node's address is the loopback one, and GCS, raylet, workers and agents bind to it.
+LOOPBACK_ENV = {"RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER": "0"}
 
 
 def host() -> str:
@@ -41,6 +45,8 @@ class Cluster:
         # Send the cluster's token (~/.ray/auth_token, or $RAY_AUTH_TOKEN): a head started by `ray start` wants it,
         # and one without authentication ignores it. Read when ray is imported.
         os.environ.setdefault("RAY_AUTH_MODE", "token")
+        if address == LOCAL:
+            os.environ.update(LOOPBACK_ENV)
         try:
             import ray
         except ImportError:

@@ -2,7 +2,7 @@
 
 Blocks follow Fast Downward's driver/returncodes.py: 0-9 success, 10-19 no plan,
 20-29 out of resources, 30-39 planner errors; 40-49 are iflax-tools' own input errors.
-The README table is generated from EXIT_CODES (see `tests/test_exitcodes.py`).
+The README's table says the same as EXIT_CODES, row for row (`tests/test_exitcodes.py` holds them equal).
 """
 
 import signal

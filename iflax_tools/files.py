@@ -53,3 +53,12 @@ def package_file(package: str, relative: str, what: str, role: str) -> str:
     if not path.is_file():
         raise ToolError(f"{what} {role} missing: {path}", PLANNER_ERROR)
     return str(path)
+
+
+def problem_file(problem, tmp: str) -> str:
+    """Return the path of a problem given as a path, or as PDDL text written into the folder ``tmp``."""
+    if isinstance(problem, str) and problem.lstrip().startswith("("):
+        path = os.path.join(tmp, "problem.pddl")
+        Path(path).write_text(problem)
+        return path
+    return os.path.abspath(str(problem))

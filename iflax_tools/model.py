@@ -19,14 +19,14 @@ import math
 import os
 import random
 
-import numpy as np
 import torch
 from torch import nn
 
 from . import model_file
-from .exitcodes import BAD_INPUT, MODEL_ERROR, ToolError
+from .exitcodes import BAD_INPUT, ToolError
 from .inference import SCORE_EPS, graph_arrays
 from .model_file import ModelFile
+from .model_legacy import optimizer_to_numpy, to_numpy
 
 DEFAULTS = {"hidden": 16, "steps": 3}
 
@@ -105,8 +105,8 @@ class Model:
             domain_name=self.domain_name,
             vocabulary=self.vocabulary,
             hparams=dict(self.hparams),
-            weights={k: _numpy(v) for k, v in self.net.state_dict().items()},
-            optimizer=_numpy_optimizer(self.optimizer_state),
+            weights={k: to_numpy(v) for k, v in self.net.state_dict().items()},
+            optimizer=optimizer_to_numpy(self.optimizer_state),
             history=list(self.history),
         )
 
@@ -153,40 +153,6 @@ def init_model(domain_name: str, vocabulary: dict, hidden=16, steps=3, seed=0) -
 def load_model(path) -> Model:
     """Return the model in a model file (.npz or legacy .pt); a ToolError (MODEL_ERROR) when missing, corrupt or foreign."""
     return Model.from_file(model_file.read(path))
-
-
-def read_torch_file(path: str) -> ModelFile:
-    """Return the content of a legacy (version 1, torch.save) model file; a ToolError (MODEL_ERROR) when it
-    is corrupt, not an iflax model or of another version."""
-    try:
-        data = torch.load(path, map_location="cpu", weights_only=True)
-    except Exception as err:
-        raise ToolError(f"corrupt model file {path}: {type(err).__name__}", MODEL_ERROR) from None
-    model_file.check_header(data, model_file.LEGACY_VERSION, path)
-    try:
-        return ModelFile(
-            domain_name=str(data["domain_name"]),
-            vocabulary=dict(data["vocabulary"]),
-            hparams=model_file.parse_hparams(data["hparams"]),
-            weights={k: _numpy(v) for k, v in data["state_dict"].items()},
-            optimizer=_numpy_optimizer(data.get("optimizer")),
-            history=list(data.get("history") or []),
-        )
-    except (KeyError, TypeError, AttributeError, ValueError) as err:
-        raise ToolError(f"corrupt model file {path}: {type(err).__name__}: {str(err)[:120]}", MODEL_ERROR) from None
-
-
-def _numpy(value) -> np.ndarray:
-    return value.detach().cpu().numpy().copy() if isinstance(value, torch.Tensor) else np.asarray(value)
-
-
-def _numpy_optimizer(state_dict):
-    if not state_dict:
-        return None
-    return {
-        "state": {int(i): {k: _numpy(v) for k, v in state.items()} for i, state in state_dict["state"].items()},
-        "param_groups": state_dict["param_groups"],
-    }
 
 
 def pick_device(name: str) -> str:

@@ -6,7 +6,7 @@ Layout (format "iflax-model", version 2):
 - "weights/<state_dict key>": the network's tensors, float32;
 - "optimizer/<parameter index>/<name>": Adam's per-parameter state (step, exp_avg, exp_avg_sq).
 
-Version 1 files (torch.save, `.pt`) still load, through `model.read_torch_file`: only that path imports torch.
+Version 1 files (torch.save, `.pt`) still load, through `model_legacy`: only that path imports torch.
 """
 
 from __future__ import annotations
@@ -64,13 +64,29 @@ def read(path) -> ModelFile:
     if not os.path.isfile(path):
         raise ToolError(f"model file not found: {path}", MODEL_ERROR)
     if _is_torch_file(path):
-        from .model import read_torch_file  # the one path that imports torch
-
-        model = read_torch_file(path)
+        model = _read_legacy(path)
     else:
         model = _read_npz(path)
     _check_weights(model, path)
     return model
+
+
+def _read_legacy(path: str) -> ModelFile:
+    from . import model_legacy  # the one path that imports torch
+
+    data = model_legacy.load(path)
+    check_header(data, LEGACY_VERSION, path)
+    try:
+        return ModelFile(
+            domain_name=str(data["domain_name"]),
+            vocabulary=dict(data["vocabulary"]),
+            hparams=parse_hparams(data["hparams"]),
+            weights=dict(data["state_dict"]),
+            optimizer=data.get("optimizer") or None,
+            history=list(data.get("history") or []),
+        )
+    except (KeyError, TypeError, AttributeError, ValueError) as err:
+        raise ToolError(f"corrupt model file {path}: {type(err).__name__}: {str(err)[:120]}", MODEL_ERROR) from None
 
 
 def _read_npz(path: str) -> ModelFile:

@@ -3,7 +3,7 @@
 iFlax (Algorithm 1): score-guided expansion for T1; when stuck, Repair, Restart and Rollback run in parallel
 *processes* for T2. The relaxed plan that Repair and Restart share is computed once, in its own process
 started together with Rollback; its time is charged to Repair's and Restart's T2 (they start when it ends, with
-the same deadline). Each branch process turns SIGTERM into SystemExit, so `planner.run_killable` takes its
+the same deadline). Each branch process turns SIGTERM into SystemExit, so `processes.run_killable` takes its
 Fast Downward process group down with it. Deploy mode: the first valid plan wins and the other processes are
 terminated at once and joined. Train mode: every branch runs to its end (within T2) and the valid plan with
 the fewest evaluated states wins (ties: the branch order below).
@@ -11,16 +11,12 @@ the fewest evaluated states wins (ties: the branch order below).
 
 from __future__ import annotations
 
-import multiprocessing
 import shutil
-import signal
-import sys
 import tempfile
 import time
-from dataclasses import dataclass
-from multiprocessing.connection import wait
+from dataclasses import dataclass, field
 
-from . import planner, rules as rules_mod
+from . import planner, processes, rules as rules_mod
 from .expansion import GAMMA, Q_MAX, Attempt, Context, Outcome, incremental_expansion, iterative_expansion, plan_objects
 from .pddl_task import Task, natural_key
 
@@ -49,7 +45,6 @@ METHODS = {
 MODES = ("deploy", "train")
 BRANCHES = ("repair", "restart", "rollback")  # also the tie-break order in train mode
 STAGES = ("expansion", "repair", "restart", "rollback", "fallback", "full", "none")
-JOIN_TIMEOUT_S = 5.0
 
 
 @dataclass
@@ -84,6 +79,31 @@ class Settings:
         return t1, t2
 
 
+@dataclass
+class Result:
+    """What the stages of one run ended with: the winning stage's plan, objects and evaluated states (empty when
+    unsolved), the 3R branches' summaries and the stuck state expansion handed to recovery (None: never stuck)."""
+
+    solved: bool = False
+    stage: str = "none"
+    plan: list = field(default_factory=list)
+    objects: list = field(default_factory=list)
+    evaluated: int | None = None
+    unsolvable: bool = False
+    branches: dict = field(default_factory=dict)
+    stuck: dict | None = None
+
+    @classmethod
+    def of(cls, found, stage: str, branches=None, stuck=None) -> "Result":
+        """Return the result of a stage that ended with ``found`` (an Attempt, an Outcome or a winning branch's
+        dict with plan, objects and evaluated); unsolved unless it solved."""
+        get = found.get if isinstance(found, dict) else lambda k: getattr(found, k)
+        solved = get("status") == "solved"
+        if not solved:
+            return cls(unsolvable=get("status") == "unsolvable", branches=branches or {}, stuck=stuck)
+        return cls(True, stage, get("plan"), get("objects"), get("evaluated"), False, branches or {}, stuck)
+
+
 def run(task: Task, scores: dict | None, settings: Settings, log=None) -> dict:
     """Return the plan report (a dict; see `report_skeleton`) of planning ``task`` under ``settings``."""
     log = log or (lambda msg: None)
@@ -101,15 +121,14 @@ def run(task: Task, scores: dict | None, settings: Settings, log=None) -> dict:
         notes.append(f"domain '{task.domain.name}' has no rules: recovery is Rollback only")
         log(notes[-1])
     if method == "lama":
-        a = ctx.attempt(task.objects, end, "full")
-        result = _finish(a, "full", a.solved)
+        result = Result.of(ctx.attempt(task.objects, end, "full"), "full")
     else:
         result = _run_scored(ctx, method, settings, start, end, log, notes)
-    if not result["solved"] and settings.fallback_full and time.monotonic() < end:
+    if not result.solved and settings.fallback_full and time.monotonic() < end:
         log("every stage failed: planning the full problem with the time left (fallback)")
         a = ctx.attempt(task.objects, end, "fallback")
         if a.solved:
-            result = _finish(a, "fallback", True, result.get("branches"), result.get("stuck"))
+            result = Result.of(a, "fallback", result.branches, result.stuck)
     wall = time.monotonic() - start
     report = _report(task, ctx, method, settings, result, calls, wall, notes)
     if report["status"] == "solved" and settings.ssp:
@@ -122,19 +141,7 @@ def run(task: Task, scores: dict | None, settings: Settings, log=None) -> dict:
     return report
 
 
-def _finish(a, stage: str, solved: bool, branches=None, stuck=None) -> dict:
-    return {"solved": solved, "stage": stage if solved else "none", "plan": a.plan if solved else [],
-            "objects": a.objects if solved else [], "evaluated": a.evaluated if solved else None,
-            "unsolvable": a.status == "unsolvable", "branches": branches or {}, "stuck": stuck}
-
-
-def _outcome_result(o: Outcome, stage: str, branches=None, stuck=None) -> dict:
-    return {"solved": o.solved, "stage": stage if o.solved else "none", "plan": o.plan, "objects": o.objects,
-            "evaluated": o.evaluated, "unsolvable": o.status == "unsolvable", "branches": branches or {},
-            "stuck": stuck}
-
-
-def _run_scored(ctx: Context, method: str, settings: Settings, start: float, end: float, log, notes) -> dict:
+def _run_scored(ctx: Context, method: str, settings: Settings, start: float, end: float, log, notes) -> Result:
     recovery = METHODS[method].recovery
     early = None
     if recovery == "3r" and settings.relax_early() and ctx.rules is not None:
@@ -148,11 +155,11 @@ def _run_scored(ctx: Context, method: str, settings: Settings, start: float, end
 
 
 def _expand_then_recover(ctx: Context, recovery: str, settings: Settings, start: float, end: float, log,
-                         early) -> dict:
+                         early) -> Result:
     t1, t2 = settings.budgets()
     outcome = iterative_expansion(ctx, ctx.task.goal_objects(), start + t1, settings.q_max, settings.gamma)
     if outcome.solved or outcome.status != "stuck" or recovery == "none":
-        return _outcome_result(outcome, "expansion", stuck=None)
+        return Result.of(outcome, "expansion")
     stuck = {k: getattr(outcome, k) for k in ("current", "previous", "q", "n", "trace")}
     stuck["at"] = round(time.monotonic() - start, 3)  # seconds into the run: when recovery took over
     log(f"expansion stuck at step {outcome.n} (q={outcome.q:.4g}, {len(outcome.current)} objects): recovering")
@@ -161,10 +168,8 @@ def _expand_then_recover(ctx: Context, recovery: str, settings: Settings, start:
     deadline = time.monotonic() + t2
     winner, branches = recover_3r(ctx, outcome, settings, deadline, log, early)
     if winner is None:
-        return {"solved": False, "stage": "none", "plan": [], "objects": [], "evaluated": None,
-                "unsolvable": False, "branches": branches, "stuck": stuck}
-    return {"solved": True, "stage": winner["branch"], "plan": winner["plan"], "objects": winner["objects"],
-            "evaluated": winner["evaluated"], "unsolvable": False, "branches": branches, "stuck": stuck}
+        return Result(branches=branches, stuck=stuck)
+    return Result.of(winner, winner["branch"], branches, stuck)
 
 
 def relaxed_plan_objects(ctx: Context, rule: str | None, deadline: float, branch: str = "relax") -> list | None:
@@ -181,18 +186,16 @@ def relaxed_plan_objects(ctx: Context, rule: str | None, deadline: float, branch
     return sorted(plan_objects(ctx.task, result.plan), key=natural_key)
 
 
-def _flax_repair(ctx: Context, stuck: Outcome, settings: Settings, end: float, stuck_info: dict) -> dict:
+def _flax_repair(ctx: Context, stuck: Outcome, settings: Settings, end: float, stuck_info: dict) -> Result:
     """Flax's recovery, in this process: one relaxed plan, Comp(O_n ∪ Õ), then expansion from that set."""
     if ctx.rules is None:
-        return {"solved": False, "stage": "none", "plan": [], "objects": [], "evaluated": None,
-                "unsolvable": False, "branches": {}, "stuck": stuck_info}
+        return Result(stuck=stuck_info)
     sketch = relaxed_plan_objects(ctx, settings.rule, end)
     if sketch is None:
-        return {"solved": False, "stage": "none", "plan": [], "objects": [], "evaluated": None,
-                "unsolvable": False, "branches": {"repair": {"status": "no relaxed plan"}}, "stuck": stuck_info}
+        return Result(branches={"repair": {"status": "no relaxed plan"}}, stuck=stuck_info)
     base = rules_mod.comp(ctx.task, set(stuck.current) | set(sketch), ctx.rules)
     o = iterative_expansion(ctx, base, end, settings.q_max, settings.gamma, branch="repair")
-    return _outcome_result(o, "repair", {"repair": _summary(o.to_json())}, stuck_info)
+    return Result.of(o, "repair", {"repair": _summary(o.to_json())}, stuck_info)
 
 
 # ---------------------------------------------------------------- the 3R branches, each in its own process
@@ -221,19 +224,14 @@ def _relax_step(ctx: Context, stuck: Outcome, sketch, settings: Settings, deadli
 BRANCH_FUNCTIONS = {"repair": _repair, "restart": _restart, "rollback": _rollback, "relax": _relax_step}
 
 
-def _raise_on_sigterm(signum, frame):
-    raise SystemExit(128 + signum)
-
-
 def _branch_main(name: str, ctx: Context, stuck: Outcome, sketch, settings: Settings, deadline: float, conn,
                  tmp: str):
     """Run one branch in a child process; send each planner call, then the result, over ``conn``. Its planner
     calls make their temporary directories inside ``tmp``, which the parent removes once the branch is gone."""
     tempfile.tempdir = tmp
-    planner.set_parent_death_signal()  # a SIGKILLed plan3r takes its branches (and so their planners) along
-    signal.signal(signal.SIGTERM, _raise_on_sigterm)
-    signal.signal(signal.SIGINT, signal.SIG_IGN)  # the parent decides; Ctrl-C reaches it and it terminates us
-    planner.release_signals()
+    # A SIGKILLed plan3r takes its branches (and so their planners) along; the parent decides: Ctrl-C reaches
+    # it and it terminates us.
+    processes.child_begins(on_sigterm=processes.exit_on_sigterm, ignore_sigint=True)
     ctx.on_call = lambda a: conn.send(("call", a.record()))
     try:
         out = BRANCH_FUNCTIONS[name](ctx, stuck, sketch, settings, deadline)
@@ -250,43 +248,32 @@ class _Branches:
     """The live branch processes, each with the read end of its pipe."""
 
     def __init__(self, ctx, stuck, settings, deadline):
-        self.mp = multiprocessing.get_context("fork")
         self.ctx, self.stuck, self.settings, self.deadline = ctx, stuck, settings, deadline
         self.live = {}  # name -> (process, connection)
 
     def start(self, name: str, sketch=None) -> None:
-        reader, writer = self.mp.Pipe(duplex=False)
+        reader, writer = processes.FORK.Pipe(duplex=False)
         # A branch terminated mid-call can leave its planner's temporary directory (SIGTERM may land between
         # mkdtemp and the cleanup's registration): each branch works in a directory of its own that we remove.
         tmp = tempfile.mkdtemp(prefix=f"iflax-{name}-")
-        sys.stdout.flush()
-        sys.stderr.flush()
-        p = self.mp.Process(target=_branch_main, name=f"iflax-{name}", daemon=True,
-                            args=(name, self.ctx, self.stuck, sketch, self.settings, self.deadline, writer, tmp))
-        with planner.signals_held():
-            p.start()
+        p = processes.start_child(_branch_main, (name, self.ctx, self.stuck, sketch, self.settings, self.deadline,
+                                                 writer, tmp), f"iflax-{name}", daemon=True)
         writer.close()
         self.live[name] = (p, reader, tmp)
 
     def finish(self, name: str) -> None:
         p, conn, tmp = self.live.pop(name)
         conn.close()
-        p.join(JOIN_TIMEOUT_S)
+        p.join(processes.JOIN_TIMEOUT_S)
         shutil.rmtree(tmp, ignore_errors=True)
 
     def terminate_all(self) -> None:
         """Send SIGTERM to every live branch, then join each (SIGKILL only if one does not exit in time)."""
-        for p, _, _ in self.live.values():
-            if p.is_alive():
-                p.terminate()
-        for name in list(self.live):
-            p, conn, tmp = self.live.pop(name)
-            p.join(JOIN_TIMEOUT_S)
-            if p.is_alive():
-                p.kill()
-                p.join()
+        processes.stop(p for p, _, _ in self.live.values())
+        for p, conn, tmp in self.live.values():
             conn.close()
             shutil.rmtree(tmp, ignore_errors=True)
+        self.live.clear()
 
 
 def recover_3r(ctx: Context, stuck: Outcome, settings: Settings, deadline: float, log, early=None) -> tuple:
@@ -300,10 +287,11 @@ def recover_3r(ctx: Context, stuck: Outcome, settings: Settings, deadline: float
         branches.start("rollback")
         if ctx.rules is not None and early is None:
             branches.start("relax")
-        grace = deadline + JOIN_TIMEOUT_S  # the planner's own deadline ends each branch; this only guards hangs
+        # The planner's own deadline ends each branch; the grace only guards hangs.
+        grace = deadline + processes.JOIN_TIMEOUT_S
         while branches.live and time.monotonic() < grace:
             conns = {conn: name for name, (_, conn, _) in branches.live.items()}
-            for conn in wait(list(conns), timeout=max(grace - time.monotonic(), 0.01)):
+            for conn in processes.wait(list(conns), timeout=max(grace - time.monotonic(), 0.01)):
                 name = conns[conn]
                 try:
                     kind, payload = conn.recv()
@@ -367,26 +355,26 @@ def _summary(payload: dict) -> dict:
 # ---------------------------------------------------------------- the report
 
 
-def _report(task: Task, ctx: Context, method: str, settings: Settings, result: dict, calls: list, wall: float,
+def _report(task: Task, ctx: Context, method: str, settings: Settings, result: Result, calls: list, wall: float,
             notes: list) -> dict:
     t1, t2 = settings.budgets() if method != "lama" else (0.0, settings.budget)
     n_all = len(task.objects)
-    solved = result["solved"]
-    status = "solved" if solved else ("unsolvable" if result.get("unsolvable") else "unsolved")
-    objects = result["objects"] if solved else []
+    solved = result.solved
+    status = "solved" if solved else ("unsolvable" if result.unsolvable else "unsolved")
+    objects = result.objects
     report = {
         "format": "iflax-plan-report", "version": 1,
-        "status": status, "stage": result["stage"], "method": method,
-        "plan": result["plan"] if solved else [], "plan_length": len(result["plan"]) if solved else 0,
+        "status": status, "stage": result.stage, "method": method,
+        "plan": result.plan, "plan_length": len(result.plan),
         "valid": True if solved else None,
         "problem": task.path, "domain": task.domain.path,
         "objects": objects, "n_objects": len(objects), "n_all_objects": n_all,
         "selection_ratio": round(len(objects) / n_all, 6) if solved and n_all else None,
-        "evaluated": result["evaluated"] if solved else None,
-        "ssp_evaluated_original": result["evaluated"] if solved else None,
+        "evaluated": result.evaluated,
+        "ssp_evaluated_original": result.evaluated,
         "calls": [c.record() for c in calls],
-        "branches": result.get("branches") or {},
-        "stuck": result.get("stuck"),
+        "branches": result.branches,
+        "stuck": result.stuck,
         "planning_time": round(wall, 3),
         "engine": settings.engine or planner.DEFAULT_ENGINE,
         "mode": settings.mode, "budget": settings.budget, "t1": round(t1, 3), "t2": round(t2, 3),

@@ -1,8 +1,8 @@
 """Pictures of grid problems (MazeNamo, containers, SokoMindPlus): an SVG or an ASCII grid, with a plan's path and
 its manipulation stages numbered in execution order (`iflax_tools.skills`), as the paper's figures do.
 
-`scene_of(task, steps)` reads the initial state into a `Scene` (cell kinds, robot, goals) and traces a plan
-over it; `to_svg(scene, scores)` and `to_ascii(scene)` draw it. Positions are ``p{row*n+col}`` with
+`board_of(task, steps)` reads the initial state into a `Board` (cell kinds, robot, goals) and traces a plan
+over it; `to_svg(board, scores)` and `to_ascii(board)` draw it. Positions are ``p{row*n+col}`` with
 row 0 at the top, n = sqrt(number of positions). A cell is a wall when a non-moveable obstacle stands on
 it (MazeNamo) or when it is neither posEmpty nor occupied (SokoMindPlus).
 """
@@ -15,14 +15,10 @@ from dataclasses import dataclass, field
 from html import escape
 
 from .exitcodes import BAD_INPUT, ToolError
+from .grid_kinds import BOTTLE, BOX, EMPTY, HEAVY, KIND_PREDICATES, LIGHT, SHORT, TALL, WALL
 from .skills import ACTION_RE, TURNS, plan_skills
 
 GRID_DOMAINS = ("mazenamo", "containers", "sokomindplus")
-WALL, HEAVY, LIGHT, BOX, EMPTY = "wall", "heavy", "light", "box", "empty"
-TALL, SHORT, BOTTLE = "tall", "short", "bottle"  # containers: tall and short containers, bottles
-# An obstacle with none of these is a wall; a later match wins (a bottle is short, and a bottle).
-KIND_PREDICATES = (("isHeavy", HEAVY), ("isLight", LIGHT), ("isBox", BOX), ("isShort", SHORT), ("isTall", TALL),
-                   ("isBottle", BOTTLE))
 HEADING_PREDICATES = {"dirIsUp": "up", "dirIsDown": "down", "dirIsLeft": "left", "dirIsRight": "right"}
 
 # How a plan step moves things, by action family (the name without When<Dir>), lower-case as FD writes it:
@@ -62,7 +58,7 @@ SCORE_LOW, SCORE_HIGH = (255, 247, 236), (179, 0, 0)  # white-orange to dark red
 
 
 @dataclass
-class Scene:
+class Board:
     """A grid problem's initial state, goals and (optionally) a traced plan, ready to draw."""
 
     domain: str
@@ -96,8 +92,8 @@ def _cell_of(name: str, n: int) -> int:
     return int(m.group(1))
 
 
-def scene_of(task, steps=None) -> Scene:
-    """Return the scene of a MazeNamo or SokoMindPlus task, with ``steps`` (plan lines) traced; ToolError else."""
+def board_of(task, steps=None) -> Board:
+    """Return the board of a MazeNamo or SokoMindPlus task, with ``steps`` (plan lines) traced; ToolError else."""
     dom = task.domain.name.lower()
     if dom not in GRID_DOMAINS:
         raise ToolError(f"render draws grid domains ({', '.join(GRID_DOMAINS)}), not '{task.domain.name}'",
@@ -137,22 +133,22 @@ def scene_of(task, steps=None) -> Scene:
         elif atom[0] == "upon" and atom[2] in at:
             box_goals[at[atom[2]]] = f"{atom[1]} on {atom[2]}"
     posture = next((p for p in ("standing", "sitting") if facts.get(p)), None)
-    scene = Scene(dom, task.name, n, kinds, stacked, objects_at, robot, robot_name, heading, robot_goal,
+    board = Board(dom, task.name, n, kinds, stacked, objects_at, robot, robot_name, heading, robot_goal,
                   box_goals, posture)
     if steps:
-        _trace(scene, task, steps)
-    return scene
+        _trace(board, task, steps)
+    return board
 
 
-def _trace(scene: Scene, task, steps) -> None:
+def _trace(board: Board, task, steps) -> None:
     """Follow the plan: the robot's cells, its heading and posture, and the push/pick/place events with the
     stage each belongs to."""
     stage_of = {}
-    if scene.domain != "sokomindplus":
+    if board.domain != "sokomindplus":
         for skill in plan_skills(list(steps)):
             stage_of.update({number: skill["stage"] for number in skill["steps"]})
-    cell, heading, posture = scene.robot, scene.heading, scene.posture
-    scene.path = [cell]
+    cell, heading, posture = board.robot, board.heading, board.posture
+    board.path = [cell]
     for number, line in enumerate(steps, 1):
         words = line.strip("()").split()
         if not words:
@@ -161,45 +157,45 @@ def _trace(scene: Scene, task, steps) -> None:
         unknown = [a for a in args if a not in task.objects]
         if unknown:
             raise ToolError(f"plan step {number} names unknown object '{unknown[0]}'", BAD_INPUT)
-        scene.used.update(args)
+        board.used.update(args)
         m = ACTION_RE.match(words[0].lower())
         rule = TRACE.get(m.group(1) if m else words[0].lower())
         if rule is None:
-            raise ToolError(f"plan step {number}: unknown action '{words[0]}' for {scene.domain}", BAD_INPUT)
+            raise ToolError(f"plan step {number}: unknown action '{words[0]}' for {board.domain}", BAD_INPUT)
         try:
             if "turn" in rule and heading:
                 heading = TURNS[rule["turn"]][heading]
             posture = rule.get("posture", posture)
             if "event" in rule:
                 kind, obj, to = rule["event"]
-                scene.events.append((number, kind, args[obj], cell, _cell_of(args[to], scene.n),
+                board.events.append((number, kind, args[obj], cell, _cell_of(args[to], board.n),
                                      stage_of.get(number, number)))
             if "robot" in rule:
-                cell = _cell_of(args[rule["robot"]], scene.n)
-                scene.path.append(cell)
+                cell = _cell_of(args[rule["robot"]], board.n)
+                board.path.append(cell)
         except IndexError:
             raise ToolError(f"plan step {number} has too few arguments: {line}", BAD_INPUT) from None
-    scene.final_robot, scene.final_heading, scene.final_posture = cell, heading, posture
+    board.final_robot, board.final_heading, board.final_posture = cell, heading, posture
 
 
 # ---------------------------------------------------------------- ASCII
 
 
-def ascii_chars(scene: Scene) -> list:
+def ascii_chars(board: Board) -> list:
     """Return the grid as rows of one character per cell (see ASCII_LEGEND)."""
     rows = []
-    on_path = set(scene.path)
-    for r in range(scene.n):
+    on_path = set(board.path)
+    for r in range(board.n):
         row = []
-        for c in range(scene.n):
-            cell = r * scene.n + c
-            kind = scene.kinds[cell]
-            ch = ASCII_STACK if cell in scene.stacked else ASCII[kind]
-            if cell == scene.robot:
-                ch = ASCII_ROBOT[scene.heading]
-            elif cell == scene.robot_goal:
+        for c in range(board.n):
+            cell = r * board.n + c
+            kind = board.kinds[cell]
+            ch = ASCII_STACK if cell in board.stacked else ASCII[kind]
+            if cell == board.robot:
+                ch = ASCII_ROBOT[board.heading]
+            elif cell == board.robot_goal:
                 ch = ASCII_GOAL
-            elif cell in scene.box_goals:
+            elif cell in board.box_goals:
                 ch = ASCII_BOX_ON_GOAL if kind == BOX else ASCII_BOX_GOAL
             elif kind == EMPTY and cell in on_path:
                 ch = ASCII_PATH
@@ -208,18 +204,18 @@ def ascii_chars(scene: Scene) -> list:
     return rows
 
 
-def to_ascii(scene: Scene) -> str:
+def to_ascii(board: Board) -> str:
     """Return the grid (cells separated by spaces), a legend line, and the numbered plan steps if traced."""
-    lines = [" ".join(row) for row in ascii_chars(scene)]
-    lines.append(ASCII_LEGEND_CONTAINERS if scene.domain == "containers" else ASCII_LEGEND)
-    if scene.posture:
-        lines.append(f"robot {scene.posture}" + (f", {scene.final_posture} at the end" if scene.path else ""))
-    if scene.path:
-        lines.append(f"plan: {len(scene.path) - 1} moves, {len(scene.events)} push/pick/place steps, "
-                     f"{len({e[5] for e in scene.events})} stages")
-        for number, kind, obj, frm, to, stage in scene.events:
-            lines.append(f"  stage {stage:>2}, step {number:>3}: {kind} {obj} at {scene.pos(to)} "
-                         f"(robot at {scene.pos(frm)})")
+    lines = [" ".join(row) for row in ascii_chars(board)]
+    lines.append(ASCII_LEGEND_CONTAINERS if board.domain == "containers" else ASCII_LEGEND)
+    if board.posture:
+        lines.append(f"robot {board.posture}" + (f", {board.final_posture} at the end" if board.path else ""))
+    if board.path:
+        lines.append(f"plan: {len(board.path) - 1} moves, {len(board.events)} push/pick/place steps, "
+                     f"{len({e[5] for e in board.events})} stages")
+        for number, kind, obj, frm, to, stage in board.events:
+            lines.append(f"  stage {stage:>2}, step {number:>3}: {kind} {obj} at {board.pos(to)} "
+                         f"(robot at {board.pos(frm)})")
     return "\n".join(lines) + "\n"
 
 
@@ -244,8 +240,8 @@ def normalise_scores(scores: dict) -> dict:
     return {k: (v - lo) / span for k, v in scores.items()}
 
 
-def _centre(scene: Scene, cell: int) -> tuple:
-    r, c = divmod(cell, scene.n)
+def _centre(board: Board, cell: int) -> tuple:
+    r, c = divmod(cell, board.n)
     return c * CELL + CELL / 2, r * CELL + CELL / 2
 
 
@@ -253,8 +249,8 @@ def _title(text: str) -> str:
     return f"<title>{escape(text)}</title>"
 
 
-def _robot_shape(scene: Scene, cell: int, heading, cls: str, opacity: float = 1.0) -> str:
-    x, y = _centre(scene, cell)
+def _robot_shape(board: Board, cell: int, heading, cls: str, opacity: float = 1.0) -> str:
+    x, y = _centre(board, cell)
     k = CELL * 0.36
     if heading is None:
         return (f'<circle class="{cls}" cx="{x:g}" cy="{y:g}" r="{k:g}" fill="{COLOURS["robot"]}" '
@@ -265,47 +261,47 @@ def _robot_shape(scene: Scene, cell: int, heading, cls: str, opacity: float = 1.
            (x - tip[0] * k - px * k * 0.8, y - tip[1] * k - py * k * 0.8)]
     points = " ".join(f"{a:.1f},{b:.1f}" for a, b in pts)
     return (f'<polygon class="{cls}" points="{points}" fill="{COLOURS["robot"]}" opacity="{opacity:g}">'
-            f'{_title(f"{scene.robot_name} facing {heading}")}</polygon>')
+            f'{_title(f"{board.robot_name} facing {heading}")}</polygon>')
 
 
-def to_svg(scene: Scene, scores: dict | None = None) -> str:
-    """Return the scene as a standalone SVG; with ``scores`` (object -> score) cells and objects are coloured."""
-    n, size = scene.n, scene.n * CELL
+def to_svg(board: Board, scores: dict | None = None) -> str:
+    """Return the board as a standalone SVG; with ``scores`` (object -> score) cells and objects are coloured."""
+    n, size = board.n, board.n * CELL
     scored = normalise_scores(scores) if scores is not None else None
-    legend_h = legend_height(scene, scored is not None)
+    legend_h = legend_height(board, scored is not None)
     out = [f'<svg xmlns="http://www.w3.org/2000/svg" width="{size}" height="{size + legend_h}" '
            f'viewBox="0 0 {size} {size + legend_h}" font-family="sans-serif">',
-           _title(f"{scene.domain} {scene.name}: {n}x{n}")]
+           _title(f"{board.domain} {board.name}: {n}x{n}")]
     out.append('<g class="cells">')
     for cell in range(n * n):
         r, c = divmod(cell, n)
-        fill = COLOURS[EMPTY] if scored is None else score_colour(scored.get(scene.pos(cell), 0.0))
-        tip = scene.pos(cell) + (f": {scored.get(scene.pos(cell), 0.0):.3f}" if scored is not None else "")
+        fill = COLOURS[EMPTY] if scored is None else score_colour(scored.get(board.pos(cell), 0.0))
+        tip = board.pos(cell) + (f": {scored.get(board.pos(cell), 0.0):.3f}" if scored is not None else "")
         out.append(f'<rect class="cell" x="{c * CELL}" y="{r * CELL}" width="{CELL}" height="{CELL}" '
                    f'fill="{fill}" stroke="{COLOURS["grid"]}">{_title(tip)}</rect>')
     out.append("</g>")
     out.append('<g class="objects">')
     for cell in range(n * n):
-        for depth, obj in enumerate(scene.objects_at.get(cell, [])):
-            kind = scene.kinds[cell] if depth == 0 else scene.stacked[cell]
-            out.append(_object_shape(scene, cell, obj, kind, depth, scored))
-        if scene.kinds[cell] == WALL and cell not in scene.objects_at:  # SokoMindPlus walls: no object
+        for depth, obj in enumerate(board.objects_at.get(cell, [])):
+            kind = board.kinds[cell] if depth == 0 else board.stacked[cell]
+            out.append(_object_shape(board, cell, obj, kind, depth, scored))
+        if board.kinds[cell] == WALL and cell not in board.objects_at:  # SokoMindPlus walls: no object
             r, c = divmod(cell, n)
             out.append(f'<rect class="wall" x="{c * CELL}" y="{r * CELL}" width="{CELL}" height="{CELL}" '
                        f'fill="{COLOURS[WALL]}"/>')
     out.append("</g>")
-    out.extend(_goal_shapes(scene))
-    if scene.path:
-        out.extend(_plan_shapes(scene))
-    if scene.robot is not None:
-        out.append(_robot_shape(scene, scene.robot, scene.heading, "robot"))
-    out.append(_legend(scene, size, scored is not None))
+    out.extend(_goal_shapes(board))
+    if board.path:
+        out.extend(_plan_shapes(board))
+    if board.robot is not None:
+        out.append(_robot_shape(board, board.robot, board.heading, "robot"))
+    out.append(_legend(board, size, scored is not None))
     out.append("</svg>")
     return "\n".join(out) + "\n"
 
 
-def _object_shape(scene: Scene, cell: int, obj: str, kind: str, depth: int, scored) -> str:
-    r, c = divmod(cell, scene.n)
+def _object_shape(board: Board, cell: int, obj: str, kind: str, depth: int, scored) -> str:
+    r, c = divmod(cell, board.n)
     inset = min(11, {WALL: 0, HEAVY: 3, LIGHT: 7, BOX: 4, TALL: 5, SHORT: 8, BOTTLE: 10}[kind] + depth * 5)
     if scored is not None:
         inset = max(inset, 4) + depth * 2  # leave the cell's own score colour visible around the object
@@ -314,21 +310,21 @@ def _object_shape(scene: Scene, cell: int, obj: str, kind: str, depth: int, scor
     fill = COLOURS[kind] if scored is None else score_colour(scored.get(obj, 0.0))
     stroke = COLOURS[kind] if scored is not None else "#000000"
     width = 3 if scored is not None else (0 if kind == WALL else 1)
-    if obj in scene.used and scored is not None:
+    if obj in board.used and scored is not None:
         cls, stroke, width = cls + " used", COLOURS["used"], 3
     tip = f"{obj} ({kind})" + (f": {scored.get(obj, 0.0):.3f}" if scored is not None else "")
     return (f'<rect class="{cls}" x="{x}" y="{y}" width="{w}" height="{w}" fill="{fill}" stroke="{stroke}" '
             f'stroke-width="{width}">{_title(tip)}</rect>')
 
 
-def _goal_shapes(scene: Scene) -> list:
+def _goal_shapes(board: Board) -> list:
     shapes = []
-    if scene.robot_goal is not None:
-        x, y = _centre(scene, scene.robot_goal)
+    if board.robot_goal is not None:
+        x, y = _centre(board, board.robot_goal)
         shapes.append(f'<circle class="goal" cx="{x:g}" cy="{y:g}" r="{CELL * 0.3:g}" fill="none" '
                       f'stroke="{COLOURS["goal"]}" stroke-width="3">{_title("goal: robot here")}</circle>')
-    for cell, box in sorted(scene.box_goals.items()):
-        x, y = _centre(scene, cell)
+    for cell, box in sorted(board.box_goals.items()):
+        x, y = _centre(board, cell)
         d = CELL * 0.25
         shapes.append(f'<path class="goal" d="M{x - d:g},{y - d:g} L{x + d:g},{y + d:g} M{x + d:g},{y - d:g} '
                       f'L{x - d:g},{y + d:g}" stroke="{COLOURS["goal"]}" stroke-width="3">'
@@ -336,16 +332,16 @@ def _goal_shapes(scene: Scene) -> list:
     return shapes
 
 
-def _plan_shapes(scene: Scene) -> list:
-    pts = " ".join(f"{x:g},{y:g}" for x, y in (_centre(scene, c) for c in scene.path))
+def _plan_shapes(board: Board) -> list:
+    pts = " ".join(f"{x:g},{y:g}" for x, y in (_centre(board, c) for c in board.path))
     shapes = [f'<polyline class="path" points="{pts}" fill="none" stroke="{COLOURS["path"]}" '
               f'stroke-width="3" stroke-linejoin="round" stroke-linecap="round" opacity="0.6"/>']
-    if scene.final_robot is not None and scene.final_robot != scene.robot:
-        shapes.append(_robot_shape(scene, scene.final_robot, scene.final_heading, "robot-final", 0.45))
-    staged = scene.domain != "sokomindplus"
-    for number, kind, obj, frm, to, stage in scene.events:
-        x, y = _centre(scene, to)
-        x0, y0 = _centre(scene, frm)
+    if board.final_robot is not None and board.final_robot != board.robot:
+        shapes.append(_robot_shape(board, board.final_robot, board.final_heading, "robot-final", 0.45))
+    staged = board.domain != "sokomindplus"
+    for number, kind, obj, frm, to, stage in board.events:
+        x, y = _centre(board, to)
+        x0, y0 = _centre(board, frm)
         # the badge sits between the robot and the target cell, so steps on one cell stay apart
         bx, by = (x + x0) / 2, (y + y0) / 2
         colour = STAGE_COLOURS[(stage - 1) % len(STAGE_COLOURS)] if staged else STEP_COLOURS[kind]
@@ -357,18 +353,18 @@ def _plan_shapes(scene: Scene) -> list:
     return shapes
 
 
-def _legend(scene: Scene, top: int, scored: bool) -> str:
+def _legend(board: Board, top: int, scored: bool) -> str:
     parts = ["walls dark", "heavy brown", "light yellow", "goal green", "path blue",
              "numbers: stages in execution order (one object each)"]
-    if scene.domain == "containers":
+    if board.domain == "containers":
         parts = ["walls dark", "heavy boxes brown", "tall containers blue", "short containers light blue",
                  "bottles pink", "goal green", "path blue", "numbers: stages in execution order",
-                 f"robot {scene.posture or 'standing'}"]
-    if scene.domain == "sokomindplus":
+                 f"robot {board.posture or 'standing'}"]
+    if board.domain == "sokomindplus":
         parts = ["walls dark", "boxes", "box goals ×", "path blue", "push steps red"]
     if scored:
         parts = ["score: white 0 to red 1", "purple outline: used by the plan"]
-    width = max(20, scene.n * CELL // 6)  # characters per line at font-size 10
+    width = max(20, board.n * CELL // 6)  # characters per line at font-size 10
     lines, line = [], ""
     for part in parts:
         if line and len(line) + 3 + len(part) > width:
@@ -381,9 +377,9 @@ def _legend(scene: Scene, top: int, scored: bool) -> str:
     return f'<text class="legend" x="4" y="{top + 13}" font-size="10" fill="#333333">{spans}</text>'
 
 
-def legend_height(scene: Scene, scored: bool) -> int:
+def legend_height(board: Board, scored: bool) -> int:
     """Return the pixels below the grid that the legend needs."""
-    return 8 + 12 * _legend(scene, 0, scored).count("<tspan")
+    return 8 + 12 * _legend(board, 0, scored).count("<tspan")
 
 
 def scores_of(record: dict) -> dict:

@@ -13,10 +13,10 @@ from collections import deque
 from dataclasses import dataclass, field
 
 from .exitcodes import BAD_INPUT, ToolError
+from .grid_kinds import BOTTLE, FACTS, HEAVY, SHORT, TALL
 
 FORMAT = "iflax-scene"
 VERSION = 1
-WALL, HEAVY, TALL, SHORT, BOTTLE = "wall", "heavy_box", "tall_container", "short_container", "bottle"
 CLASSES = (HEAVY, TALL, SHORT, BOTTLE)  # object classes; walls come as cells or rectangles
 SUPPORTS = (HEAVY, TALL, SHORT)  # what a bottle may stand on
 CONTAINER_CLASSES = (TALL, SHORT, BOTTLE)  # their presence makes the problem a containers one
@@ -24,13 +24,6 @@ HEADINGS = ("up", "down", "left", "right")
 POSTURES = ("standing", "sitting")
 NAME_RE = re.compile(r"[A-Za-z][A-Za-z0-9_-]*")
 RESERVED_RE = re.compile(r"(p\d+|o\d+|r)")  # the names of cells, walls and the robot
-
-FACTS = {  # the unary facts of an object class in the containers domain (MazeNamo: heavy boxes only)
-    HEAVY: ("isHeavy", "isMoveable", "isSupport"),
-    TALL: ("isContainer", "isTall", "isMoveable", "isSupport"),
-    SHORT: ("isContainer", "isShort", "isMoveable", "isSupport"),
-    BOTTLE: ("isBottle", "isShort", "isMoveable"),
-}
 
 
 @dataclass

@@ -9,21 +9,20 @@ tools write it last, atomically, so a killed run leaves no half-done problem tha
 from __future__ import annotations
 
 import json
-import multiprocessing
 import os
 import sys
 from collections import Counter
-from multiprocessing.connection import wait
 from pathlib import Path
 
 from . import exitcodes
 from .exitcodes import BAD_INPUT, Interrupted, ToolError
 from .files import atomic_write
-from .planner import format_plan, release_signals, set_parent_death_signal, signals_held
+from .fd_output import format_plan
+from . import processes
+from .processes import child_begins, start_child, stop
 
 REPORT_SUFFIX = ".json"
 NO_PLAN = (exitcodes.UNSOLVED, exitcodes.UNSOLVABLE)
-JOIN_TIMEOUT_S = 5.0
 
 
 def stem(record: dict) -> str:
@@ -107,32 +106,21 @@ class Batch:
                            _guarded(lambda r: land(r, result), rec))
 
     def _run_forked(self, process, todo: list) -> None:
-        mp = multiprocessing.get_context("fork")
         live = {}  # sentinel -> (process, stem)
         queue = list(todo)
         try:
             while queue or live:
                 while queue and len(live) < self.jobs:
                     rec = queue.pop(0)
-                    sys.stdout.flush()
-                    sys.stderr.flush()
-                    p = mp.Process(target=_child, args=(process, rec), name=f"iflax-{stem(rec)}")
-                    with signals_held():
-                        p.start()
+                    p = start_child(_child, (process, rec), f"iflax-{stem(rec)}")
                     live[p.sentinel] = (p, stem(rec))
-                for sentinel in wait(list(live)):
+                for sentinel in processes.wait(list(live)):
                     p, name = live.pop(sentinel)
                     p.join()
                     code = p.exitcode
                     self._done(name, code if code is not None and code >= 0 else exitcodes.PLANNER_ERROR)
         finally:
-            for p, _ in live.values():
-                p.terminate()
-            for p, _ in live.values():
-                p.join(JOIN_TIMEOUT_S)
-                if p.is_alive():
-                    p.kill()
-                    p.join()
+            stop(p for p, _ in live.values())
 
     def summary(self) -> str:
         """Return one line: how many problems were processed, with which outcome, and how many skipped."""
@@ -164,8 +152,7 @@ def _report(rec: dict, err: ToolError) -> int:
 
 
 def _child(process, rec: dict) -> None:
-    set_parent_death_signal()
-    release_signals()  # the tool's handlers, inherited, turn SIGINT/SIGTERM into Interrupted here too
+    child_begins()  # the tool's handlers, inherited, turn SIGINT/SIGTERM into Interrupted here too
     try:
         code = _guarded(process, rec)
     except Interrupted as stop:

@@ -9,7 +9,9 @@ from pathlib import Path
 
 from .exitcodes import PLANNER_ERROR, ToolError
 from .files import package_file
-from .planner import format_plan, problem_file, run_killable
+from .fd_output import format_plan
+from .files import problem_file
+from .processes import run_killable
 
 
 @dataclass

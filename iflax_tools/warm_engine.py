@@ -13,10 +13,7 @@ or a trivially false goal), the child says so and no search runs either.
 
 from __future__ import annotations
 
-import functools
 import gc
-import importlib
-import importlib.util
 import json
 import math
 import os
@@ -28,9 +25,10 @@ import tempfile
 import time
 from pathlib import Path
 
-from . import planner, reachability
-from .files import package_file
-from .planner import ERROR, MEMOUT, SOLVED, TIMEOUT, UNSOLVABLE, PlanResult
+from . import processes, reachability
+from .fd_output import ALIAS, ERROR, MEMOUT, TIMEOUT, UNSOLVABLE, PlanResult, driver_aliases, grounded_size, \
+    result_from_output, stopped_at_deadline
+from .files import package_file, problem_file
 
 REACHABILITY = "reachability"  # PlanResult.proof when relaxed reachability refuted the goal
 
@@ -40,18 +38,9 @@ def search_binary() -> str:
     return package_file("up_fast_downward", "downward/builds/release/bin/downward", "Fast Downward", "search binary")
 
 
-@functools.lru_cache(maxsize=None)
-def search_options(alias: str = planner.ALIAS) -> tuple:
+def search_options(alias: str = ALIAS) -> tuple:
     """Return the search component's arguments for a driver alias, read from the driver's alias table."""
-    driver_dir = Path(package_file("up_fast_downward", "downward/driver/aliases.py", "Fast Downward",
-                                   "driver")).parent
-    name = "iflax_fd_driver"  # a private name: the driver package calls itself plain `driver`
-    if name not in sys.modules:
-        spec = importlib.util.spec_from_file_location(name, driver_dir / "__init__.py",
-                                                      submodule_search_locations=[str(driver_dir)])
-        sys.modules[name] = importlib.util.module_from_spec(spec)
-        spec.loader.exec_module(sys.modules[name])
-    return tuple(importlib.import_module(f"{name}.aliases").ALIASES[alias])
+    return driver_aliases()[alias]
 
 
 def _problem_lists(task) -> list:
@@ -73,10 +62,7 @@ def _translate_child(domain_path: str, problem, sas_file: str, log_file: str, co
     code = 0
     gc.freeze()  # the inherited heap (a whole tool, a test runner) is not the translator's: keep GC off it
     try:
-        planner.set_parent_death_signal()
-        signal.signal(signal.SIGINT, signal.SIG_IGN)  # the parent decides, and kills this child
-        signal.signal(signal.SIGTERM, signal.SIG_DFL)
-        planner.release_signals()
+        processes.child_begins(on_sigterm=signal.SIG_DFL, ignore_sigint=True)  # the parent decides, and kills it
         out = os.open(log_file, os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o644)
         os.dup2(out, 1)
         os.dup2(out, 2)
@@ -131,7 +117,7 @@ def _translate(domain_path: str, problem, sas_file: str, log_file: str) -> dict:
 def _logged_size(log_file: str) -> dict:
     sys.stdout.flush()  # the translator prints to this child's stdout, which is the log file
     with open(log_file) as f:
-        return planner.grounded_size(f.read())
+        return grounded_size(f.read())
 
 
 def _wait_translation(pid: int, conn: int, deadline: float) -> dict | None:
@@ -148,11 +134,7 @@ def _wait_translation(pid: int, conn: int, deadline: float) -> dict | None:
             data += chunk
     finally:
         os.close(conn)
-        try:
-            os.kill(pid, signal.SIGKILL)
-        except ProcessLookupError:
-            pass
-        os.waitpid(pid, 0)
+        processes.kill_pid(pid)
     try:
         return json.loads(data.decode())
     except ValueError:
@@ -168,19 +150,18 @@ def translate(domain_path: str, problem, sas_file: str, deadline: float) -> dict
 
     reader, writer = os.pipe()
     log = os.path.join(os.path.dirname(sas_file), "translate.log")
-    sys.stdout.flush()
-    sys.stderr.flush()
-    with planner.signals_held():
-        pid = os.fork()
-        if pid == 0:
-            os.close(reader)
-            _translate_child(domain_path, problem, sas_file, log, writer)
-        os.close(writer)
+
+    def child():
+        os.close(reader)
+        _translate_child(domain_path, problem, sas_file, log, writer)
+
+    pid = processes.fork(child)
+    os.close(writer)
     return _wait_translation(pid, reader, deadline)
 
 
 def plan(domain_path, problem, time_limit: float, memory_limit_mb: int | None = None,
-         alias: str = planner.ALIAS) -> PlanResult:
+         alias: str = ALIAS) -> PlanResult:
     """Return the result of a driver alias on a problem (path, PDDL text or Task) within ``time_limit`` wall seconds."""
     start = time.monotonic()
     if time_limit <= 0:
@@ -189,7 +170,7 @@ def plan(domain_path, problem, time_limit: float, memory_limit_mb: int | None = 
     domain_path = os.path.abspath(str(domain_path))
     with tempfile.TemporaryDirectory(prefix="iflax-fd-") as tmp:
         if isinstance(problem, (str, Path)):
-            problem = planner.problem_file(str(problem), tmp)
+            problem = problem_file(str(problem), tmp)
         elif reachability.goal_reachable(problem, deadline) is reachability.UNREACHABLE:
             return PlanResult(UNSOLVABLE, evaluated=0, wall_time=time.monotonic() - start, proof=REACHABILITY,
                               message="the goal is unreachable in the delete relaxation")
@@ -223,11 +204,11 @@ def _search(tmp, sas_file, deadline, start, verdict, time_limit, memory_limit_mb
             resource.setrlimit(resource.RLIMIT_AS, (size, size))
 
     with open(sas_file) as sas:
-        code, out, _ = planner.run_killable(cmd, deadline - time.monotonic(), cwd=tmp, stdin=sas, setup=limits)
+        code, out, _ = processes.run_killable(cmd, deadline - time.monotonic(), cwd=tmp, stdin=sas, setup=limits)
     wall = time.monotonic() - start
     if code is None:
-        return PlanResult(TIMEOUT, wall_time=wall, translate_time=verdict.get("translate_time"),
-                          message=f"killed at the {time_limit:g} s deadline (searching)", **verdict.get("size", {}))
+        return stopped_at_deadline(plan_file, wall, time_limit, translate_time=verdict.get("translate_time"),
+                                   **verdict.get("size", {}))
     if code == -signal.SIGXCPU or code == 128 + signal.SIGXCPU:
         code = 23  # the CPU backstop: FD's own "search out of time"
-    return planner.result_from_output(code, out, plan_file, wall, verdict.get("translate_time"), verdict.get("size"))
+    return result_from_output(code, out, plan_file, wall, verdict.get("translate_time"), verdict.get("size"))

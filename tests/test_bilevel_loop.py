@@ -90,7 +90,7 @@ def test_training_options_reach_the_loops_tools(loop):
     offline = runs / "mazenamo-offline" / "model.npz"
     run = tmp / "runs-options" / "mazenamo-bilevel"
     make("epoch", f"DATA={tmp / 'data'}", f"RUNS={tmp / 'runs-options'}", "TRAIN_BUDGET=4", "STEP_EPOCHS=1",
-         f"INIT_MODEL={offline}", "TRAIN_PLAN_ARGS=--method ploi", "LABEL_ARGS=--needed --call-limit 2")
+         f"INIT_MODEL={offline}", "TRAIN_PLAN_ARGS=--method ploi", "LABEL_ARGS=--needed --budget 2")
     assert (run / "init.npz").read_bytes() == offline.read_bytes()
     reports = [json.loads(p.read_text()) for p in sorted((run / "epoch-01" / "reports").glob("*.json"))]
     assert len(reports) == 8 and {r["method"] for r in reports} == {"ploi"} and not any(r["stuck"] for r in reports)

@@ -4,6 +4,7 @@ codes, and the Makefile's loop runs through it. Real planner, real model, real R
 
 import json
 import os
+import re
 import secrets
 import signal
 import socket
@@ -160,14 +161,49 @@ def test_a_generator_on_the_cluster_writes_the_same_set(head, tmp_path):
         assert (tmp_path / "there" / here.name).read_text() == here.read_text()
 
 
-def test_a_local_instance_with_jobs_cpus(scored, tmp_path):
+def _descendants(pid: int) -> set:
+    children = {}
+    for line in subprocess.run(["ps", "-eo", "pid=,ppid="], capture_output=True, text=True).stdout.splitlines():
+        child, parent = map(int, line.split())
+        children.setdefault(parent, []).append(child)
+    out, todo = set(), [pid]
+    while todo:
+        p = todo.pop()
+        out.add(p)
+        todo += children.get(p, [])
+    return out
+
+
+def _listening(pids: set) -> list:
+    """Return (local address, process name) of every listening TCP socket of the processes ``pids``."""
+    out = []
+    for line in subprocess.run(["ss", "-ltnpH"], capture_output=True, text=True).stdout.splitlines():
+        fields = line.split()
+        for name, pid in re.findall(r'\("([^"]+)",pid=(\d+)', line):
+            if int(pid) in pids:
+                out.append((fields[3], name))
+    return out
+
+
+def test_a_local_instance_with_jobs_cpus_listens_on_loopback_only(scored, tmp_path):
     lines = scored.read_text().splitlines()[:3]
     stream = tmp_path / "three.jsonl"
     stream.write_text("\n".join(lines) + "\n")
-    res = run_tool("plan3r", "--budget", "20", "--out-dir", tmp_path / "out", "--cluster", "local", "--jobs", "2",
-                   stream, timeout=300)
-    assert res.returncode == 0, res.stderr[-2000:]
-    assert "3 problems: 3 solved" in res.stderr.splitlines()[-1]
+    proc = subprocess.Popen([str(BIN / "plan3r"), "--budget", "20", "--out-dir", str(tmp_path / "out"), "--cluster",
+                             "local", "--jobs", "2", str(stream)], stderr=subprocess.PIPE, text=True)
+    sockets, deadline = set(), time.monotonic() + 120
+    while proc.poll() is None and time.monotonic() < deadline:
+        sockets.update(_listening(_descendants(proc.pid)))
+        if any(name == "raylet" for _, name in sockets) and any(name == "gcs_server" for _, name in sockets):
+            break
+        time.sleep(0.2)
+    _, err = proc.communicate(timeout=300)
+    assert proc.returncode == 0, err[-2000:]
+    assert "3 problems: 3 solved" in err.splitlines()[-1]
+    names = {name for _, name in sockets}
+    assert {"raylet", "gcs_server"} <= names, sockets  # the instance's servers were seen listening
+    assert all(addr.rsplit(":", 1)[0].strip("[]") in ("127.0.0.1", "::ffff:127.0.0.1", "::1") for addr, _ in sockets), \
+        sockets
 
 
 def test_no_cluster_at_the_address_is_one_line(scored, tmp_path):

@@ -22,7 +22,7 @@ def test_eval_reads_the_release_layout_and_reports_both_clocks_per_seed(tmp_path
     shutil.copy(ROOT / "data" / "models" / "mazenamo-offline.npz", tmp_path / "m-s1.npz")
     args = [f"BENCHMARK={tmp_path / 'release'}", f"RUNS={tmp_path / 'runs'}", f"RESULTS={tmp_path / 'results'}",
             "PUB_TEST_SETS=10x10_easy:5", "TEST_COUNT=2", f"SHIPPED={shipped}", "EVAL_SEEDS=0 1",
-            "METHODS=lama:none:--method=lama iflax:bilevel:--method=iflax"]
+            "METHODS=lama iflax"]
     run_make("eval", *args)
     reports = tmp_path / "runs" / "mazenamo-eval" / "reports" / "10x10_easy"
     assert sorted(p.name for p in reports.iterdir()) == ["iflax", "iflax@s1", "lama"]

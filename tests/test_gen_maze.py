@@ -109,7 +109,7 @@ def test_one_problem_to_stdout_and_plan_solves_it(tmp_path):
         assert res.stdout.startswith("(define (problem mazenamo_problem)")
         problem = tmp_path / f"m{size}.pddl"
         problem.write_text(res.stdout)
-        solved = run_tool("plan", problem, "--time-limit", 60)
+        solved = run_tool("plan", problem, "--budget", 60)
         assert solved.returncode == 0, solved.stderr
         steps = [ln for ln in solved.stdout.splitlines() if ln.startswith("(")]
         assert len(steps) >= mazenamo.min_plan_length(size)

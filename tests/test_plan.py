@@ -41,7 +41,7 @@ def test_unsolvable_exit_code(tmp_path):
 
 
 def test_timeout_returns_on_time_and_cleans_up(tmp_path):
-    res = run_tool("plan", "--domain", PIGEONS, TEST_DATA / "pigeons-hard.pddl", "--time-limit", "1",
+    res = run_tool("plan", "--domain", PIGEONS, TEST_DATA / "pigeons-hard.pddl", "--budget", "1",
                    "--report", tmp_path / "r.json")
     assert res.returncode == exitcodes.TIMEOUT
     assert json.loads((tmp_path / "r.json").read_text())["status"] == "timeout"
@@ -70,9 +70,10 @@ def test_bad_input_one_line_code_no_output(tmp_path, problem, extra, code):
     assert not out.exists() and list(tmp_path.iterdir()) == []
 
 
-def test_bad_budget():
-    res = invoke("--domain", PIGEONS, TEST_DATA / "pigeons-3.pddl", "--time-limit", "0")
-    assert res.exit_code == exitcodes.BAD_INPUT
+@pytest.mark.parametrize("name", ["--budget", "--time-limit"])  # the old name stays an alias
+def test_bad_budget(name):
+    res = invoke("--domain", PIGEONS, TEST_DATA / "pigeons-3.pddl", name, "0")
+    assert res.exit_code == exitcodes.BAD_INPUT and "--budget" in res.output
 
 
 @requires_shared
@@ -80,7 +81,7 @@ def test_published_8x8_plan_validates(tmp_path):
     dom = published_domain("mazenamo")
     prob = published_problems("mazenamo/8x8_train")[0]
     out = tmp_path / "plan.txt"
-    res = run_tool("plan", "--domain", dom, prob, "-o", out, "--time-limit", "30")
+    res = run_tool("plan", "--domain", dom, prob, "-o", out, "--budget", "30")
     assert res.returncode == 0, res.stderr
     check = run_tool("validate", "--domain", dom, prob, out)
     assert check.returncode == 0, check.stderr
@@ -98,7 +99,7 @@ def test_killed_planner_is_a_planner_error_and_leaves_nothing(tmp_path):
     env = dict(os.environ, TMPDIR=str(tmp_path))
     out = tmp_path / "plan.txt"
     proc = subprocess.Popen([str(BIN / "plan"), "--domain", PIGEONS, str(TEST_DATA / "pigeons-hard.pddl"),
-                             "--time-limit", "60", "-o", str(out), "--report", str(tmp_path / "r.json")],
+                             "--budget", "60", "-o", str(out), "--report", str(tmp_path / "r.json")],
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
     deadline = time.monotonic() + 30
     search = []

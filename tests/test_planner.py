@@ -1,14 +1,16 @@
 """The Fast Downward wrapper: statuses, statistics, wall-clock budgets, clean kills, parallel calls."""
 
 import glob
+import re
 import tempfile
 import time
 from concurrent.futures import ThreadPoolExecutor
 
 import pytest
 
-from conftest import TEST_DATA, fd_processes_of, published_domain, published_problems, requires_shared
+from conftest import ROOT, TEST_DATA, fd_processes_of, run_tool, published_domain, published_problems, requires_shared
 from iflax_tools.planner import FD_STATUS, SOLVED, TIMEOUT, UNSOLVABLE, format_plan, parse_plan, plan
+from iflax_tools.validator import validate
 
 PIGEONS = TEST_DATA / "pigeons-domain.pddl"
 
@@ -76,3 +78,27 @@ def test_plan_format_round_trip():
 def test_published_8x8_maze_solves():
     result = plan(published_domain("mazenamo"), published_problems("mazenamo/8x8_train")[0], 30)
     assert result.solved and result.evaluated > 0
+
+
+def test_only_the_process_layer_starts_or_kills_processes():
+    """Forks, pools, process groups and the parent-death signal live in `processes` (tools and library alike)."""
+    root = ROOT
+    starts = re.compile(r"^\s*(import (subprocess|multiprocessing|ctypes)|from (subprocess|multiprocessing)\b)"
+                        r"|os\.(fork|kill|killpg|waitpid)\(|\bPopen\(|prctl", re.M)
+    offenders = [str(p.relative_to(root)) for folder in ("iflax_tools", "generators")
+                 for p in (root / folder).rglob("*.py") if p.name != "processes.py" and starts.search(p.read_text())]
+    assert offenders == []
+
+
+def test_any_alias_of_the_installed_driver_plans_and_an_unknown_one_is_one_line(tmp_path):
+    from iflax_tools.fd_output import driver_aliases
+
+    assert {"lama-first", "seq-opt-lmcut", "seq-opt-bjolp", "lama"} <= set(driver_aliases())
+    for alias in ("seq-opt-bjolp", "lama"):  # an optimal one, and an anytime one (its last numbered plan)
+        result = plan(PIGEONS, TEST_DATA / "pigeons-3.pddl", 20, alias=alias)
+        assert result.status == SOLVED and result.plan, (alias, result.message)
+        assert validate(PIGEONS, TEST_DATA / "pigeons-3.pddl", result.plan).valid
+    proc = run_tool("plan", "--domain", PIGEONS, TEST_DATA / "pigeons-3.pddl", "--alias", "no-such-alias")
+    assert proc.returncode == 40 and proc.stdout == ""
+    lines = proc.stderr.strip().splitlines()
+    assert len(lines) == 1 and "seq-opt-lmcut" in lines[0]

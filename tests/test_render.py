@@ -11,7 +11,7 @@ from conftest import TEST_DATA, published_problems, requires_shared, run_tool
 from generators import mazenamo
 from iflax_tools.exitcodes import BAD_INPUT
 from iflax_tools.pddl_task import load_task
-from iflax_tools.render import ASCII_ROBOT, scene_of
+from iflax_tools.render import ASCII_ROBOT, board_of
 from iflax_tools.tools.render import main as render_cmd
 
 SVG = "{http://www.w3.org/2000/svg}"
@@ -47,8 +47,8 @@ def test_svg_has_one_element_per_wall_and_box(maze):
     assert res.exit_code == 0, res.output
     count, _ = classes(res.stdout)
     kinds = Counter(cells)
-    assert count["wall"] == kinds["wall"] and count["box heavy"] == kinds["heavy"]
-    assert count["box light"] == kinds["light"] and count["cell"] == 100
+    assert count["wall"] == kinds["wall"] and count["box heavy_box"] == kinds["heavy"]
+    assert count["box light_box"] == kinds["light"] and count["cell"] == 100
     assert count["robot"] == 1 and count["goal"] == 1 and count["path"] == 0
 
 
@@ -133,7 +133,7 @@ def test_published_problems_render(split):
     assert res.exit_code == 0, res.output
     count, _ = classes(res.stdout)
     task = load_task(problem)
-    scene = scene_of(task)
+    scene = board_of(task)
     assert count["wall"] == scene.kinds.count("wall") > 0 and count["robot"] == 1
 
 

@@ -100,7 +100,7 @@ SIGNALS = [signal.SIGINT, signal.SIGTERM, signal.SIGKILL]
 @pytest.mark.parametrize("phase", ["translation", "search"])
 def test_plan_leaves_no_planner_behind(tmp_path, phase, signum):
     problem = SLOW_TRANSLATION if phase == "translation" else LONG_SEARCH
-    proc, mark, out = start("plan", problem, "--time-limit", "60", tmp_path=tmp_path)
+    proc, mark, out = start("plan", problem, "--budget", "60", tmp_path=tmp_path)
     wait_for(translating if phase == "translation" else searching, mark)
     interrupt_and_check(proc, mark, out, signum)
 

@@ -40,3 +40,15 @@ def test_every_tool_says_its_version():
         assert result.exit_code == 0 and result.output == f"{name} {__version__}\n", (name, result.output)
     proc = run_tool("plan3r", "--version")  # and through the bin/ launcher, as a user types it
     assert proc.returncode == 0 and proc.stdout == f"plan3r {__version__}\n" and proc.stderr == ""
+
+
+def test_a_launcher_without_the_venv_says_so_and_exits_127(tmp_path):
+    import shutil
+    import subprocess
+
+    (tmp_path / "bin").mkdir()
+    shutil.copy(BIN / "_launch", tmp_path / "bin" / "_launch")
+    (tmp_path / "bin" / "plan").symlink_to("_launch")
+    proc = subprocess.run([str(tmp_path / "bin" / "plan"), "--version"], capture_output=True, text=True)
+    assert proc.returncode == 127 and proc.stdout == ""
+    assert len(proc.stderr.strip().splitlines()) == 1 and "make install" in proc.stderr

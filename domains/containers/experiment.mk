@@ -19,8 +19,10 @@ RULES := RR1 RR2 RR3
 # EPOCHS=10 INIT_ARGS="--steps 16" -j2; make ship EPOCHS=10).
 SCORER_zeroshot := data/models/mazenamo.npz
 SCORER_untrained = $(RUNS)/containers-untrained.npz# `=`: RUNS is set after this file is read
-METHODS := lama:none:--method=lama iflax-zeroshot:zeroshot:--method=iflax iflax-untrained:untrained:--method=iflax \
-           iflax-trained:bilevel:--method=iflax
+METHOD_iflax-zeroshot := zeroshot --method iflax
+METHOD_iflax-untrained := untrained --method iflax
+METHOD_iflax-trained := bilevel --method iflax
+METHODS := lama iflax-zeroshot iflax-untrained iflax-trained
 %/containers-untrained.npz:
 	@mkdir -p $(@D)
 	score --init --domain containers --steps 16 --seed $(SEED) -o $@

@@ -81,5 +81,8 @@ PUB_RULES_SET := 15x15_expert
 # make speed-ratio: the easy sets on which the paper's LAMA solves everything (its WPT is then its mean time).
 PUB_SPEED_SETS := 10x10_easy 12x12_easy
 # The scorer trained with a binding planner (docs/results.md, "A training regime in which the planner binds"): 1 s
-# per task, T1 = B/6, the relaxed plan from t = 0, seed 0, epoch 20. `make eval METHODS="iflax-bind:bind:--method=iflax"`.
+# per task, T1 = B/6, the relaxed plan from t = 0, epoch 20 (seed N: -sN). `make eval METHODS=iflax-bind`.
 SCORER_bind := data/models/mazenamo-bind.npz
+METHOD_iflax-bind := bind --method iflax
+# iflax as it was before the recovery levers (T1 = B/2, the relaxed plan only once expansion is stuck).
+METHOD_iflax-before := bilevel --method iflax --t1-share 0.5 --no-early-relax

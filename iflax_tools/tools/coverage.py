@@ -115,13 +115,19 @@ def render_table(summaries: list) -> str:
 @click.option("--svg", type=click.Path(dir_okay=False), default=None, help="Also draw the coverage curves here.")
 @click.option("--markdown", type=click.Path(dir_okay=False), default=None, help="Also write the summary table here.")
 @click.option("-o", "--output", type=click.Path(dir_okay=False), default=None)
+@click.option("--best", "best", multiple=True, metavar="VAR=PREFIX",
+              help="With -o: print VAR=SUFFIX on stdout for the model named PREFIXSUFFIX that covers most tightly "
+                   "(median, then mean admitted/oracle), e.g. --best SHIP_EPOCH=epoch- (repeatable).")
 @version_option
 @tool
-def main(scored, label_files, q_max, gamma, svg, markdown, output):
+def main(scored, label_files, q_max, gamma, svg, markdown, output, best):
     """Measure each model's scores (a file of scored records per model, named NAME=FILE) against known plans:
     one JSON line per model (summary and one row per problem) on stdout."""
     if not 0 < gamma < 1 or not 0 < q_max <= 1:
         raise ToolError("--gamma must be in (0, 1) and --q-max in (0, 1]", BAD_INPUT)
+    if best and not output:
+        raise ToolError("--best prints on stdout: write the coverage rows with -o FILE", BAD_INPUT)
+    choices = [_best_option(b) for b in best]
     labels = _labels(label_files)
     models = []
     for item in scored:
@@ -142,6 +148,23 @@ def main(scored, label_files, q_max, gamma, svg, markdown, output):
     emit("".join(json.dumps({"model": name, "q_max": q_max, "gamma": gamma, "summary": s,
                              "problems": [{k: v for k, v in r.items() if k != "grid"} for r in rows]},
                             sort_keys=True) + "\n" for (name, rows), (_, s) in zip(models, summaries)), output)
+    if choices:
+        click.echo(" ".join(f"{var}={pick}" for var, pick in
+                            ((var, best_model(summaries, prefix)) for var, prefix in choices) if pick is not None))
+
+
+def _best_option(text: str) -> tuple:
+    var, sep, prefix = text.partition("=")
+    if not sep or not var or not prefix:
+        raise ToolError(f"--best wants VAR=PREFIX, got {text!r}", BAD_INPUT)
+    return var, prefix
+
+
+def best_model(summaries: list, prefix: str) -> str | None:
+    """Return the name suffix (after ``prefix``) of the model whose scores cover most tightly: the least median,
+    then mean, admitted/oracle ratio; None when no model's name starts with ``prefix``."""
+    named = [(s["ratio_median"], s["ratio_mean"], name) for name, s in summaries if name.startswith(prefix)]
+    return min(named)[2][len(prefix):] if named else None
 
 
 if __name__ == "__main__":

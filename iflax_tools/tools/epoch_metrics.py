@@ -119,6 +119,9 @@ def main(epoch_dir, reports_dir, budget, offline_dir, output):
     else:
         line["epoch"] = os.path.basename(os.path.dirname(os.path.abspath(folder)))
     emit(json.dumps(line, sort_keys=True) + "\n", output)
+    if output and line.get("tasks"):  # the file holds the line; say its headline where a person reads
+        click.echo(f"epoch-metrics: {folder}: FR {line['failure_rate']:.3f}, WPT {line['wpt']:.2f} s, "
+                   f"{line['tasks']} tasks", err=True)
 
 
 if __name__ == "__main__":

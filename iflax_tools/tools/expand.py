@@ -6,13 +6,12 @@ import time
 import click
 
 from .. import exitcodes
-from ..cli import (cap_seconds, domain_option, emit, engine_option, output_option, read_input, tool,
-                   version_option)
+from ..cli import (budget_option, cap_seconds, check_schedule, domain_option, emit, engine_option, output_option,
+                   read_input, tool, version_option)
 from ..exitcodes import ToolError
 from ..expansion import GAMMA, Q_MAX, Context, iterative_expansion
-from ..planner import format_plan
+from ..fd_output import format_plan
 from ..scored import from_text
-from .plan3r import check_schedule
 
 OUTCOME_EXIT = {"solved": exitcodes.OK, "stuck": exitcodes.UNSOLVED, "exhausted": exitcodes.UNSOLVED,
                 "unsolvable": exitcodes.UNSOLVABLE}
@@ -21,7 +20,7 @@ OUTCOME_EXIT = {"solved": exitcodes.OK, "stuck": exitcodes.UNSOLVED, "exhausted"
 @click.command(name="expand")
 @domain_option
 @click.argument("record", type=click.Path(allow_dash=True), default="-")
-@click.option("--budget", type=float, default=30.0, show_default=True, help="Wall-clock seconds for the whole expansion.")
+@budget_option("Wall-clock seconds for the whole expansion.")
 @click.option("--q-max", type=float, default=Q_MAX, show_default=True, help="First score threshold.")
 @click.option("--gamma", type=float, default=GAMMA, show_default=True, help="Threshold decay per step.")
 @click.option("--call-cap", default=None, metavar="SECONDS|N%",

@@ -6,12 +6,12 @@ import os
 import click
 
 from .. import exitcodes
-from ..cli import emit, output_option, read_input, read_records, tool, version_option
+from ..cli import budget_option, check_schedule, emit, output_option, read_input, read_records, tool, version_option
 from ..exitcodes import BAD_INPUT, ToolError
 from ..graph import check_graph
 from ..labels import REPORT_FORMAT, label_record, source_of
 from ..pddl_task import load_domain, load_task, natural_key
-from ..planner import parse_plan
+from ..fd_output import parse_plan
 
 
 def _read_plan(path):
@@ -59,19 +59,18 @@ def _graph_for(path, problem):
 @click.option("--needed", is_flag=True,
               help="Mark only the objects the plan needs: drop each object whose removal still leaves a sub-task "
                    "with a plan valid on the full problem (one planner call per object; source gets '+needed').")
-@click.option("--call-limit", type=float, default=5.0, show_default=True,
-              help="With --needed: wall seconds per planner call.")
+@budget_option("With --needed: wall-clock seconds per planner call (--call-limit: the old name).", default=5.0,
+               old_name="--call-limit")
 @output_option
 @version_option
 @tool
-def main(plans, graph, problem, domain, source, skip_unsolved, needed, call_limit, output):
+def main(plans, graph, problem, domain, source, skip_unsolved, needed, budget, output):
     """Write one label record per PLAN_OR_REPORT ('-' for stdin): objects used as action arguments get 1."""
-    if call_limit <= 0:
-        raise ToolError("--call-limit must be > 0", BAD_INPUT)
+    check_schedule(budget)
     lines, skipped = [], 0
     for plan in plans:
         try:
-            lines.append(_label_line(plan, graph, problem, domain, source, call_limit if needed else None))
+            lines.append(_label_line(plan, graph, problem, domain, source, budget if needed else None))
         except ToolError as err:
             if not (skip_unsolved and err.code == exitcodes.UNSOLVED):
                 raise

@@ -5,9 +5,11 @@ from pathlib import Path
 import click
 
 from .. import cluster as cluster_mod, exitcodes, stream
-from ..cli import batch_options, domain_option, emit, engine_option, output_option, tool, write_json, version_option
+from ..cli import (batch_options, budget_option, check_jobs, domain_option, emit, engine_option, output_option, tool,
+                   version_option, write_json)
 from ..pddl_task import load_task, read_text
-from ..planner import ALIAS, ALIASES, format_plan, plan
+from ..fd_output import ALIAS, check_alias, format_plan
+from ..planner import plan
 from ..validator import validate
 
 STATUS_EXIT = {
@@ -23,25 +25,26 @@ STATUS_EXIT = {
 @click.command(name="plan")
 @domain_option
 @click.argument("problems", nargs=-1, required=True, type=click.Path(allow_dash=True))
-@click.option("--time-limit", type=float, default=60.0, show_default=True, help="Wall-clock seconds.")
+@budget_option("Wall-clock seconds for the planner (--time-limit: the old name).", old_name="--time-limit")
 @click.option("--report", type=click.Path(dir_okay=False), default=None, help="JSON report file (default: stderr).")
-@click.option("--alias", type=click.Choice(ALIASES), default=ALIAS, show_default=True,
-              help="Fast Downward configuration: satisficing lama-first, or optimal A* with LM-cut.")
+@click.option("--alias", default=ALIAS, show_default=True,
+              help="Fast Downward configuration: any alias of the installed driver (its --show-aliases), e.g. "
+                   "seq-opt-lmcut for optimal A* with LM-cut.")
 @click.option("--memory-limit", type=int, default=None, help="Planner memory limit in MiB (default: none).")
 @batch_options("PROBLEM")
 @engine_option
 @output_option
 @version_option
 @tool
-def main(problems, domain, time_limit, report, alias, memory_limit, out_dir, plan_dir, jobs, cluster, quiet, engine,
+def main(problems, domain, budget, report, alias, memory_limit, out_dir, plan_dir, jobs, cluster, quiet, engine,
          output):
     """Plan PROBLEM ('-' for stdin) with lama-first (or --alias) on the full problem; plan on stdout.
     Many PROBLEMS go with --out-dir DIR; the exit code is then 0 when all are solved, else the first failure's."""
-    if time_limit <= 0 or (memory_limit is not None and memory_limit <= 0):
-        raise exitcodes.ToolError("--time-limit and --memory-limit must be > 0", exitcodes.BAD_INPUT)
-    if jobs < 1:
-        raise exitcodes.ToolError(f"--jobs must be >= 1, got {jobs}", exitcodes.BAD_INPUT)
-    options = {"time_limit": time_limit, "alias": alias, "memory_limit": memory_limit, "engine": engine}
+    if budget <= 0 or (memory_limit is not None and memory_limit <= 0):
+        raise exitcodes.ToolError("--budget and --memory-limit must be > 0", exitcodes.BAD_INPUT)
+    check_jobs(jobs)
+    check_alias(alias)
+    options = {"budget": budget, "alias": alias, "memory_limit": memory_limit, "engine": engine}
     if out_dir is None:
         if len(problems) > 1 or plan_dir:
             raise exitcodes.ToolError("many problems and --plan-dir go with --out-dir DIR", exitcodes.BAD_INPUT)
@@ -72,7 +75,7 @@ def main(problems, domain, time_limit, report, alias, memory_limit, out_dir, pla
 def plan_problem(task, options: dict) -> dict:
     """Return the report of planning ``task`` whole (with "plan" when solved and valid on it)."""
     source = task.path if task.path != "-" else task.to_pddl()
-    result = plan(task.domain.path, source, options["time_limit"], options["memory_limit"],
+    result = plan(task.domain.path, source, options["budget"], options["memory_limit"],
                   engine=options["engine"], alias=options["alias"])
     method = "lama" if options["alias"] == ALIAS else options["alias"]
     info = {"format": "iflax-plan-report", "version": 1, "method": method, "stage": "full",

@@ -6,7 +6,7 @@ import click
 
 from .. import exitcodes
 from ..cli import domain_option, emit, output_option, read_input, tool, version_option
-from ..planner import parse_plan
+from ..fd_output import parse_plan
 from ..skills import plan_skills
 
 

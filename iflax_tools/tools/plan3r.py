@@ -6,31 +6,18 @@ from pathlib import Path
 import click
 
 from .. import cluster as cluster_mod, exitcodes, stream
-from ..cli import (batch_options, cap_seconds, domain_option, emit, engine_option, output_option, parse_records,
-                   read_input, tool, version_option, write_json)
+from ..cli import (batch_options, budget_option, cap_seconds, check_jobs, check_schedule, domain_option, emit,
+                   engine_option, output_option, parse_records, read_input, tool, version_option, write_json)
 from ..exitcodes import BAD_INPUT, ToolError
 from ..expansion import GAMMA, Q_MAX
 from ..pipeline import METHODS, MODES, Settings, run
 from ..pddl_task import read_text
-from ..planner import format_plan
+from ..fd_output import format_plan
 from ..scored import from_record, from_text, is_record
 
 SENT_FIELDS = ("problem", "domain", "objects", "scores", "goal_objects", "scoring_time", "score_time")
 STATUS_EXIT = {"solved": exitcodes.OK, "unsolved": exitcodes.UNSOLVED, "unsolvable": exitcodes.UNSOLVABLE}
 METHOD_HELP = "; ".join(f"{m.name}: {m.description}" for m in METHODS.values())
-
-
-def check_schedule(budget, q_max, gamma, t1=None, t2=None):
-    """Raise a ToolError (BAD_INPUT) for a non-positive budget or a threshold schedule that cannot work."""
-    if not budget > 0:
-        raise ToolError(f"--budget must be > 0 seconds, got {budget:g}", BAD_INPUT)
-    for name, value in (("--t1", t1), ("--t2", t2)):
-        if value is not None and not value > 0:
-            raise ToolError(f"{name} must be > 0 seconds, got {value:g}", BAD_INPUT)
-    if not 0 < q_max <= 1:
-        raise ToolError(f"--q-max must be in (0, 1], got {q_max:g}", BAD_INPUT)
-    if not 0 < gamma < 1:
-        raise ToolError(f"--gamma must be in (0, 1), got {gamma:g}", BAD_INPUT)
 
 
 @click.command(name="plan3r", help=f"""Plan scored graph RECORDS ('-': stdin) or a plain PDDL problem.
@@ -45,7 +32,7 @@ Methods: {METHOD_HELP}. Budgets: T1 = share x B (iflax 1/6, flax 1/6, ploi 1), T
 @domain_option
 @click.argument("records", type=click.Path(allow_dash=True), default="-")
 @click.option("--method", type=click.Choice(list(METHODS)), default="iflax", show_default=True)
-@click.option("--budget", type=float, default=60.0, show_default=True, help="Total wall-clock budget B (seconds).")
+@budget_option()
 @click.option("--t1", type=float, default=None, help="Expansion budget (default: the method's share of B).")
 @click.option("--t2", type=float, default=None, help="Recovery budget per branch (default: B - T1).")
 @click.option("--t1-share", type=float, default=None,
@@ -77,8 +64,7 @@ def main(records, domain, method, budget, t1, t2, t1_share, early_relax, call_ca
     check_schedule(budget, q_max, gamma, t1, t2)
     if t1_share is not None and not 0 < t1_share <= 1:
         raise ToolError(f"--t1-share must be in (0, 1], got {t1_share:g}", BAD_INPUT)
-    if jobs < 1:
-        raise ToolError(f"--jobs must be >= 1, got {jobs}", BAD_INPUT)
+    check_jobs(jobs)
     text = read_input(records)
     started = time.monotonic()  # after the input arrived: in a pipe, waiting for `score` is scoring time
     settings = Settings(method=method, budget=budget, t1=t1, t2=t2, q_max=q_max, gamma=gamma, rule=rule, mode=mode,

@@ -7,8 +7,8 @@ import click
 from ..cli import domain_option, emit, output_option, read_input, read_records, tool, version_option
 from ..exitcodes import BAD_INPUT, ToolError
 from ..pddl_task import load_task
-from ..planner import parse_plan
-from ..render import scene_of, scores_of, to_ascii, to_svg
+from ..fd_output import parse_plan
+from ..render import board_of, scores_of, to_ascii, to_svg
 
 
 def _record_for(task, path) -> dict:
@@ -39,12 +39,12 @@ def main(problem, domain, plan_path, scores_path, as_ascii, output):
         raise ToolError("only one of PROBLEM, --plan and --scores can be stdin", BAD_INPUT)
     task = load_task(problem, domain)
     steps = parse_plan(read_input(plan_path)) if plan_path else None
-    scene = scene_of(task, steps)
+    board = board_of(task, steps)
     if as_ascii:
-        emit(to_ascii(scene), output)
+        emit(to_ascii(board), output)
         return
     scores = scores_of(_record_for(task, scores_path)) if scores_path else None
-    emit(to_svg(scene, scores), output)
+    emit(to_svg(board, scores), output)
 
 
 if __name__ == "__main__":

@@ -5,7 +5,7 @@ import click
 from .. import exitcodes
 from ..cli import domain_option, read_input, tool, version_option
 from ..pddl_task import load_task
-from ..planner import parse_plan
+from ..fd_output import parse_plan
 from ..validator import validate
 
 

@@ -1,0 +1,180 @@
+"""Fast Downward's vocabulary as data, and the reading of what it printed: exit codes, aliases, results, plans.
+
+Both engines (`planner`'s driver, `warm_engine`) and the validator share these; nothing here starts a process.
+"""
+
+from __future__ import annotations
+
+import functools
+import importlib
+import importlib.util
+import re
+import sys
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+
+from .exitcodes import ToolError
+from .files import package_file
+
+SOLVED, UNSOLVABLE, TIMEOUT, MEMOUT, ERROR = "solved", "unsolvable", "timeout", "memout", "error"
+
+# Fast Downward driver exit code -> our status (driver/returncodes.py). 11 and 12 both mean
+# "this task has no plan" for us: lama-first prunes nothing that makes it incomplete here.
+FD_STATUS = {
+    0: SOLVED, 1: SOLVED, 2: SOLVED, 3: SOLVED,
+    10: UNSOLVABLE, 11: UNSOLVABLE, 12: UNSOLVABLE,
+    20: MEMOUT, 21: TIMEOUT, 22: MEMOUT, 23: TIMEOUT, 24: MEMOUT,
+}  # 30-37 and anything else: ERROR
+
+ALIAS = "lama-first"
+
+
+def fast_downward_driver() -> str:
+    """Return the path of the bundled fast-downward.py, located without importing up_fast_downward."""
+    return package_file("up_fast_downward", "downward/fast-downward.py", "Fast Downward", "driver")
+
+
+@functools.lru_cache(maxsize=None)
+def driver_aliases() -> dict:
+    """Return the installed driver's alias table: alias name -> tuple of search arguments."""
+    driver_dir = Path(fast_downward_driver()).parent / "driver"
+    name = "iflax_fd_driver"  # a private name: the driver package calls itself plain `driver`
+    if name not in sys.modules:
+        spec = importlib.util.spec_from_file_location(name, driver_dir / "__init__.py",
+                                                      submodule_search_locations=[str(driver_dir)])
+        sys.modules[name] = importlib.util.module_from_spec(spec)
+        spec.loader.exec_module(sys.modules[name])
+    return {k: tuple(v) for k, v in importlib.import_module(f"{name}.aliases").ALIASES.items()}
+
+
+def check_alias(alias: str) -> str:
+    """Return ``alias`` when the installed driver has it; a ToolError naming the ones it has otherwise."""
+    known = driver_aliases()
+    if alias not in known:
+        raise ToolError(f"unknown planner configuration '{alias}' (the installed Fast Downward has: "
+                        f"{', '.join(sorted(known))})")
+    return alias
+
+
+# The per-call time split and grounded size that every report's planner calls carry.
+SPLIT = ("translate_time", "search_time", "atoms", "variables", "facts", "operators")
+# The translator's own log lines for the grounded size (the driver prints all four; the warm engine's child
+# reads the SAS task's sizes directly and only the atoms from its log).
+SIZE_PATTERNS = {"atoms": r"(\d+) relevant atoms", "variables": r"Translator variables: (\d+)",
+                 "facts": r"Translator facts: (\d+)", "operators": r"Translator operators: (\d+)"}
+
+
+def grounded_size(log: str) -> dict:
+    """Return the grounded size that a translator log states (field -> int; absent lines give no entry)."""
+    out = {}
+    for key, pattern in SIZE_PATTERNS.items():
+        value = number(pattern, log)
+        if value is not None:
+            out[key] = value
+    return out
+
+
+@dataclass
+class PlanResult:
+    """What one planner call did: status, plan lines and search statistics."""
+
+    status: str
+    plan: list = field(default_factory=list)  # ["(action arg ...)", ...], lower-case as FD writes them
+    evaluated: int | None = None
+    expanded: int | None = None
+    wall_time: float = 0.0
+    translate_time: float | None = None
+    search_time: float | None = None
+    fd_exit_code: int | None = None
+    message: str = ""
+    proof: str | None = None  # for unsolvable: "reachability" (relaxed exploration), "translator" or None (search)
+    engine: str = ""
+    # The grounded size: the translator's relevant atoms, and the SAS task's variables, facts and operators.
+    atoms: int | None = None
+    variables: int | None = None
+    facts: int | None = None
+    operators: int | None = None
+
+    @property
+    def solved(self) -> bool:
+        """Return True when a plan was found."""
+        return self.status == SOLVED
+
+    def split(self) -> dict:
+        """Return where the call's time went and what it grounded (`SPLIT`'s fields; None where not reached)."""
+        return {k: getattr(self, k) for k in SPLIT}
+
+    def to_json(self) -> dict:
+        """Return the result as plain JSON types."""
+        return asdict(self)
+
+
+def number(pattern: str, text: str, cast=int):
+    """Return the last match of ``pattern``'s group in ``text`` as ``cast`` (None when there is none)."""
+    found = re.findall(pattern, text)
+    return cast(found[-1]) if found else None
+
+
+def result_from_output(code: int, out: str, plan_file: str, wall: float, translate_time=None,
+                       size: dict | None = None) -> PlanResult:
+    """Return the PlanResult of a finished FD run (driver or search binary): status, plan, statistics;
+    ``size`` is the grounded size when the output does not state it (the search binary's)."""
+    status = FD_STATUS.get(code, ERROR)
+    steps = best_plan(plan_file) if status == SOLVED else None
+    if status == SOLVED and steps is None:
+        status = ERROR
+    message = ""
+    if status == ERROR:
+        tail = [ln for ln in out.strip().splitlines() if ln.strip()][-3:]
+        message = f"Fast Downward exit code {code}: " + " | ".join(tail)[:300]
+    return PlanResult(
+        status,
+        steps or [],
+        evaluated=number(r"Evaluated (\d+) state", out),
+        expanded=number(r"Expanded (\d+) state", out),
+        wall_time=wall,
+        translate_time=translate_time,
+        search_time=number(r"Search time: ([\d.]+)s", out, float),
+        fd_exit_code=code,
+        message=message,
+        **{**grounded_size(out), **(size or {})},
+    )
+
+
+def best_plan(plan_file: str) -> list | None:
+    """Return the action lines of the plan FD wrote to ``plan_file``, or for an anytime configuration (lama,
+    seq-sat-*) of its last and best numbered one ``plan_file.N``; None when it wrote none."""
+    path = Path(plan_file)
+    if not path.is_file():
+        numbered = [p for p in path.parent.glob(path.name + ".*") if p.suffix[1:].isdigit()]
+        if not numbered:
+            return None
+        path = max(numbered, key=lambda p: int(p.suffix[1:]))
+    return [ln.strip() for ln in path.read_text().splitlines() if ln.strip().startswith("(")]
+
+
+def stopped_at_deadline(plan_file: str, wall: float, time_limit: float, **fields) -> PlanResult:
+    """Return the result of a run killed at its deadline: timeout, or solved when an anytime configuration had
+    written a plan by then (its last one)."""
+    steps = best_plan(plan_file)
+    if steps is None:
+        return PlanResult(TIMEOUT, wall_time=wall, message=f"killed at the {time_limit:g} s deadline", **fields)
+    return PlanResult(SOLVED, steps, wall_time=wall, message="stopped at the deadline: the anytime search's last plan",
+                      **fields)
+
+
+def format_plan(steps: list) -> str:
+    """Return a plan in Fast Downward's sas_plan format, with its unit-cost trailer."""
+    return "".join(f"{s}\n" for s in steps) + f"; cost = {len(steps)} (unit cost)\n"
+
+
+def parse_plan(text: str) -> list:
+    """Return the action lines of a sas_plan text (comments and blank lines dropped)."""
+    steps = []
+    for line in text.splitlines():
+        line = line.split(";", 1)[0].strip()
+        if line:
+            if not (line.startswith("(") and line.endswith(")")):
+                raise ToolError(f"malformed plan line: {line[:80]}")
+            steps.append(" ".join(line.split()).lower())
+    return steps

@@ -1,0 +1,171 @@
+"""Every process the toolchain starts or stops: forked children, planner process groups, stop signals.
+
+The planner's engines, 3R's branches, streams' per-problem children and the generators' worker pools all start
+and stop their processes through this module, so that the three rules hold everywhere:
+- a child gets the parent-death signal: a SIGKILLed tool leaves nothing behind;
+- SIGINT and SIGTERM are held while forking (a handler's exception inside Python's after-fork hooks is
+  swallowed, and the stop lost) and let in again by the child once its own handlers are set;
+- a program run for its output (FD's search, the driver, VAL) gets a process group of its own, killed whole.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import ctypes
+import multiprocessing
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import time
+from multiprocessing.connection import wait  # noqa: F401 - the children's pipes and sentinels, waited on here
+
+JOIN_TIMEOUT_S = 5.0  # how long a stopped child may take to exit before it is SIGKILLed
+STOP_SIGNALS = (signal.SIGINT, signal.SIGTERM)
+FORK = multiprocessing.get_context("fork")  # children inherit the parsed domain, model and imports
+_PR_SET_PDEATHSIG = 1  # <linux/prctl.h>
+_SETPRIV = shutil.which("setpriv")  # util-linux: sets the parent-death signal of a command it then execs
+
+
+def set_parent_death_signal() -> None:
+    """Ask Linux to SIGKILL this process when its parent dies (no-op elsewhere); exit if it already has."""
+    parent = os.getppid()
+    try:
+        ctypes.CDLL(None, use_errno=True).prctl(_PR_SET_PDEATHSIG, signal.SIGKILL, 0, 0, 0)
+    except (OSError, AttributeError):
+        return
+    if os.getppid() != parent:  # the parent died before the request took effect
+        os._exit(1)
+
+
+@contextlib.contextmanager
+def signals_held():
+    """Hold SIGINT and SIGTERM while forking: delivered inside Python's after-fork hooks, a handler's
+    exception is swallowed there ("Exception ignored") and the stop is lost. Held ones arrive on exit."""
+    old = signal.pthread_sigmask(signal.SIG_BLOCK, STOP_SIGNALS)
+    try:
+        yield
+    finally:
+        signal.pthread_sigmask(signal.SIG_SETMASK, old)
+
+
+def release_signals() -> None:
+    """In a child forked under `signals_held`: let SIGINT and SIGTERM in again (after its own handlers are set)."""
+    signal.pthread_sigmask(signal.SIG_UNBLOCK, STOP_SIGNALS)
+
+
+def _flush() -> None:
+    sys.stdout.flush()
+    sys.stderr.flush()
+
+
+def child_begins(on_sigterm=None, ignore_sigint: bool = False) -> None:
+    """In a forked child, first thing: the parent-death signal, its own SIGTERM handler (``on_sigterm``; the
+    inherited one otherwise) and SIGINT ignored when the parent decides; then the stop signals let in."""
+    set_parent_death_signal()
+    if on_sigterm is not None:
+        signal.signal(signal.SIGTERM, on_sigterm)
+    if ignore_sigint:
+        signal.signal(signal.SIGINT, signal.SIG_IGN)
+    release_signals()
+
+
+def exit_on_sigterm(signum, frame):
+    """A SIGTERM handler that raises SystemExit, so that `run_killable` takes the child's planner down with it."""
+    raise SystemExit(128 + signum)
+
+
+def start_child(target, args: tuple, name: str, daemon: bool = False):
+    """Return a started forked `multiprocessing.Process` running ``target(*args)`` (stdio flushed before, the
+    stop signals held across the fork); ``target`` calls `child_begins` first."""
+    _flush()
+    p = FORK.Process(target=target, args=args, name=name, daemon=daemon)
+    with signals_held():
+        p.start()
+    return p
+
+
+def stop(processes) -> None:
+    """SIGTERM every live process of ``processes``, then join each (SIGKILL one that does not exit in time)."""
+    processes = list(processes)
+    for p in processes:
+        if p.is_alive():
+            p.terminate()
+    for p in processes:
+        p.join(JOIN_TIMEOUT_S)
+        if p.is_alive():
+            p.kill()
+            p.join()
+
+
+def fork_pool(jobs: int, initializer, initargs: tuple):
+    """Return a fork `multiprocessing.Pool` of ``jobs`` workers, started with the stop signals held (the
+    initializer sets its handlers, then calls `release_signals`)."""
+    with signals_held():
+        return FORK.Pool(jobs, initializer=initializer, initargs=initargs)
+
+
+def fork(child) -> int:
+    """Fork this process, run ``child()`` in the child (it must end with os._exit) and return the child's pid."""
+    _flush()
+    with signals_held():
+        pid = os.fork()
+        if pid == 0:
+            child()
+            os._exit(1)  # child() must not return; if it does, the child still never runs the parent's code
+    return pid
+
+
+def kill_pid(pid: int) -> None:
+    """SIGKILL a forked child and reap it; returns None (a child already gone is fine)."""
+    try:
+        os.kill(pid, signal.SIGKILL)
+    except ProcessLookupError:
+        pass
+    os.waitpid(pid, 0)
+
+
+def _kill_group(proc: subprocess.Popen, wait: bool = True) -> None:
+    try:
+        os.killpg(proc.pid, signal.SIGKILL)
+    except (ProcessLookupError, PermissionError):
+        pass
+    if wait:
+        proc.wait()
+
+
+def run_killable(cmd: list, timeout: float, cwd: str | None = None, stdin=None, setup=None) -> tuple:
+    """Run ``cmd`` in its own process group; return (exit code or None on timeout, stdout, elapsed).
+
+    The child dies with this process (parent-death signal). With ``setup`` (run in the child before exec) the
+    child is forked with Python code in it; without, it is spawned directly (vfork: nothing of a large parent is
+    copied into the child's CPU time, which the generators measure) and `setpriv` sets the signal, when present."""
+    start = time.monotonic()
+    preexec, held = None, contextlib.nullcontext()
+    if setup is not None:
+        def preexec():
+            set_parent_death_signal()
+            release_signals()
+            setup()
+
+        held = signals_held()  # Python's fork hooks run only on this path
+    elif _SETPRIV:
+        cmd = [_SETPRIV, "--pdeathsig", "KILL", "--", *cmd]
+    proc = None
+    try:
+        with held:
+            proc = subprocess.Popen(
+                cmd, cwd=cwd, stdin=stdin if stdin is not None else subprocess.DEVNULL, stdout=subprocess.PIPE,
+                stderr=subprocess.STDOUT, text=True, start_new_session=True, preexec_fn=preexec,
+            )
+        out, _ = proc.communicate(timeout=max(timeout, 0.01))
+        _kill_group(proc, wait=False)  # a driver that died (or was killed) may leave its search process behind
+        return proc.returncode, out, time.monotonic() - start
+    except subprocess.TimeoutExpired:
+        _kill_group(proc)
+        return None, "", time.monotonic() - start
+    except BaseException:  # interrupted (SIGTERM handler, KeyboardInterrupt): take the planner down too
+        if proc is not None:
+            _kill_group(proc)
+        raise
