@@ -30,8 +30,8 @@ $(VENV)/.installed: pyproject.toml constraints.txt
 	$(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install --quiet --upgrade pip
 	$(PY) -m pip install --quiet -c constraints.txt torch==2.13.0
-	$(PY) -m pip install --quiet -c constraints.txt -e '.[test]'
-	bin/plan --domain tests/data/pigeons-domain.pddl tests/data/pigeons-3.pddl > /dev/null# Fast Downward and VAL run
+	$(PY) -m pip install --quiet -c constraints.txt -e '.[train,cluster,up,test]'
+	bin/plan --domain tests/data/pigeons-domain.pddl tests/data/pigeons-3.pddl --report /dev/null > /dev/null  # FD and VAL run
 	touch $@
 
 test: install

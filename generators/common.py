@@ -3,7 +3,7 @@
 A domain generator supplies ``make_instance(seed) -> problem PDDL text`` (deterministic in ``seed``) and
 calls `generate`, then `write_set`::
 
-    from generators import common
+    from iflax_tools.generators import common
     found = common.generate(make_instance, domain_path, count=5, level="easy",
                             bands=(0.1, 1, 2, 5, 10), min_plan_length=7, base_seed=1, jobs=2)
     common.write_set(found, out_dir, "mazenamo", options={"size": 8})

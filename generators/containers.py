@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import random
 
-from generators import mazenamo
+from iflax_tools.generators import mazenamo
 from iflax_tools.pddl_task import DOMAINS_DIR
 from iflax_tools.scene import BOTTLE, HEADINGS, HEAVY, SHORT, TALL, Scene, Thing, to_pddl
 

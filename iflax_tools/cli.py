@@ -10,10 +10,11 @@ import json
 import math
 import signal
 import sys
+from importlib.util import find_spec
 
 import click
 
-from .exitcodes import BAD_INPUT, INTERNAL_ERROR, Interrupted, ToolError
+from .exitcodes import BAD_INPUT, INTERNAL_ERROR, USAGE_ERROR, Interrupted, ToolError
 from .files import atomic_write  # also imported from here by the tools
 from .pddl_task import read_text
 
@@ -135,6 +136,16 @@ cluster_option = click.option(
     help="Plan each problem of the batch as a task on a Ray cluster: local (a Ray instance here with --jobs "
          "CPUs), auto, or HOST:PORT of a running head ($IFLAX_CLUSTER). Files are written here, as without it.",
 )
+
+
+def torch_model(what: str):
+    """Return the torch model module (iflax_tools.model); a ToolError (USAGE_ERROR) naming the extra to install
+    when torch is not installed (scoring and planning never need it)."""
+    if find_spec("torch") is None:
+        raise ToolError(f"{what} needs torch: pip install 'iflax-tools[train]'", USAGE_ERROR)
+    from . import model
+
+    return model
 
 
 DEFAULT_BUDGET = 60.0  # seconds: plan, expand and plan3r alike

@@ -50,7 +50,7 @@ class Cluster:
         try:
             import ray
         except ImportError:
-            raise ToolError("--cluster needs the ray package (pip install ray)", CLUSTER_ERROR) from None
+            raise ToolError("--cluster needs ray: pip install 'iflax-tools[cluster]'", CLUSTER_ERROR) from None
         self.ray, self.address = ray, address
         kwargs = {"log_to_driver": False, "logging_level": "ERROR", "include_dashboard": False}
         if address == LOCAL:

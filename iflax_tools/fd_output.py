@@ -89,6 +89,7 @@ class PlanResult:
     message: str = ""
     proof: str | None = None  # for unsolvable: "reachability" (relaxed exploration), "translator" or None (search)
     engine: str = ""
+    cost: str | None = None  # the plan file's own trailer, e.g. "; cost = 12 (general cost)"
     # The grounded size: the translator's relevant atoms, and the SAS task's variables, facts and operators.
     atoms: int | None = None
     variables: int | None = None
@@ -120,7 +121,7 @@ def result_from_output(code: int, out: str, plan_file: str, wall: float, transla
     """Return the PlanResult of a finished FD run (driver or search binary): status, plan, statistics;
     ``size`` is the grounded size when the output does not state it (the search binary's)."""
     status = FD_STATUS.get(code, ERROR)
-    steps = best_plan(plan_file) if status == SOLVED else None
+    steps, cost = best_plan(plan_file) if status == SOLVED else (None, None)
     if status == SOLVED and steps is None:
         status = ERROR
     message = ""
@@ -130,6 +131,7 @@ def result_from_output(code: int, out: str, plan_file: str, wall: float, transla
     return PlanResult(
         status,
         steps or [],
+        cost=cost,
         evaluated=number(r"Evaluated (\d+) state", out),
         expanded=number(r"Expanded (\d+) state", out),
         wall_time=wall,
@@ -141,31 +143,34 @@ def result_from_output(code: int, out: str, plan_file: str, wall: float, transla
     )
 
 
-def best_plan(plan_file: str) -> list | None:
-    """Return the action lines of the plan FD wrote to ``plan_file``, or for an anytime configuration (lama,
-    seq-sat-*) of its last and best numbered one ``plan_file.N``; None when it wrote none."""
+def best_plan(plan_file: str) -> tuple:
+    """Return (action lines, cost trailer) of the plan FD wrote to ``plan_file``, or for an anytime configuration
+    (lama, seq-sat-*) of its last and best numbered one ``plan_file.N``; (None, None) when it wrote none."""
     path = Path(plan_file)
     if not path.is_file():
         numbered = [p for p in path.parent.glob(path.name + ".*") if p.suffix[1:].isdigit()]
         if not numbered:
-            return None
+            return None, None
         path = max(numbered, key=lambda p: int(p.suffix[1:]))
-    return [ln.strip() for ln in path.read_text().splitlines() if ln.strip().startswith("(")]
+    lines = [ln.strip() for ln in path.read_text().splitlines()]
+    costs = [ln for ln in lines if ln.startswith("; cost =")]
+    return [ln for ln in lines if ln.startswith("(")], (costs[-1] if costs else None)
 
 
 def stopped_at_deadline(plan_file: str, wall: float, time_limit: float, **fields) -> PlanResult:
     """Return the result of a run killed at its deadline: timeout, or solved when an anytime configuration had
     written a plan by then (its last one)."""
-    steps = best_plan(plan_file)
+    steps, cost = best_plan(plan_file)
     if steps is None:
         return PlanResult(TIMEOUT, wall_time=wall, message=f"killed at the {time_limit:g} s deadline", **fields)
-    return PlanResult(SOLVED, steps, wall_time=wall, message="stopped at the deadline: the anytime search's last plan",
+    return PlanResult(SOLVED, steps, cost=cost, wall_time=wall, message="stopped at the deadline: the anytime search's last plan",
                       **fields)
 
 
-def format_plan(steps: list) -> str:
-    """Return a plan in Fast Downward's sas_plan format, with its unit-cost trailer."""
-    return "".join(f"{s}\n" for s in steps) + f"; cost = {len(steps)} (unit cost)\n"
+def format_plan(steps: list, cost: str | None = None) -> str:
+    """Return a plan in Fast Downward's sas_plan format, with FD's own cost trailer ``cost`` when given (a task
+    with action costs: "; cost = N (general cost)"), else the unit-cost one."""
+    return "".join(f"{s}\n" for s in steps) + (cost or f"; cost = {len(steps)} (unit cost)") + "\n"
 
 
 def parse_plan(text: str) -> list:

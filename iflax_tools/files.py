@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import os
 import tempfile
+from importlib import resources
 from importlib.util import find_spec
 from pathlib import Path
 
@@ -42,6 +43,18 @@ def atomic_write_with(path, write, binary: bool = True) -> None:
         raise
 
 
+# What the package ships beside its code: in a wheel iflax_tools/<name>, in a checkout the repository's folder.
+SHIPPED_DIRS = {"domains": "domains", "models": "data/models"}
+
+
+def shipped_dir(name: str) -> Path:
+    """Return the folder of shipped ``name`` ('domains' or 'models'): the installed package's copy (a wheel, see
+    pyproject.toml's package-dir), else the source checkout's (an editable install, or no install)."""
+    package = Path(str(resources.files("iflax_tools")))
+    inside = package / name
+    return inside if inside.is_dir() else package.parent / SHIPPED_DIRS[name]
+
+
 def package_file(package: str, relative: str, what: str, role: str) -> str:
     """Return the path of ``relative`` inside the installed ``package``, found without importing it.
 
@@ -57,7 +70,7 @@ def package_file(package: str, relative: str, what: str, role: str) -> str:
 
 def problem_file(problem, tmp: str) -> str:
     """Return the path of a problem given as a path, or as PDDL text written into the folder ``tmp``."""
-    if isinstance(problem, str) and problem.lstrip().startswith("("):
+    if isinstance(problem, str) and "(define" in problem.lower():  # text (it may open with a comment)
         path = os.path.join(tmp, "problem.pddl")
         Path(path).write_text(problem)
         return path

@@ -14,6 +14,7 @@ from __future__ import annotations
 import json
 import os
 import zipfile
+from importlib.util import find_spec
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -72,6 +73,9 @@ def read(path) -> ModelFile:
 
 
 def _read_legacy(path: str) -> ModelFile:
+    if find_spec("torch") is None:
+        raise ToolError(f"{path} is a legacy torch model file: reading it needs torch (pip install "
+                        "'iflax-tools[train]'), or convert-model it to .npz where torch is", MODEL_ERROR)
     from . import model_legacy  # the one path that imports torch
 
     data = model_legacy.load(path)

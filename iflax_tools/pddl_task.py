@@ -16,11 +16,11 @@ from functools import lru_cache
 from pathlib import Path
 
 from .exitcodes import BAD_INPUT, DOMAIN_NOT_FOUND, ToolError
+from .files import shipped_dir
 
 Atom = tuple  # (predicate, *object names)
 
-PACKAGE_ROOT = Path(__file__).resolve().parent.parent
-DOMAINS_DIR = Path(os.environ.get("IFLAX_DOMAINS", PACKAGE_ROOT / "domains"))
+DOMAINS_DIR = Path(os.environ.get("IFLAX_DOMAINS", shipped_dir("domains")))
 
 # Published benchmark names that our domain folders answer to.
 DOMAIN_ALIASES = {"difficultlogistics": "logisticsplus"}
@@ -46,19 +46,24 @@ class Domain:
 
 @dataclass(frozen=True)
 class Task:
-    """A grounded problem over a domain: objects with types, init atoms and goal atoms."""
+    """A grounded problem over a domain: objects with types, init atoms and goal atoms, and what Fast Downward
+    reads beyond them, carried through restriction and writing: numeric init values (action costs'
+    ``(= (total-cost) 0)``), negative goal literals and the ``:metric``."""
 
     domain: Domain
     name: str
     objects: dict  # name -> type, in problem order
     init: frozenset  # of Atom
-    goal: tuple  # of Atom, a conjunction
+    goal: tuple  # of Atom, a conjunction (with negative_goal)
     path: str = ""
+    numeric: tuple = ()  # ((function, *args), value text), e.g. (("total-cost",), "0")
+    negative_goal: tuple = ()  # of Atom: goal literals (not atom)
+    metric: tuple | None = None  # the :metric section as nested lists, e.g. ("minimize", ("total-cost",))
     _lower: dict = field(default=None, compare=False, repr=False)
 
     def goal_objects(self) -> set:
-        """Return the problem objects named in the goal (constants excluded)."""
-        return {a for atom in self.goal for a in atom[1:] if a in self.objects}
+        """Return the problem objects named in the goal, negative literals too (constants excluded)."""
+        return {a for atom in (*self.goal, *self.negative_goal) for a in atom[1:] if a in self.objects}
 
     def canonical(self, name: str) -> str:
         """Return the object's name as the problem spells it, matching case-insensitively (FD lowercases)."""
@@ -76,18 +81,16 @@ class Task:
         allowed = kept | set(self.domain.constants)
         objects = {o: t for o, t in self.objects.items() if o in kept}
         init = frozenset(a for a in self.init if all(x in allowed for x in a[1:]))
-        return Task(self.domain, self.name, objects, init, self.goal, self.path)
+        return self.replace(objects, init)
 
     def replace(self, objects=None, init=None) -> "Task":
-        """Return a copy with new objects and/or init atoms (the goal stays)."""
-        return Task(
-            self.domain,
-            self.name,
-            dict(self.objects if objects is None else objects),
-            frozenset(self.init if init is None else init),
-            self.goal,
-            self.path,
-        )
+        """Return a copy with new objects and/or init atoms (the goal stays; numeric values over objects no
+        longer in the task are dropped with them)."""
+        objects = dict(self.objects if objects is None else objects)
+        allowed = set(objects) | set(self.domain.constants)
+        numeric = tuple(n for n in self.numeric if all(x in allowed for x in n[0][1:]))
+        return Task(self.domain, self.name, objects, frozenset(self.init if init is None else init), self.goal,
+                    self.path, numeric, self.negative_goal, self.metric)
 
     def to_pddl(self) -> str:
         """Return the problem as canonical PDDL: objects grouped by type, atoms sorted naturally."""
@@ -101,9 +104,13 @@ class Task:
         lines.append("  )")
         lines.append("  (:init")
         lines.extend(f"    {format_atom(a)}" for a in sorted(self.init, key=atom_key))
+        lines.extend(f"    (= {format_atom(f)} {value})" for f, value in self.numeric)
         lines.append("  )")
-        goal = " ".join(format_atom(a) for a in sorted(self.goal, key=atom_key))
-        lines.append(f"  (:goal (and {goal}))")
+        goal = [format_atom(a) for a in sorted(self.goal, key=atom_key)]
+        goal += [f"(not {format_atom(a)})" for a in sorted(self.negative_goal, key=atom_key)]
+        lines.append(f"  (:goal (and {' '.join(goal)}))")
+        if self.metric is not None:
+            lines.append(f"  (:metric {' '.join(map(_text, self.metric))})")
         lines.append(")")
         return "\n".join(lines) + "\n"
 
@@ -131,12 +138,23 @@ _VARIABLE_RE = re.compile(r"\?[A-Za-z][-_A-Za-z0-9]*\Z")
 _LOGIC_WORDS = {"not", "or", "imply", "exists", "forall", "when", "either", "oneof"}
 _DOMAIN_SECTIONS = {":requirements", ":types", ":constants", ":predicates", ":functions", ":action", ":derived"}
 _PROBLEM_SECTIONS = {":domain", ":requirements", ":objects", ":init", ":goal", ":metric"}
-_IGNORED_SECTIONS = {":requirements", ":functions", ":action", ":derived", ":metric"}
+_IGNORED_SECTIONS = {":requirements", ":functions", ":action", ":derived"}
+_NUMBER_RE = re.compile(r"-?\d+(\.\d+)?$")
 
 
 def _parse_error(what: str, path: str, reason: str) -> ToolError:
     """Return the BAD_INPUT error for a malformed ``what`` (domain or problem) at ``path``."""
     return ToolError(f"malformed {what} {path}: {reason[:200]}", BAD_INPUT)
+
+
+def _text(form) -> str:
+    """Return a form (nested lists or tuples of atoms) as PDDL text."""
+    return form if isinstance(form, str) else "(" + " ".join(map(_text, form)) + ")"
+
+
+def _frozen(form):
+    """Return a form with its lists as tuples (hashable, for a frozen Task)."""
+    return form if isinstance(form, str) else tuple(map(_frozen, form))
 
 
 def _show(form) -> str:
@@ -314,15 +332,33 @@ def _declared(atom: Atom, spelling: dict) -> Atom:
 
 
 def _conjuncts(goal, path: str):
-    """Yield the atoms of a goal conjunction, nested ``and`` flattened; a ToolError for any other formula."""
+    """Yield (positive?, atom) for the literals of a goal conjunction, nested ``and`` flattened; a ToolError
+    naming any other formula (the pruned pipeline restricts conjunctions of literals only)."""
     head = _head(goal)
     if head == "and":
         for part in goal[1:]:
             yield from _conjuncts(part, path)
+    elif head == "not" and len(goal) == 2 and _head(goal[1]) not in _LOGIC_WORDS | {"and"}:
+        yield False, _atom(goal[1], path, "negative goal atom")
+    elif not isinstance(goal, list) or not goal:
+        raise _parse_error("problem", path, f"goal '{_show(goal)}' is not a formula")
     elif head is None or head in _LOGIC_WORDS or not _NAME_RE.match(goal[0]):
-        raise ToolError(f"unsupported goal in {path}: only conjunctions of atoms", BAD_INPUT)
+        construct = goal[0] if head is None else head
+        raise ToolError(f"{path}: the goal uses '{construct}' ({_show(goal)}): the pruned pipeline reads "
+                        "conjunctions of literals; plan this problem whole with `plan`", BAD_INPUT)
     else:
-        yield _atom(goal, path, "goal atom")
+        yield True, _atom(goal, path, "goal atom")
+
+
+def _init_fact(form, path: str, spelling: dict):
+    """Return ('atom', Atom) or ('numeric', ((function, *args), value)) for one :init entry."""
+    if _head(form) == "=" and len(form) == 3 and isinstance(form[2], str) and _NUMBER_RE.match(form[2]):
+        return "numeric", (_declared(_atom(form[1], path, "numeric fluent"), spelling), form[2])
+    timed = _head(form) == "at" and len(form) == 3 and isinstance(form[1], str) and _NUMBER_RE.match(form[1])
+    if _head(form) in ("=", "not") or timed:
+        raise ToolError(f"{path}: the init uses '{_show(form)}': the pruned pipeline reads atoms and numeric "
+                        "values (= (f ...) N); plan this problem whole with `plan`", BAD_INPUT)
+    return "atom", _declared(_atom(form, path, "init atom"), spelling)
 
 
 def _section(sections: dict, key: str, path: str) -> list:
@@ -351,12 +387,17 @@ def parse_task(problem_text: str, domain: Domain, path: str = "<stdin>") -> Task
     pairs = _typed_list(sections.get(":objects", []), "problem", path, "object")
     objects = _unique(sorted(pairs, key=lambda pair: natural_key(pair[0])), "problem", path, "object")
     spelling = {n.lower(): n for n in (*domain.constants, *objects)}
-    init = frozenset(_declared(_atom(f, path, "init atom"), spelling) for f in _section(sections, ":init", path))
+    facts = [_init_fact(f, path, spelling) for f in _section(sections, ":init", path)]
+    init = frozenset(value for kind, value in facts if kind == "atom")
+    numeric = tuple(value for kind, value in facts if kind == "numeric")
     formulas = _section(sections, ":goal", path)
     if len(formulas) != 1:
         raise _parse_error("problem", path, f"(:goal ...) takes one formula, got {len(formulas)}")
-    goal = tuple(dict.fromkeys(_declared(a, spelling) for a in _conjuncts(formulas[0], path)))
-    return Task(domain, name, objects, init, goal, path)
+    literals = [(positive, _declared(a, spelling)) for positive, a in _conjuncts(formulas[0], path)]
+    goal = tuple(dict.fromkeys(a for positive, a in literals if positive))
+    negative = tuple(dict.fromkeys(a for positive, a in literals if not positive))
+    metric = _frozen(sections[":metric"]) if ":metric" in sections else None
+    return Task(domain, name, objects, init, goal, path, numeric, negative, metric)
 
 
 def read_text(path) -> str:
@@ -369,6 +410,35 @@ def read_text(path) -> str:
         return Path(path).read_text()
     except OSError as err:
         raise ToolError(f"cannot read {path}: {err.strerror}", BAD_INPUT) from None
+
+
+@dataclass(frozen=True)
+class Source:
+    """A problem as Fast Downward and VAL take it, untouched: its path ("-" for stdin), text and domain file."""
+
+    path: str
+    text: str
+    domain_path: str
+
+    def for_planner(self):
+        """Return what the planner and VAL read: the file's path, or the text itself when it came on stdin."""
+        return self.path if self.path != "-" else self.text
+
+
+def problem_source(problem_path, domain=None) -> Source:
+    """Return a problem file as it is, with its domain found as `find_domain` does: only its outline (one
+    ``(define (problem NAME) ...)`` form with a ``(:domain NAME)``) is read here; the rest is the planner's to
+    read, so every construct Fast Downward accepts passes. A ToolError (BAD_INPUT) for an empty or unbalanced one."""
+    text = read_text(problem_path)
+    path = "-" if str(problem_path) == "-" else os.path.abspath(problem_path)
+    if not text.strip():
+        raise ToolError(f"empty problem: {'stdin' if path == '-' else path}", BAD_INPUT)
+    form = _read_form(text, "problem", path)
+    if _head(form) != "define" or len(form) < 2 or _head(form[1]) != "problem":
+        raise _parse_error("problem", path, "expected (define (problem NAME) ...)")
+    if not any(_head(section) == ":domain" for section in form[2:]):
+        raise _parse_error("problem", path, "no (:domain ...) section")
+    return Source(path, text, find_domain(path, text, domain))
 
 
 def task_of_text(text: str, path: str, domain=None) -> Task:

@@ -135,7 +135,7 @@ def write_outputs(rec: dict, info: dict, out_dir, plan_dir=None) -> None:
     report that marks the problem done; returns None."""
     name = stem(rec)
     if info["status"] == "solved":
-        atomic_write(Path(plan_dir or out_dir) / f"{name}.plan", format_plan(info["plan"]))
+        atomic_write(Path(plan_dir or out_dir) / f"{name}.plan", format_plan(info["plan"], info.get("cost")))
     atomic_write(Path(out_dir) / f"{name}{REPORT_SUFFIX}", json.dumps(info, sort_keys=True) + "\n")
 
 

@@ -89,6 +89,33 @@ def _remap_rows(rows: list, columns: list, width: int) -> list:
     return out
 
 
+def _names(vocabulary: dict) -> tuple:
+    """Return (predicate names, type names) that a graph vocabulary's feature columns mention."""
+    preds, types = set(), set()
+    for column in vocabulary["node_features"]:
+        if column.startswith("type:"):
+            types.add(column[len("type:"):])
+        else:
+            preds.add(column.split(":")[1])
+    preds.update(c.split(":")[0] for c in vocabulary["edge_features"])
+    preds.update(c.split(":")[1] for c in vocabulary["graph_features"])
+    return preds, types
+
+
+def _model_spelling(record: dict, model) -> dict:
+    """Return a record of the model's own domain in the model's spelling: PDDL names are case-insensitive, and a
+    domain written by another tool (unified-planning's writer lower-cases) orders its columns otherwise."""
+    if record["vocabulary"] == model.vocabulary:
+        return record
+    mine, theirs = _names(record["vocabulary"]), _names(model.vocabulary)
+    spelling = [{n.lower(): n for n in names} for names in theirs]
+    if [{n.lower() for n in names} for names in mine] != [set(s) for s in spelling]:
+        return record  # not the same names: check_records says what differs
+    mapping = {"path": "(the model's spelling)", "predicates": {n: spelling[0][n.lower()] for n in mine[0]},
+               "types": {n: spelling[1][n.lower()] for n in mine[1]}}
+    return to_model_vocabulary(record, model.domain_name, model.vocabulary, mapping)
+
+
 def to_model_vocabulary(record: dict, model_domain: str, model_vocabulary: dict, mapping: dict) -> dict:
     """Return a copy of a graph record whose features are in the model's vocabulary (same objects and order)."""
     vocab = record["vocabulary"]
@@ -115,7 +142,7 @@ def for_model(records: list, model) -> tuple:
     domain pass as they are; records of a domain that declares a mapping onto the model's are translated."""
     own = model.domain_name.lower()
     if all(str(r["domain_name"]).lower() == own for r in records):
-        return records, None
+        return [_model_spelling(r, model) for r in records], None
     names = {str(r["domain_name"]) for r in records if str(r["domain_name"]).lower() != own}
     if len(names) > 1:
         raise ToolError(f"records of several domains ({', '.join(sorted(names))}) in one input", MODEL_ERROR)

@@ -52,9 +52,17 @@ def _problem_lists(task) -> list:
     return [
         "define", ["problem", low(task.name)], [":domain", low(task.domain.name)],
         [":objects", *objects],
-        [":init", *[[low(x) for x in atom] for atom in sorted(task.init)]],
-        [":goal", ["and", *[[low(x) for x in atom] for atom in task.goal]]],
+        [":init", *[[low(x) for x in atom] for atom in sorted(task.init)],
+         *[["=", [low(x) for x in fluent], value] for fluent, value in task.numeric]],
+        [":goal", ["and", *[[low(x) for x in atom] for atom in task.goal],
+                   *[["not", [low(x) for x in atom]] for atom in task.negative_goal]]],
+        *([[":metric", *_lists(task.metric)]] if task.metric is not None else []),
     ]
+
+
+def _lists(form):
+    """Return a form held as tuples as the translator's nested lists, lower-cased."""
+    return form.lower() if isinstance(form, str) else [_lists(x) for x in form]
 
 
 def _translate_child(domain_path: str, problem, sas_file: str, log_file: str, conn: int) -> None:

@@ -229,6 +229,6 @@ def test_the_loop_and_eval_through_make(head, tmp_path):
     assert json.loads((epoch / "metrics.json").read_text())["tasks"] == 8
     run_make("offline", *common)
     assert len(list((runs / "mazenamo-offline" / "reports").glob("*.json"))) == 8
-    run_make("eval", *common)
+    run_make("eval", *common, "METHODS=lama flax3r iflax")  # one method of each scorer kind: none, offline, bilevel
     rows = [json.loads(x) for x in (results / "mazenamo-generated.jsonl").read_text().splitlines()]
-    assert len(rows) == 6 * 4 and all(r["end_to_end_time"] is None for r in rows)
+    assert len(rows) == 3 * 4 and all(r["end_to_end_time"] is None for r in rows)

@@ -6,7 +6,7 @@ from collections import Counter
 from click.testing import CliRunner
 
 from conftest import published_domain, requires_shared, run_tool
-from generators import common, logisticsplus as lp
+from iflax_tools.generators import common, logisticsplus as lp
 from iflax_tools.exitcodes import BAD_INPUT
 from iflax_tools.pddl_task import load_domain, load_task, parse_task
 from iflax_tools.tools.gen_logistics import main

@@ -6,7 +6,7 @@ import pytest
 from click.testing import CliRunner
 
 from conftest import published_domain, requires_shared, run_tool
-from generators import mazenamo
+from iflax_tools.generators import mazenamo
 from iflax_tools.exitcodes import BAD_INPUT
 from iflax_tools.pddl_task import load_task
 from iflax_tools.tools.gen_maze import main as gen_cmd

@@ -6,7 +6,7 @@ import math
 from click.testing import CliRunner
 
 from conftest import published_domain, published_problems, requires_shared, run_tool
-from generators import common, sokomindplus as soko
+from iflax_tools.generators import common, sokomindplus as soko
 from iflax_tools.exitcodes import BAD_INPUT
 from iflax_tools.pddl_task import load_domain, load_task, parse_task
 from iflax_tools.tools.gen_soko import main

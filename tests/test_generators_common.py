@@ -5,7 +5,7 @@ import json
 import pytest
 
 from conftest import TEST_DATA
-from generators import common
+from iflax_tools.generators import common
 from iflax_tools.exitcodes import BAD_INPUT, PLANNER_ERROR, UNSOLVED, ToolError
 
 PIGEONS = TEST_DATA / "pigeons-domain.pddl"

@@ -164,15 +164,16 @@ def problem(objects="a - pigeon h - hole", init="(free h)", goal="(and (placed a
         (problem(objects="a - pigeon 7h - hole"), "object '7h' is not a name"),
         ("(define (problem x) (:domain pigeons) (:objects a - pigeon) (:goal (and)))", "no (:init ...)"),
         (problem(init="free h"), "init atom 'free' is not an atom"),
-        (problem(init="(not (free h))"), "init atom '(not (free h))' is not an atom"),
-        (problem(init="(= (total-cost) 0)"), "init atom '(= (total-cost) 0)' is not an atom"),
+        (problem(init="(not (free h))"), "the init uses '(not (free h))'"),
+        (problem(init="(= (total-cost) a)"), "the init uses '(= (total-cost) a)'"),
+        (problem(init="(at 5 (free h))"), "the init uses '(at 5 (free h))'"),
         (problem(init="()"), "init atom '()' is not an atom"),
         (problem(goal="(and (placed ?a))"), "goal atom '(placed ?a)' is not an atom"),
         (problem(goal="(placed a) (placed b)"), "(:goal ...) takes one formula, got 2"),
-        (problem(goal="(and (not (placed a)))"), "unsupported goal"),
-        (problem(goal="(or (placed a))"), "unsupported goal"),
-        (problem(goal="(and (= a a))"), "unsupported goal"),
-        (problem(goal="placed"), "unsupported goal"),
+        (problem(goal="(and (not (or (placed a))))"), "the goal uses 'not'"),
+        (problem(goal="(or (placed a))"), "the goal uses 'or'"),
+        (problem(goal="(and (= a a))"), "the goal uses '='"),
+        (problem(goal="placed"), "goal 'placed' is not a formula"),
     ],
 )
 def test_malformed_problems_are_one_line_bad_input(text, words):
@@ -246,3 +247,16 @@ def test_restricted_published_task_is_accepted_by_fast_downward(domain, split):
     result = plan(task.domain.path, sub.to_pddl(), 20)
     # Pruned to its goal objects, the task usually loses what it needs: FD must still parse it.
     assert result.status in ("solved", "unsolvable"), result.message
+
+
+def test_costs_metric_and_negative_goals_are_read_restricted_and_written_back():
+    text = problem(init="(= (total-cost) 0) (= (dist a h) 7)", goal="(and (placed a) (not (free h)))",
+                   extra=" (:metric minimize (total-cost))")
+    task = parse_task(text, load_domain(PIGEONS), "p.pddl")
+    assert task.numeric == ((("total-cost",), "0"), (("dist", "a", "h"), "7"))
+    assert task.metric == ("minimize", ("total-cost",))
+    assert task.negative_goal == (("free", "h"),) and "h" in task.goal_objects()
+    sub = task.restrict(set())
+    assert sub.numeric == task.numeric  # a and h are goal objects: kept, and their values with them
+    written = parse_task(task.to_pddl(), load_domain(PIGEONS), "w.pddl")
+    assert (written.numeric, written.negative_goal, written.metric) == (task.numeric, task.negative_goal, task.metric)

@@ -8,7 +8,7 @@ import pytest
 from click.testing import CliRunner
 
 from conftest import TEST_DATA, published_problems, requires_shared, run_tool
-from generators import mazenamo
+from iflax_tools.generators import mazenamo
 from iflax_tools.exitcodes import BAD_INPUT
 from iflax_tools.pddl_task import load_task
 from iflax_tools.render import ASCII_ROBOT, board_of

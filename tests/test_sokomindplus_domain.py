@@ -58,7 +58,7 @@ def test_comp_pairs_boxes_and_their_cells():
     from iflax_tools.pddl_task import parse_task
     from iflax_tools.rules import comp
 
-    from generators.sokomindplus import make_problem, layout
+    from iflax_tools.generators.sokomindplus import make_problem, layout
 
     task = parse_task(make_problem(3, {"size": 6}), load_domain(OURS))
     grid = layout(3, {"size": 6})

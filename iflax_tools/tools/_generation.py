@@ -51,7 +51,7 @@ def generation_options(problem_files: str, level_basis: str, clock: bool = False
 
 def check_level(level: str) -> None:
     """Return None when ``level`` is a level name, 'any' or 'all'; else raise a ToolError (BAD_INPUT)."""
-    from generators import common
+    from iflax_tools.generators import common
 
     choices = common.LEVELS + (common.ANY, common.ALL)
     if level not in choices:
@@ -60,7 +60,7 @@ def check_level(level: str) -> None:
 
 def size_bands(table: dict, size: int, level: str):
     """Return the level bands of ``size`` from ``table`` (None if it has none, allowed only with 'any')."""
-    from generators import common
+    from iflax_tools.generators import common
 
     check_level(level)
     bands = table.get(size)
@@ -78,7 +78,7 @@ def run_generation(make_instance, domain_path, domain_name: str, *, options: dic
     print one problem when there is no ``out_dir``; returns None. ``any_time_limit`` (seconds, before
     ``time_scale``) is the check of --level any when there are no bands; with bands, their last edge.
     ``cluster``: an address (--cluster) whose Ray cluster plans the draws."""
-    from generators import common
+    from iflax_tools.generators import common
 
     from .. import cluster as cluster_mod
 
@@ -103,7 +103,7 @@ def run_generation(make_instance, domain_path, domain_name: str, *, options: dic
 
 
 def grid_generator(name: str, module_name: str, doc: str, level_basis: str):
-    """Return the click command of a square-grid generator over ``generators.<module_name>`` (which has
+    """Return the click command of a square-grid generator over ``iflax_tools.generators.<module_name>`` (which has
     check_size, LEVEL_BANDS, make_instance(size, seed), DOMAIN_PATH, DOMAIN_NAME, min_plan_length, ANY_TIME_LIMIT)."""
 
     @click.command(name=name, help=doc)
@@ -112,7 +112,7 @@ def grid_generator(name: str, module_name: str, doc: str, level_basis: str):
     @version_option
     @tool
     def main(size, level, **options):
-        module = importlib.import_module(f"generators.{module_name}")
+        module = importlib.import_module(f"iflax_tools.generators.{module_name}")
         module.check_size(size)
         run_generation(
             functools.partial(module.make_instance, size), module.DOMAIN_PATH, module.DOMAIN_NAME,

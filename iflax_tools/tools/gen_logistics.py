@@ -18,7 +18,7 @@ from ._generation import generation_options, run_generation
 @tool
 def main(preset, level, count, seed, jobs, cluster, time_scale, no_check, max_attempts, draws, out_dir):
     """Generate LogisticsPlus problems with the published benchmark's layout, by preset and level."""
-    from generators import logisticsplus
+    from iflax_tools.generators import logisticsplus
 
     if preset not in logisticsplus.PRESETS:
         raise ToolError(f"unknown preset '{preset}' (choose from {', '.join(logisticsplus.PRESETS)})", BAD_INPUT)

@@ -18,7 +18,7 @@ ANY_TIME_LIMIT = 60.0  # seconds, for --level any on a size without bands
 @tool
 def main(size, level, count, seed, jobs, cluster, time_scale, no_check, max_attempts, draws, out_dir):
     """Generate SokoMindPlus problems with the published benchmark's distribution and levels."""
-    from generators import sokomindplus
+    from iflax_tools.generators import sokomindplus
 
     if size < sokomindplus.MIN_SIZE:
         raise ToolError(f"--size must be >= {sokomindplus.MIN_SIZE}", BAD_INPUT)

@@ -7,7 +7,7 @@ import click
 from .. import cluster as cluster_mod, exitcodes, stream
 from ..cli import (batch_options, budget_option, check_jobs, domain_option, emit, engine_option, output_option, tool,
                    version_option, write_json)
-from ..pddl_task import load_task, read_text
+from ..pddl_task import problem_source, read_text
 from ..fd_output import ALIAS, check_alias, format_plan
 from ..planner import plan
 from ..validator import validate
@@ -48,9 +48,9 @@ def main(problems, domain, budget, report, alias, memory_limit, out_dir, plan_di
     if out_dir is None:
         if len(problems) > 1 or plan_dir:
             raise exitcodes.ToolError("many problems and --plan-dir go with --out-dir DIR", exitcodes.BAD_INPUT)
-        info = plan_problem(load_task(problems[0], domain), options)
+        info = plan_problem(problem_source(problems[0], domain), options)
         if info["status"] == "solved":
-            emit(format_plan(info["plan"]), output)
+            emit(format_plan(info["plan"], info.get("cost")), output)
         write_json(info, report)
         if info["status"] != "solved":
             raise exitcodes.ToolError(f"{info['status']}: {info.get('message') or problems[0]}",
@@ -63,7 +63,7 @@ def main(problems, domain, budget, report, alias, memory_limit, out_dir, plan_di
     if plan_dir:
         Path(plan_dir).mkdir(parents=True, exist_ok=True)
     with cluster_mod.connected(cluster, jobs) as where:
-        code = batch.run(lambda rec: plan_problem(load_task(rec["problem"], domain), options),
+        code = batch.run(lambda rec: plan_problem(problem_source(rec["problem"], domain), options),
                          lambda rec, info: land(rec, info, out_dir, plan_dir, batch.log_each),
                          lambda rec: ship(rec, domain, options), where)
     if code != exitcodes.OK:
@@ -72,17 +72,17 @@ def main(problems, domain, budget, report, alias, memory_limit, out_dir, plan_di
         click.echo(f"plan: {batch.summary()}", err=True)
 
 
-def plan_problem(task, options: dict) -> dict:
-    """Return the report of planning ``task`` whole (with "plan" when solved and valid on it)."""
-    source = task.path if task.path != "-" else task.to_pddl()
-    result = plan(task.domain.path, source, options["budget"], options["memory_limit"],
+def plan_problem(source, options: dict) -> dict:
+    """Return the report of planning a problem (a `pddl_task.Source`: its files go to FD and VAL untouched)
+    whole, with "plan" when solved and valid on it."""
+    result = plan(source.domain_path, source.for_planner(), options["budget"], options["memory_limit"],
                   engine=options["engine"], alias=options["alias"])
     method = "lama" if options["alias"] == ALIAS else options["alias"]
     info = {"format": "iflax-plan-report", "version": 1, "method": method, "stage": "full",
-            "problem": task.path, "domain": task.domain.path, "host": cluster_mod.host(), **result.to_json()}
+            "problem": source.path, "domain": source.domain_path, "host": cluster_mod.host(), **result.to_json()}
     info["plan_length"] = len(result.plan)
     if result.solved:
-        verdict = validate(task.domain.path, source, result.plan)
+        verdict = validate(source.domain_path, source.for_planner(), result.plan)
         info["valid"] = verdict.valid
         if not verdict.valid:
             info["status"], info["message"] = "invalid", verdict.reason
@@ -91,8 +91,8 @@ def plan_problem(task, options: dict) -> dict:
 
 def ship(rec: dict, domain, options: dict) -> tuple:
     """Return (fn, args): `plan_problem` of one problem as a call for a worker, the files' texts in it."""
-    task = load_task(rec["problem"], domain)  # bad input is refused here, before anything is sent
-    return plan_shipped, ((task.path, read_text(task.path), task.domain.path, read_text(task.domain.path)), options)
+    source = problem_source(rec["problem"], domain)  # bad input is refused here, before anything is sent
+    return plan_shipped, ((source.path, source.text, source.domain_path, read_text(source.domain_path)), options)
 
 
 def plan_shipped(files: tuple, options: dict) -> dict:
@@ -100,7 +100,7 @@ def plan_shipped(files: tuple, options: dict) -> dict:
     domain path and text), naming the original paths."""
     problem_path, problem_text, domain_path, domain_text = files
     local = cluster_mod.received(Path(problem_path).name, problem_text)
-    info = plan_problem(load_task(local, cluster_mod.received("domain.pddl", domain_text)), options)
+    info = plan_problem(problem_source(local, cluster_mod.received("domain.pddl", domain_text)), options)
     return {**info, "problem": problem_path, "domain": domain_path}
 
 

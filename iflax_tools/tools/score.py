@@ -9,12 +9,13 @@ from pathlib import Path
 
 import click
 
-from ..cli import atomic_write, emit, output_option, read_records, tool, version_option
+from ..cli import atomic_write, emit, output_option, read_records, tool, torch_model, version_option
 from ..exitcodes import BAD_INPUT, MODEL_ERROR, ToolError
 from ..graph import check_graph, dumps, vocabulary
-from ..pddl_task import PACKAGE_ROOT, domains_dir_for, load_domain
+from ..files import shipped_dir
+from ..pddl_task import domains_dir_for, load_domain
 
-MODELS_DIR = PACKAGE_ROOT / "data" / "models"
+MODELS_DIR = shipped_dir("models")
 
 # Set before numpy loads: OpenBLAS otherwise starts a thread per core, which made a one-record call 0.24 s
 # instead of 0.14 s on two shared cores, and buys nothing on our small matrices.
@@ -62,9 +63,7 @@ def main(graphs, model_path, init, domain, hidden, steps, seed, device, each_dir
         if not domain or not output:
             raise ToolError("--init needs --domain NAME and -o MODEL", BAD_INPUT)
         dom = load_domain(resolve_domain(domain))
-        from ..model import init_model
-
-        init_model(dom.name, vocabulary(dom), hidden, steps, seed).save(output)
+        torch_model("score --init").init_model(dom.name, vocabulary(dom), hidden, steps, seed).save(output)
         return
     records = read_records(graphs)
     for n, rec in enumerate(records, 1):
@@ -82,9 +81,8 @@ def main(graphs, model_path, init, domain, hidden, steps, seed, device, each_dir
     inputs, mapping = for_model(records, model)  # another domain's records, through its declared mapping
     model_file.check_records(model, inputs, str(graphs))
     if device == "cuda":
-        from ..model import Model, pick_device
-
-        scores = Model.from_file(model).score(inputs, pick_device(device))
+        torch = torch_model("score --device cuda")
+        scores = torch.Model.from_file(model).score(inputs, torch.pick_device(device))
     else:
         from ..inference import score_records
 

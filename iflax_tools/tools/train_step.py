@@ -5,7 +5,7 @@ from pathlib import Path
 
 import click
 
-from ..cli import read_records, tool, write_json, version_option
+from ..cli import read_records, tool, torch_model, version_option, write_json
 from ..exitcodes import BAD_INPUT, ToolError
 from ..graph import FORMAT as GRAPH_FORMAT, check_graph
 from ..labels import FORMAT as LABEL_FORMAT, check_label
@@ -65,14 +65,14 @@ def main(files, model_path, output, lr, epochs, batch, pos_weight, seed, clip_no
         sys.stderr.write(f"train-step: skipped {lone_graphs} graph(s) without a label, "
                          f"{lone_labels} label(s) without a graph\n")
     from ..labels import align_mask
-    from ..model import load_model, pick_device, train
     from ..model_file import check_records
 
-    model = load_model(model_path)
+    torch = torch_model("train-step")
+    model = torch.load_model(model_path)
     check_records(model, [g for g, _ in pairs], "input")
     examples = [(g, align_mask(g, lab)) for g, lab in pairs]
-    result = train(model, examples, lr=lr, epochs=epochs, batch=batch, pos_weight=pos_weight,
-                   seed=seed, device=pick_device(device), clip_norm=clip_norm)
+    result = torch.train(model, examples, lr=lr, epochs=epochs, batch=batch, pos_weight=pos_weight,
+                         seed=seed, device=torch.pick_device(device), clip_norm=clip_norm)
     result["skipped_graphs"], result["skipped_labels"] = lone_graphs, lone_labels
     model.save(output)
     write_json(result, metrics)

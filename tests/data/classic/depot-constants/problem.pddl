@@ -1,0 +1,6 @@
+(define (problem depot-constants-2)
+  (:domain depot-constants)
+  (:objects town farm - place van - truck box1 box2 - parcel)
+  (:init (at van depot) (at box1 town) (at box2 farm)
+         (road depot town) (road town depot) (road town farm) (road farm town))
+  (:goal (and (at box1 depot) (at box2 depot))))

@@ -1,0 +1,7 @@
+(define (problem gripper-costs-4)
+  (:domain gripper-costs)
+  (:objects rooma roomb - room ball1 ball2 ball3 ball4 - ball left right - gripper)
+  (:init (= (total-cost) 0) (at-robby rooma) (free left) (free right)
+         (at ball1 rooma) (at ball2 rooma) (at ball3 rooma) (at ball4 rooma))
+  (:goal (and (at ball1 roomb) (at ball2 roomb) (at ball3 roomb) (at ball4 roomb)))
+  (:metric minimize (total-cost)))
