@@ -47,6 +47,32 @@ def driver_aliases() -> dict:
     return {k: tuple(v) for k, v in importlib.import_module(f"{name}.aliases").ALIASES.items()}
 
 
+@dataclass(frozen=True)
+class Configuration:
+    """What Fast Downward runs: a driver alias (lama-first unless told), or a search configuration of one's own
+    (``search``, e.g. "astar(lmcut())"), and options for the translator (``translate``)."""
+
+    alias: str = ALIAS
+    search: str | None = None
+    translate: tuple = ()
+
+    def search_args(self) -> tuple:
+        """Return the search binary's arguments: the alias's from the driver's table, or --search SEARCH."""
+        return ("--search", self.search) if self.search else driver_aliases()[self.alias]
+
+    def driver_args(self, domain: str, problem: str) -> list:
+        """Return the same configuration, with the input files, as arguments of the fast-downward.py driver."""
+        out = ([] if self.search else ["--alias", self.alias]) + [domain, problem]
+        out += ["--translate-options", *self.translate] if self.translate else []
+        return out + (["--search-options", "--search", self.search] if self.search else [])
+
+    def describe(self) -> dict:
+        """Return the configuration as report fields: alias (None with a search of one's own), search,
+        translate_options."""
+        return {"alias": None if self.search else self.alias, "search": self.search,
+                "translate_options": list(self.translate)}
+
+
 def check_alias(alias: str) -> str:
     """Return ``alias`` when the installed driver has it; a ToolError naming the ones it has otherwise."""
     known = driver_aliases()

@@ -20,7 +20,8 @@ from pathlib import Path
 from . import warm_engine
 from .exitcodes import ToolError
 from .fd_output import (  # noqa: F401 - re-exported: the planner's vocabulary for its callers
-    ALIAS, ERROR, FD_STATUS, MEMOUT, SIZE_PATTERNS, SOLVED, SPLIT, TIMEOUT, UNSOLVABLE, PlanResult, check_alias,
+    ALIAS, ERROR, FD_STATUS, MEMOUT, SIZE_PATTERNS, SOLVED, SPLIT, TIMEOUT, UNSOLVABLE, Configuration, PlanResult,
+    check_alias,
     driver_aliases, fast_downward_driver, format_plan, grounded_size, number, parse_plan, result_from_output,
     stopped_at_deadline,
 )
@@ -32,22 +33,25 @@ DEFAULT_ENGINE = os.environ.get("IFLAX_ENGINE", "warm")
 
 
 def plan(domain_path, problem, time_limit: float, memory_limit_mb: int | None = None,
-         engine: str | None = None, alias: str = ALIAS) -> PlanResult:
-    """Return the result of a driver alias (lama-first unless told) on a problem (path, PDDL text or Task)
-    within ``time_limit`` wall seconds."""
+         engine: str | None = None, alias: str = ALIAS, config: Configuration | None = None) -> PlanResult:
+    """Return the result of Fast Downward on a problem (path, PDDL text or Task) within ``time_limit`` wall
+    seconds: a driver alias (lama-first unless told), or ``config`` (an alias or a search of one's own)."""
     engine = engine or DEFAULT_ENGINE
-    check_alias(alias)
+    config = config or Configuration(alias)
+    if config.search is None:
+        check_alias(config.alias)
     if engine == "warm":
-        result = warm_engine.plan(domain_path, problem, time_limit, memory_limit_mb, alias)
+        result = warm_engine.plan(domain_path, problem, time_limit, memory_limit_mb, config)
     elif engine == "driver":
-        result = _plan_by_driver(domain_path, problem, time_limit, memory_limit_mb, alias)
+        result = _plan_by_driver(domain_path, problem, time_limit, memory_limit_mb, config)
     else:
         raise ToolError(f"unknown planner engine '{engine}' (one of {', '.join(ENGINES)})")
     result.engine = engine
     return result
 
 
-def _plan_by_driver(domain_path, problem, time_limit: float, memory_limit_mb: int | None, alias: str) -> PlanResult:
+def _plan_by_driver(domain_path, problem, time_limit: float, memory_limit_mb: int | None,
+                    config: Configuration) -> PlanResult:
     if time_limit <= 0:
         return PlanResult(TIMEOUT, message="no time left")
     if not isinstance(problem, (str, Path)):
@@ -63,7 +67,7 @@ def _plan_by_driver(domain_path, problem, time_limit: float, memory_limit_mb: in
         ]
         if memory_limit_mb:
             cmd += ["--overall-memory-limit", f"{memory_limit_mb}M"]
-        cmd += ["--alias", alias, os.path.abspath(str(domain_path)), problem_path]
+        cmd += config.driver_args(os.path.abspath(str(domain_path)), problem_path)
         code, out, elapsed = run_killable(cmd, time_limit, cwd=tmp)
         if code is None:
             return stopped_at_deadline(plan_file, elapsed, time_limit)

@@ -26,7 +26,7 @@ import time
 from pathlib import Path
 
 from . import processes, reachability
-from .fd_output import ALIAS, ERROR, MEMOUT, TIMEOUT, UNSOLVABLE, PlanResult, driver_aliases, grounded_size, \
+from .fd_output import ALIAS, ERROR, MEMOUT, TIMEOUT, UNSOLVABLE, Configuration, PlanResult, grounded_size, \
     result_from_output, stopped_at_deadline
 from .files import package_file, problem_file
 
@@ -40,7 +40,7 @@ def search_binary() -> str:
 
 def search_options(alias: str = ALIAS) -> tuple:
     """Return the search component's arguments for a driver alias, read from the driver's alias table."""
-    return driver_aliases()[alias]
+    return Configuration(alias).search_args()
 
 
 def _problem_lists(task) -> list:
@@ -65,7 +65,7 @@ def _lists(form):
     return form.lower() if isinstance(form, str) else [_lists(x) for x in form]
 
 
-def _translate_child(domain_path: str, problem, sas_file: str, log_file: str, conn: int) -> None:
+def _translate_child(domain_path: str, problem, sas_file: str, log_file: str, conn: int, options: tuple) -> None:
     """In the forked child: translate, write the SAS file, send one JSON verdict line, never return."""
     code = 0
     gc.freeze()  # the inherited heap (a whole tool, a test runner) is not the translator's: keep GC off it
@@ -75,7 +75,7 @@ def _translate_child(domain_path: str, problem, sas_file: str, log_file: str, co
         os.dup2(out, 1)
         os.dup2(out, 2)
         sys.stdout = sys.stderr = open(out, "w", closefd=False)  # even where sys.stdout was not fd 1 (pytest)
-        verdict = _translate(domain_path, problem, sas_file, log_file)
+        verdict = _translate(domain_path, problem, sas_file, log_file, options)
     except MemoryError:
         verdict = {"status": MEMOUT, "message": "the translator ran out of memory"}
     except BaseException as err:  # noqa: BLE001 - anything else is the translator's error, reported as such
@@ -91,13 +91,13 @@ class _Refuted(Exception):
     pass
 
 
-def _translate(domain_path: str, problem, sas_file: str, log_file: str) -> dict:
+def _translate(domain_path: str, problem, sas_file: str, log_file: str, translate_options: tuple = ()) -> dict:
     from fast_downward.translate import main as translator, normalize, options
     from fast_downward.translate.pddl_parser import parsing_functions
     from fast_downward.translate.pddl_parser.pddl_file import parse_pddl_file
 
     start = time.monotonic()
-    options.set_options([domain_path, "problem.pddl", "--sas-file", sas_file])
+    options.set_options([domain_path, "problem.pddl", "--sas-file", sas_file, *translate_options])
     if isinstance(problem, str):
         problem_lists = parse_pddl_file("problem", problem)
     else:
@@ -149,7 +149,7 @@ def _wait_translation(pid: int, conn: int, deadline: float) -> dict | None:
         return {"status": ERROR, "message": "the translator process died without a verdict"}
 
 
-def translate(domain_path: str, problem, sas_file: str, deadline: float) -> dict | None:
+def translate(domain_path: str, problem, sas_file: str, deadline: float, options: tuple = ()) -> dict | None:
     """Return the translation verdict of a problem (path, or Task) written to ``sas_file``; None on timeout.
 
     A verdict is {"status": "translated" | "unsolvable" | "memout" | "error", "translate_time", ...}."""
@@ -161,7 +161,7 @@ def translate(domain_path: str, problem, sas_file: str, deadline: float) -> dict
 
     def child():
         os.close(reader)
-        _translate_child(domain_path, problem, sas_file, log, writer)
+        _translate_child(domain_path, problem, sas_file, log, writer, options)
 
     pid = processes.fork(child)
     os.close(writer)
@@ -169,8 +169,9 @@ def translate(domain_path: str, problem, sas_file: str, deadline: float) -> dict
 
 
 def plan(domain_path, problem, time_limit: float, memory_limit_mb: int | None = None,
-         alias: str = ALIAS) -> PlanResult:
-    """Return the result of a driver alias on a problem (path, PDDL text or Task) within ``time_limit`` wall seconds."""
+         config: Configuration = Configuration()) -> PlanResult:
+    """Return the result of a configuration (an alias, or a search of one's own) on a problem (path, PDDL text or
+    Task) within ``time_limit`` wall seconds."""
     start = time.monotonic()
     if time_limit <= 0:
         return PlanResult(TIMEOUT, message="no time left")
@@ -184,7 +185,7 @@ def plan(domain_path, problem, time_limit: float, memory_limit_mb: int | None = 
                               message="the goal is unreachable in the delete relaxation")
         sas_file = os.path.join(tmp, "output.sas")
         try:
-            verdict = translate(domain_path, problem, sas_file, deadline)
+            verdict = translate(domain_path, problem, sas_file, deadline, config.translate)
         except OSError as err:
             return PlanResult(ERROR, wall_time=time.monotonic() - start, message=f"cannot translate: {err}")
         if verdict is None:
@@ -197,12 +198,12 @@ def plan(domain_path, problem, time_limit: float, memory_limit_mb: int | None = 
                               fd_exit_code=10 if verdict["status"] == UNSOLVABLE else None,
                               message=verdict.get("message", ""), proof=verdict.get("proof"),
                               **verdict.get("size", {}))
-        return _search(tmp, sas_file, deadline, start, verdict, time_limit, memory_limit_mb, alias)
+        return _search(tmp, sas_file, deadline, start, verdict, time_limit, memory_limit_mb, config)
 
 
-def _search(tmp, sas_file, deadline, start, verdict, time_limit, memory_limit_mb, alias) -> PlanResult:
+def _search(tmp, sas_file, deadline, start, verdict, time_limit, memory_limit_mb, config) -> PlanResult:
     plan_file = os.path.join(tmp, "sas_plan")
-    cmd = [search_binary(), *search_options(alias), "--internal-plan-file", plan_file]
+    cmd = [search_binary(), *config.search_args(), "--internal-plan-file", plan_file]
     cpu_backstop = max(1, math.ceil(time_limit) + 1)  # the wall deadline rules; this only guards a lost parent
 
     def limits():

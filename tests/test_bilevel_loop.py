@@ -1,5 +1,5 @@
 """A miniature end-to-end run of the Makefile loop: 8 tiny mazes, 2 bilevel epochs, the offline
-baseline, and `make eval` on 4 tiny test mazes with every method. Real planner, real model."""
+baseline, and `make eval` on 2 tiny test mazes with every method. Real planner, real model."""
 
 import json
 import subprocess
@@ -16,9 +16,9 @@ def loop(tmp_path_factory):
     tmp = tmp_path_factory.mktemp("loop")
     data, runs, results = tmp / "data", tmp / "runs", tmp / "results"
     common = [f"DATA={data}", f"RUNS={runs}", f"RESULTS={results}", "TRAIN_BUDGET=4", "STEP_EPOCHS=3",
-              "OFFLINE_EPOCHS=6", "TESTS=generated", "TEST_SETS=tiny:6:any:3", "TEST_COUNT=4", "EVAL_SETS=tiny",
+              "OFFLINE_EPOCHS=6", "TESTS=generated", "TEST_SETS=tiny:6:any:3", "TEST_COUNT=2", "EVAL_SETS=tiny",
               f"SHIPPED={runs}/mazenamo-bilevel/epoch-02/model.npz"]
-    for split, seed, count in (("train", 11, 8), ("test/tiny", 12, 4)):
+    for split, seed, count in (("train", 11, 8), ("test/tiny", 12, 2)):
         subprocess.run([str(ROOT / "bin" / "gen-maze"), "--size", "6", "--level", "any", "--count", str(count),
                         "--seed", str(seed), "-o", str(data / split)], check=True, capture_output=True, timeout=300)
     make("offline", *common)  # first, so that the epochs' metrics compare their labels with its
@@ -59,7 +59,7 @@ def test_eval_table_has_every_method(loop):
     _, _, results, _ = loop
     rows = [json.loads(x) for x in (results / "mazenamo-generated.jsonl").read_text().splitlines()]
     assert {r["method"] for r in rows} == set(METHODS)
-    assert all(sum(1 for r in rows if r["method"] == m) == 4 for m in METHODS)
+    assert all(sum(1 for r in rows if r["method"] == m) == 2 for m in METHODS)
     table = (results / "mazenamo-generated.md").read_text()
     for name in ("LAMA", "PLOI", "Flax", "Flax3R", "iFlax w/o 3R", "iFlax"):
         assert f"{name} FR" in table

@@ -133,3 +133,17 @@ def test_many_problems_into_a_folder_resume_and_give_the_worst_code(tmp_path):
 def test_many_problems_or_a_plan_dir_need_an_out_dir(extra):
     res = invoke("--domain", PIGEONS, TEST_DATA / "pigeons-3.pddl", TEST_DATA / "pigeons-3.pddl", *extra)
     assert res.exit_code == exitcodes.BAD_INPUT and "--out-dir" in res.stderr and res.stdout == ""
+
+
+@pytest.mark.parametrize("engine", ["warm", "driver"])
+def test_a_search_and_translator_options_of_ones_own_run_and_the_report_says_what_ran(engine, tmp_path):
+    res = run_tool("plan", "--domain", PIGEONS, TEST_DATA / "pigeons-3.pddl", "--search", "astar(lmcut())",
+                   "--translate-options", "--invariant-generation-max-candidates 10", "--engine", engine,
+                   "--report", tmp_path / "r.json")
+    assert res.returncode == 0, res.stderr
+    report = json.loads((tmp_path / "r.json").read_text())
+    assert report["method"] == "search" and report["search"] == "astar(lmcut())" and report["alias"] is None
+    assert report["translate_options"] == ["--invariant-generation-max-candidates", "10"] and report["valid"]
+    bad = run_tool("plan", "--domain", PIGEONS, TEST_DATA / "pigeons-3.pddl", "--search", "astar(nosuch())",
+                   "--engine", engine)
+    assert bad.returncode == exitcodes.PLANNER_ERROR and len(bad.stderr.strip().splitlines()) <= 2

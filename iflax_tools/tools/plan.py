@@ -1,5 +1,6 @@
 """`plan`: the full-problem Fast Downward baseline, validated on the problem it solved."""
 
+import shlex
 from pathlib import Path
 
 import click
@@ -8,7 +9,7 @@ from .. import cluster as cluster_mod, exitcodes, stream
 from ..cli import (batch_options, budget_option, check_jobs, domain_option, emit, engine_option, output_option, tool,
                    version_option, write_json)
 from ..pddl_task import problem_source, read_text
-from ..fd_output import ALIAS, check_alias, format_plan
+from ..fd_output import ALIAS, Configuration, check_alias, format_plan
 from ..planner import plan
 from ..validator import validate
 
@@ -30,21 +31,30 @@ STATUS_EXIT = {
 @click.option("--alias", default=ALIAS, show_default=True,
               help="Fast Downward configuration: any alias of the installed driver (its --show-aliases), e.g. "
                    "seq-opt-lmcut for optimal A* with LM-cut.")
+@click.option("--search", default=None, metavar="CONFIG",
+              help="A search configuration of your own instead of --alias, as Fast Downward's --search takes it, "
+                   "e.g. 'astar(lmcut())'.")
+@click.option("--translate-options", default=None, metavar="OPTIONS",
+              help="Options for Fast Downward's translator, as one string, e.g. '--invariant-generation-max-time 5'.")
 @click.option("--memory-limit", type=int, default=None, help="Planner memory limit in MiB (default: none).")
 @batch_options("PROBLEM")
 @engine_option
 @output_option
 @version_option
 @tool
-def main(problems, domain, budget, report, alias, memory_limit, out_dir, plan_dir, jobs, cluster, quiet, engine,
-         output):
+def main(problems, domain, budget, report, alias, search, translate_options, memory_limit, out_dir, plan_dir, jobs,
+         cluster, quiet, engine, output):
     """Plan PROBLEM ('-' for stdin) with lama-first (or --alias) on the full problem; plan on stdout.
     Many PROBLEMS go with --out-dir DIR; the exit code is then 0 when all are solved, else the first failure's."""
     if budget <= 0 or (memory_limit is not None and memory_limit <= 0):
         raise exitcodes.ToolError("--budget and --memory-limit must be > 0", exitcodes.BAD_INPUT)
     check_jobs(jobs)
-    check_alias(alias)
-    options = {"budget": budget, "alias": alias, "memory_limit": memory_limit, "engine": engine}
+    if search is None:
+        check_alias(alias)
+    elif alias != ALIAS:
+        raise exitcodes.ToolError("--search replaces --alias: give one of them", exitcodes.BAD_INPUT)
+    config = Configuration(alias, search, tuple(shlex.split(translate_options or "")))
+    options = {"budget": budget, "config": config, "memory_limit": memory_limit, "engine": engine}
     if out_dir is None:
         if len(problems) > 1 or plan_dir:
             raise exitcodes.ToolError("many problems and --plan-dir go with --out-dir DIR", exitcodes.BAD_INPUT)
@@ -75,10 +85,11 @@ def main(problems, domain, budget, report, alias, memory_limit, out_dir, plan_di
 def plan_problem(source, options: dict) -> dict:
     """Return the report of planning a problem (a `pddl_task.Source`: its files go to FD and VAL untouched)
     whole, with "plan" when solved and valid on it."""
+    config = options["config"]
     result = plan(source.domain_path, source.for_planner(), options["budget"], options["memory_limit"],
-                  engine=options["engine"], alias=options["alias"])
-    method = "lama" if options["alias"] == ALIAS else options["alias"]
-    info = {"format": "iflax-plan-report", "version": 1, "method": method, "stage": "full",
+                  engine=options["engine"], config=config)
+    method = "search" if config.search else ("lama" if config.alias == ALIAS else config.alias)
+    info = {"format": "iflax-plan-report", "version": 1, "method": method, "stage": "full", **config.describe(),
             "problem": source.path, "domain": source.domain_path, "host": cluster_mod.host(), **result.to_json()}
     info["plan_length"] = len(result.plan)
     if result.solved:
