@@ -38,6 +38,7 @@ class Attempt:
     proof: str | None = None  # how an unsolvable verdict was reached (planner.PlanResult.proof)
     start: float | None = None  # seconds from the run's start (Context.t0) to the call's start
     split: dict = field(default_factory=dict)  # planner.PlanResult.split(): translate/search time, grounded size
+    cost: str | None = None  # the plan file's cost trailer (planner.PlanResult.cost) when solved
 
     @property
     def solved(self) -> bool:
@@ -91,7 +92,7 @@ class Context:
                 status, message = "invalid", verdict.reason
         out = Attempt(branch, len(names), status, round(time.monotonic() - start, 3), result.evaluated, q,
                       result.plan if status == "solved" else [], names, message, result.proof,
-                      round(start - self.t0, 3), result.split())
+                      round(start - self.t0, 3), result.split(), result.cost if status == "solved" else None)
         if self.on_call:
             self.on_call(out)
         return out
@@ -112,6 +113,7 @@ class Outcome:
     n: int = 0
     previous_planned: bool = False  # whether O_{n-1} was already planned (so Rollback need not retry it)
     trace: list = field(default_factory=list)  # one dict per step: n, q, n_objects, status, time
+    cost: str | None = None  # the winning call's cost trailer (Attempt.cost)
 
     @property
     def solved(self) -> bool:
@@ -167,7 +169,7 @@ def iterative_expansion(ctx: Context, base, deadline: float, q_max: float = Q_MA
         a = ctx.attempt(objs, deadline, branch, q, capped=n < len(steps) - 1)  # the last (largest) set: no cap
         trace.append({"n": n, "q": round(q, 6), "n_objects": a.n_objects, "status": a.status, "time": a.time})
         if a.solved:
-            return Outcome("solved", branch, a.plan, a.objects, a.evaluated, q=q, n=n, trace=trace)
+            return Outcome("solved", branch, a.plan, a.objects, a.evaluated, q=q, n=n, trace=trace, cost=a.cost)
         if a.status in STUCK:
             return Outcome("stuck", branch, current=_names(objs), previous=_names(previous), q=q, n=n,
                            previous_planned=previous_planned, trace=trace)
@@ -191,7 +193,7 @@ def incremental_expansion(ctx: Context, start, deadline: float, try_start: bool 
         a = ctx.attempt(current, deadline, branch, ctx.score(obj) if obj else None, capped=n < len(queue) - 1)
         trace.append({"n": n, "added": obj, "n_objects": a.n_objects, "status": a.status, "time": a.time})
         if a.solved:
-            return Outcome("solved", branch, a.plan, a.objects, a.evaluated, n=n, trace=trace)
+            return Outcome("solved", branch, a.plan, a.objects, a.evaluated, n=n, trace=trace, cost=a.cost)
         if a.status in STUCK:
             return Outcome("stuck", branch, current=_names(current), n=n, trace=trace)
     return Outcome("unsolvable" if trace and trace[-1]["status"] == "unsolvable" else "exhausted", branch,

@@ -92,6 +92,7 @@ class Result:
     unsolvable: bool = False
     branches: dict = field(default_factory=dict)
     stuck: dict | None = None
+    cost: str | None = None  # the winning call's cost trailer, as FD wrote it
 
     @classmethod
     def of(cls, found, stage: str, branches=None, stuck=None) -> "Result":
@@ -101,7 +102,8 @@ class Result:
         solved = get("status") == "solved"
         if not solved:
             return cls(unsolvable=get("status") == "unsolvable", branches=branches or {}, stuck=stuck)
-        return cls(True, stage, get("plan"), get("objects"), get("evaluated"), False, branches or {}, stuck)
+        return cls(True, stage, get("plan"), get("objects"), get("evaluated"), False, branches or {}, stuck,
+                   get("cost"))
 
 
 def run(task: Task, scores: dict | None, settings: Settings, log=None) -> dict:
@@ -205,7 +207,7 @@ def _repair(ctx: Context, stuck: Outcome, sketch: list, settings: Settings, dead
     objs = rules_mod.comp(ctx.task, set(stuck.current) | set(sketch), ctx.rules)
     a = ctx.attempt(objs, deadline, "repair")
     status = "solved" if a.solved else ("stuck" if a.status in ("timeout", "memout") else a.status)
-    return Outcome(status, "repair", a.plan, a.objects, a.evaluated)
+    return Outcome(status, "repair", a.plan, a.objects, a.evaluated, cost=a.cost)
 
 
 def _restart(ctx: Context, stuck: Outcome, sketch: list, settings: Settings, deadline: float) -> Outcome:
@@ -365,7 +367,7 @@ def _report(task: Task, ctx: Context, method: str, settings: Settings, result: R
     report = {
         "format": "iflax-plan-report", "version": 1,
         "status": status, "stage": result.stage, "method": method,
-        "plan": result.plan, "plan_length": len(result.plan),
+        "plan": result.plan, "plan_length": len(result.plan), "cost": result.cost,
         "valid": True if solved else None,
         "problem": task.path, "domain": task.domain.path,
         "objects": objects, "n_objects": len(objects), "n_all_objects": n_all,

@@ -58,6 +58,8 @@ def test_the_pruned_pipeline_plans_them_with_an_untrained_model(name, tmp_path):
                          env={"PATH": f"{TEST_DATA.parent.parent / 'bin'}:/usr/bin:/bin"})
     assert res.returncode == 0, res.stderr
     assert run_tool("validate", "--domain", domain, problem, tmp_path / "plan.txt").returncode == 0
+    if name == "gripper-costs":  # the sub-task's plan has the full task's costs: FD's own cost line says so
+        assert "(general cost)" in (tmp_path / "plan.txt").read_text().splitlines()[-1]
 
 
 def test_a_construct_the_pruned_pipeline_cannot_read_is_named_in_one_line(tmp_path):

@@ -43,7 +43,7 @@ def main(record, domain, budget, q_max, gamma, call_cap, engine, output):
                   call_cap=cap_seconds(call_cap, budget))
     outcome = iterative_expansion(ctx, scored.task.goal_objects(), start + budget, q_max, gamma)
     if outcome.solved:
-        emit(format_plan(outcome.plan), output)
+        emit(format_plan(outcome.plan, outcome.cost), output)
         return
     state = {"format": "iflax-expansion-state", "version": 1, "problem": scored.task.path,
              "domain": scored.task.domain.path, **outcome.to_json(), "calls": [c.record() for c in calls],

@@ -78,7 +78,7 @@ def main(records, domain, method, budget, t1, t2, t1_share, early_relax, call_ca
         if not is_record(text) or lines == 1:
             info, code, problem = plan_one(from_text(text, records, domain), settings, started, log)
             if info["status"] == "solved":
-                emit(format_plan(info["plan"]), output)
+                emit(format_plan(info["plan"], info.get("cost")), output)
             if clock_start is not None:
                 info["end_to_end_time"] = round(time.time() - clock_start - info.get("ssp_time", 0.0), 3)
             if report:
