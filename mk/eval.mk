@@ -122,11 +122,15 @@ speed-ratio:
 	$(PY) bench/speed_ratio.py $(RESULTS)/$(DOMAIN)-speed.jsonl data/paper/results.jsonl > $(RESULTS)/$(DOMAIN)-speed.md.tmp
 	mv $(RESULTS)/$(DOMAIN)-speed.md.tmp $(RESULTS)/$(DOMAIN)-speed.md && cat $(RESULTS)/$(DOMAIN)-speed.md
 
-# --- validation curves: Flax3R (offline checkpoints) vs iFlax (bilevel epochs) on the validation set, each
+# --- validation curves: Flax3R (offline checkpoints) vs iFlax (bilevel epochs) on a validation set, each
 # checkpoint's scores planned as one batch (VAL_BUDGET per problem); a checkpoint with a summary is not re-run.
-VAL := $(RUNS)/$(DOMAIN)-val
+# VAL_FILES: the validation problems (default: the generated validation set); VAL_EPOCHS: which epochs (default
+# every one). Several seeds: run it per seed (RUN, OFFLINE, VAL), then `curves LABEL=DIR1,DIR2,...` pools them.
+VAL ?= $(RUNS)/$(DOMAIN)-val
+VAL_FILES ?= $(sort $(wildcard $(DATA)/val/*.pddl))
+VAL_EPOCHS ?= $(shell seq -f %02g 1 $(EPOCHS))
 curves: $(VAL)/graphs.jsonl
-	@for i in $$(seq 1 $(EPOCHS)); do e=$$(printf %02d $$i); \
+	@for e in $(VAL_EPOCHS); do \
 	  for kind in bilevel offline; do \
 	    if [ $$kind = bilevel ]; then m=$(RUN)/epoch-$$e/model.npz; else m=$(OFFLINE)/ckpt-$$e.npz; fi; \
 	    d=$(VAL)/$$kind/epoch-$$e; [ -f $$m ] && [ ! -f $$d/summary.json ] || continue; mkdir -p $$d; \
@@ -135,6 +139,6 @@ curves: $(VAL)/graphs.jsonl
 	    epoch-metrics --reports $$d/reports --budget $(call scaled,$(VAL_BUDGET)) -o $$d/summary.json; done; done
 	curves "iFlax (bilevel)=$(VAL)/bilevel" "Flax3R (offline)=$(VAL)/offline" -o $(RESULTS)/$(DOMAIN)-curves.svg
 
-$(VAL)/graphs.jsonl: $(DATA)/val/manifest.json
+$(VAL)/graphs.jsonl: | $(VAL_FILES)
 	@mkdir -p $(@D)
-	pddl2graph $(sort $(wildcard $(DATA)/val/*.pddl)) -o $@
+	pddl2graph $(VAL_FILES) -o $@

@@ -212,3 +212,21 @@ def test_tables_set_the_papers_numbers_beside_ours(tmp_path):
     # ours: LAMA fails both (WPT 5.00), iFlax one (WPT (1 + 5) / 2); the paper: 0.250 / 4.27 and 0.035 / 1.04
     assert "| 10x10_hard | 1.000 / 0.250 | 5.00 / 4.27 | 0.500 / 0.035 | 3.00 / 1.04 |" in res.stdout
     assert "| *Average over these sets* (WPT as % of budget) | 1.000 / 0.250 | 100.0 % / 85.4 % |" in res.stdout
+
+
+def test_curves_pool_seeds_into_a_mean_line_with_a_band_and_a_table(tmp_path):
+    for seed, osr in (("s0", 0.2), ("s1", 0.4)):
+        for e in (1, 2):
+            d = tmp_path / seed / f"epoch-0{e}" / "reports"
+            d.mkdir(parents=True)
+            (d / "t0.json").write_text(json.dumps(report(osr=osr / e)))
+            res = CliRunner().invoke(epoch_cmd, ["--reports", str(d), "-o", str(d.parent / "summary.json")])
+            assert res.exit_code == 0, res.output
+    svg, table = tmp_path / "c.svg", tmp_path / "c.md"
+    res = CliRunner().invoke(curves_cmd, [f"bilevel={tmp_path / 's0'},{tmp_path / 's1'}", "-o", str(svg),
+                                          "--markdown", str(table)])
+    assert res.exit_code == 0, res.output
+    text = svg.read_text()
+    assert text.count("<polyline") == 3 and text.count("<polygon") == 3  # a mean line and a band per panel
+    rows = table.read_text().splitlines()
+    assert rows[2].startswith("| 1 |") and "0.300 (0.200–0.400)" in rows[2]  # epoch 1's OSR: mean (min–max)
