@@ -15,7 +15,7 @@ from importlib.util import find_spec
 import click
 
 from .exitcodes import BAD_INPUT, INTERNAL_ERROR, USAGE_ERROR, Interrupted, ToolError
-from .files import atomic_write  # also imported from here by the tools
+from .files import atomic_write, run_folder  # atomic_write: also imported from here by the tools
 from .pddl_task import read_text
 
 
@@ -40,7 +40,8 @@ def tool(fn):
             for signum in (signal.SIGTERM, signal.SIGINT):
                 previous[signum] = signal.signal(signum, _raise_interrupted)
         try:
-            return fn(*args, **kwargs)
+            with run_folder():
+                return fn(*args, **kwargs)
         except (Interrupted, KeyboardInterrupt) as err:
             signal.signal(signal.SIGINT, signal.SIG_IGN)  # a second Ctrl-C must not cut the message short
             signal.signal(signal.SIGTERM, signal.SIG_IGN)

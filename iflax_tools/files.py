@@ -2,13 +2,37 @@
 
 from __future__ import annotations
 
+import contextlib
 import os
+import shutil
 import tempfile
 from importlib import resources
 from importlib.util import find_spec
 from pathlib import Path
 
 from .exitcodes import PLANNER_ERROR, ToolError
+
+
+RUN_PREFIX = "iflax-run-"  # a tool run's temporary folder: iflax-run-<pid>-<random>
+
+
+@contextlib.contextmanager
+def run_folder():
+    """Put this process's temporary files (its planner calls', its branches' and children's) in one folder of its
+    own, removed when the block ends; yields the folder. A SIGKILL leaves the folder behind (nothing runs then),
+    so folders of runs whose process is gone (no /proc/<pid>) are removed at the start of the next one."""
+    base = tempfile.gettempdir()
+    for folder in Path(base).glob(f"{RUN_PREFIX}*"):
+        pid = folder.name[len(RUN_PREFIX):].split("-", 1)[0]
+        if pid.isdigit() and not Path(f"/proc/{pid}").exists():
+            shutil.rmtree(folder, ignore_errors=True)
+    own = tempfile.mkdtemp(prefix=f"{RUN_PREFIX}{os.getpid()}-", dir=base)
+    saved, tempfile.tempdir = tempfile.tempdir, own
+    try:
+        yield own
+    finally:
+        tempfile.tempdir = saved
+        shutil.rmtree(own, ignore_errors=True)
 
 
 def atomic_write(path, text: str) -> None:

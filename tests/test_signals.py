@@ -1,5 +1,6 @@
 """SIGINT, SIGTERM and SIGKILL of `plan` and `plan3r` mid-call: no planner process of the run survives,
-an interrupted run says so (exit 130 / 143, never "unsolved"), and no output file is left behind."""
+an interrupted run says so (exit 130 / 143, never "unsolved"), and no output file and no temporary folder is left
+behind (after a SIGKILL, the next run removes the killed one's folder)."""
 
 import os
 import signal
@@ -10,11 +11,12 @@ from pathlib import Path
 
 import pytest
 
-from conftest import BIN, ROOT
+from conftest import BIN, ROOT, TEST_DATA
 from lower_records import uniform_record
 
 HARD = ROOT / "data" / "mazenamo" / "test" / "10x10-expert" / "mazenamo_problem_2.pddl"  # ~29 s of search
 LONG_SEARCH = ROOT / "data" / "sokomindplus" / "test" / "15x15-hard" / "sokomindplus_problem_0.pddl"  # ~1 s + ~6 s
+PIGEONS, PIGEONS_3 = TEST_DATA / "pigeons-domain.pddl", TEST_DATA / "pigeons-3.pddl"
 SLOW_TRANSLATION = ROOT / "data" / "mazenamo" / "test" / "12x12-medium" / "mazenamo_problem_0.pddl"
 EXPECTED = {signal.SIGINT: 130, signal.SIGTERM: 143, signal.SIGKILL: -signal.SIGKILL}
 
@@ -39,7 +41,9 @@ def processes_of_run(mark: str) -> list:
 
 def start(tool: str, *args, tmp_path):
     mark = uuid.uuid4().hex
-    env = dict(os.environ, IFLAX_TEST_MARK=mark, PATH=f"{BIN}{os.pathsep}{os.environ.get('PATH', '')}")
+    (tmp_path / "tmp").mkdir(exist_ok=True)  # the run's temporary folder goes here
+    env = dict(os.environ, IFLAX_TEST_MARK=mark, PATH=f"{BIN}{os.pathsep}{os.environ.get('PATH', '')}",
+               TMPDIR=str(tmp_path / "tmp"))
     out = tmp_path / "out.plan"
     proc = subprocess.Popen([str(BIN / tool), *map(str, args), "-o", str(out)], env=env,
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
@@ -91,6 +95,15 @@ def interrupt_and_check(proc, mark, out, signum):
     assert processes_of_run(mark) == []
     assert not out.exists()
     assert not [p for p in out.parent.iterdir() if p.name.startswith(f".{out.name}.")]
+    tmp = out.parent / "tmp"
+    left = [p.name for p in tmp.iterdir()]
+    if signum != signal.SIGKILL:
+        assert left == []  # the run removed its temporary folder (planner calls, 3R branches) on the way out
+    else:  # nothing runs on SIGKILL: the folder stays until the next tool run, which removes it
+        assert left and all(name.startswith(f"iflax-run-{proc.pid}-") for name in left)
+        after = subprocess.run([str(BIN / "plan"), "--domain", PIGEONS, PIGEONS_3], capture_output=True,
+                               env=dict(os.environ, TMPDIR=str(tmp)), timeout=60)
+        assert after.returncode == 0 and list(tmp.iterdir()) == []
 
 
 SIGNALS = [signal.SIGINT, signal.SIGTERM, signal.SIGKILL]
