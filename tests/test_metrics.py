@@ -128,6 +128,12 @@ def test_keep_adds_new_reports_to_earlier_rows(tmp_path):
     assert res.exit_code == 0, res.output
     rows = [json.loads(x) for x in earlier.read_text().splitlines()]
     assert [(r["set"], r["wall_time"]) for r in rows] == [("10x10_easy", 9.0), ("12x12_easy", 2.0)]
+    other_method = dict(old, method="ploi")  # measured by another run: --methods lama must not drop it
+    earlier.write_text("".join(json.dumps(r) + "\n" for r in (old, other_method)))
+    res = CliRunner().invoke(collect_cmd, args + ["--methods", "lama"])
+    assert res.exit_code == 0, res.output
+    rows = [json.loads(x) for x in earlier.read_text().splitlines()]
+    assert [(r["method"], r["wall_time"]) for r in rows] == [("lama", 2.0), ("ploi", 9.0)]
     missing = tmp_path / "none.jsonl"
     res = CliRunner().invoke(collect_cmd, [str(tmp_path / "reports"), "--keep", str(missing), "-o", str(missing)])
     assert res.exit_code == 0 and len(missing.read_text().splitlines()) == 1

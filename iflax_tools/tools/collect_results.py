@@ -43,8 +43,10 @@ def _manifest_rows(manifests: Path, set_name: str) -> dict:
 @click.argument("root", type=click.Path(file_okay=False, exists=True))
 @click.option("--manifests", type=click.Path(file_okay=False), default=None,
               help="Folder with <set>/manifest.json, to add each task's full-problem time and level.")
-@click.option("--sets", default=None, help="Space-separated set names to keep, in table order (default: all, by name).")
-@click.option("--methods", default=None, help="Space-separated method labels to keep, in table order.")
+@click.option("--sets", default=None,
+              help="Space-separated set names to collect and keep, in table order (default: all, by name).")
+@click.option("--methods", default=None, help="Space-separated method labels to collect, in table order (kept rows of "
+                                               "other methods stay, after them).")
 @click.option("--keep", type=click.Path(dir_okay=False), default=None,
               help="Earlier rows (JSON lines) to keep where no report under ROOT replaces them; a missing file is none.")
 @click.option("-o", "--output", type=click.Path(dir_okay=False), default=None)
@@ -76,13 +78,16 @@ def main(root, manifests, sets, methods, keep, output):
         rows.append(row)
     if keep and Path(keep).exists():
         found = {_row_key(r) for r in rows}
-        rows += [r for r in _kept_rows(Path(keep)) if _row_key(r) not in found and wanted(r["set"], r["method"])]
+        # A kept row of a set not listed goes (its set was dropped); one of a method not listed stays (another
+        # run of this collection measured it).
+        rows += [r for r in _kept_rows(Path(keep))
+                 if _row_key(r) not in found and (not keep_sets or r["set"] in keep_sets)]
     if not rows:
         raise ToolError(f"no reports under {root}", BAD_INPUT)
     order = {m: i for i, m in enumerate(keep_methods or [])}
     set_order = {s: i for i, s in enumerate(keep_sets or [])}
-    rows.sort(key=lambda r: (set_order[r["set"]] if set_order else r["set"], order.get(r["method"], len(order)),
-                             r["method"], r["seed"], r["task"]))
+    rows.sort(key=lambda r: (set_order.get(r["set"], len(set_order)) if set_order else r["set"],
+                             order.get(r["method"], len(order)), r["method"], r["seed"], r["task"]))
     emit("".join(json.dumps(r, sort_keys=True) + "\n" for r in rows), output)
 
 
