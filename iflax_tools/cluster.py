@@ -1,11 +1,11 @@
 """Independent problems on a Ray cluster: one Ray task per problem, its files sent along as data.
 
 ADDRESS is ``local`` (a Ray instance started on this machine with ``--jobs`` CPUs, stopped at the end; every one of
-its servers listens on 127.0.0.1 only, see `LOOPBACK_ENV`), or what ``ray.init(address=...)`` takes for a running cluster (``auto``, ``HOST:PORT``). A task whose
-worker process or node dies is run again on another worker by Ray (up to MAX_RETRIES times); a task that fails
-for its own reasons returns its ToolError as data, so the tool reports it as it would without a cluster. Results
-come back to the submitting process, which alone writes files: nothing is written twice, and a file system shared
-with the workers is not needed. Only this module imports ray, and only when a cluster is asked for.
+its servers listens on 127.0.0.1 only, see `LOOPBACK_ENV`), or what ``ray.init(address=...)`` takes for a running
+cluster (``auto``, ``HOST:PORT``). A task whose worker process or node dies is run again on another worker by Ray
+(up to MAX_RETRIES times); a task that fails for its own reasons returns its ToolError as data, so the tool reports
+it as it would without a cluster. Results come back to the submitting process, which alone writes files: nothing is
+written twice, and a file system shared with the workers is not needed. Only this module imports ray, and only when a cluster is asked for.
 """
 
 from __future__ import annotations

@@ -189,8 +189,8 @@ def stopped_at_deadline(plan_file: str, wall: float, time_limit: float, **fields
     steps, cost = best_plan(plan_file)
     if steps is None:
         return PlanResult(TIMEOUT, wall_time=wall, message=f"killed at the {time_limit:g} s deadline", **fields)
-    return PlanResult(SOLVED, steps, cost=cost, wall_time=wall, message="stopped at the deadline: the anytime search's last plan",
-                      **fields)
+    return PlanResult(SOLVED, steps, cost=cost, wall_time=wall,
+                      message="stopped at the deadline: the anytime search's last plan", **fields)
 
 
 def format_plan(steps: list, cost: str | None = None) -> str:
