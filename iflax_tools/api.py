@@ -22,7 +22,6 @@ from .graph import task_to_graph
 from .inference import score_records
 from .pddl_task import Task, domains_dir_for, load_task
 from .pipeline import METHODS, Settings, run
-from .transfer import for_model
 
 __all__ = ["load", "graph", "score", "plan", "METHODS", "Task", "ToolError"]
 
@@ -49,8 +48,7 @@ def score(task: Task, model=None) -> dict:
     if not path.is_file():
         raise ToolError(f"no model file {path} (give model=PATH)", MODEL_ERROR)
     loaded = model_file.read(path)
-    records, _ = for_model([graph(task)], loaded)
-    model_file.check_records(loaded, records, str(task.path))
+    records, _ = model_file.inputs_for(loaded, [graph(task)], str(task.path))
     (values,) = score_records(loaded, records)
     return {task.canonical(name): float(v) for name, v in zip(records[0]["objects"], values)}
 

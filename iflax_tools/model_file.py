@@ -22,6 +22,7 @@ import numpy as np
 from .exitcodes import MODEL_ERROR, ToolError
 from .files import atomic_write_with
 from .inference import weight_shapes
+from .transfer import for_model
 
 FORMAT = "iflax-model"
 VERSION = 2
@@ -85,8 +86,8 @@ def _read_legacy(path: str) -> ModelFile:
             domain_name=str(data["domain_name"]),
             vocabulary=dict(data["vocabulary"]),
             hparams=parse_hparams(data["hparams"]),
-            weights=dict(data["state_dict"]),
-            optimizer=data.get("optimizer") or None,
+            weights={k: model_legacy.to_numpy(v) for k, v in data["state_dict"].items()},
+            optimizer=model_legacy.optimizer_to_numpy(data.get("optimizer")),
             history=list(data.get("history") or []),
         )
     except (KeyError, TypeError, AttributeError, ValueError) as err:
@@ -164,6 +165,14 @@ def _from_parts(meta: dict, arrays: dict) -> ModelFile:
 def parse_hparams(hp: dict) -> dict:
     """Return a file's hyper-parameters as ints: hidden, steps, seed (0 when absent)."""
     return {"hidden": int(hp["hidden"]), "steps": int(hp["steps"]), "seed": int(hp.get("seed", 0))}
+
+
+def inputs_for(model, records: list, where: str) -> tuple:
+    """Return (the records in the model's vocabulary, the transfer mapping used or None); a ToolError
+    (MODEL_ERROR) when they do not fit the model (`check_records`)."""
+    inputs, mapping = for_model(records, model)
+    check_records(model, inputs, where)
+    return inputs, mapping
 
 
 def check_records(model, records: list, where: str) -> None:

@@ -12,23 +12,12 @@ import torch
 from .exitcodes import MODEL_ERROR, ToolError
 
 
-def load(path: str) -> dict:
-    """Return a legacy model file's dict with every tensor as a numpy array (the optimizer's too); a ToolError
-    (MODEL_ERROR) when torch cannot read it."""
+def load(path: str):
+    """Return what a legacy model file holds, as torch.load reads it; a ToolError (MODEL_ERROR) when it cannot."""
     try:
-        data = torch.load(path, map_location="cpu", weights_only=True)
+        return torch.load(path, map_location="cpu", weights_only=True)
     except Exception as err:
         raise ToolError(f"corrupt model file {path}: {type(err).__name__}", MODEL_ERROR) from None
-    if not isinstance(data, dict):
-        return data  # the header check names what is wrong
-    out = dict(data)
-    try:
-        if isinstance(data.get("state_dict"), dict):
-            out["state_dict"] = {k: to_numpy(v) for k, v in data["state_dict"].items()}
-        out["optimizer"] = optimizer_to_numpy(data.get("optimizer"))
-    except (KeyError, TypeError, AttributeError, ValueError) as err:
-        raise ToolError(f"corrupt model file {path}: {type(err).__name__}: {str(err)[:120]}", MODEL_ERROR) from None
-    return out
 
 
 def to_numpy(value) -> np.ndarray:

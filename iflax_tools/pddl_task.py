@@ -159,7 +159,7 @@ def _frozen(form):
 
 def _show(form) -> str:
     """Return a form as PDDL text for an error message, cut to 60 characters."""
-    text = form if isinstance(form, str) else "(" + " ".join(map(_show, form)) + ")"
+    text = _text(form)
     return text if len(text) <= 60 else text[:57] + "..."
 
 
@@ -196,15 +196,16 @@ def _name(token, what: str, path: str, role: str, pattern=_NAME_RE) -> str:
     return token
 
 
-def _define(form: list, kind: str, known: set, path: str) -> tuple:
-    """Return the name in ``(define (KIND name) ...)`` and its sections, keyword -> body (ignored ones dropped)."""
+def _define(form: list, kind: str, known: set | None, path: str) -> tuple:
+    """Return the name in ``(define (KIND name) ...)`` and its sections, keyword -> body (ignored ones dropped);
+    ``known`` None takes any section (the planner reads them)."""
     if _head(form) != "define" or len(form) < 2 or _head(form[1]) != kind or len(form[1]) != 2:
         raise _parse_error(kind, path, f"expected (define ({kind} NAME) ...)")
     name = _name(form[1][1], kind, path, f"{kind} name")
     sections: dict = {}
     for section in form[2:]:
         key = _head(section)
-        if key not in known:
+        if known is not None and key not in known:
             raise _parse_error(kind, path, f"unknown section '{_show(section)}'")
         if key in sections:
             raise _parse_error(kind, path, f"repeated section ({key} ...)")
@@ -433,11 +434,8 @@ def problem_source(problem_path, domain=None) -> Source:
     path = "-" if str(problem_path) == "-" else os.path.abspath(problem_path)
     if not text.strip():
         raise ToolError(f"empty problem: {'stdin' if path == '-' else path}", BAD_INPUT)
-    form = _read_form(text, "problem", path)
-    if _head(form) != "define" or len(form) < 2 or _head(form[1]) != "problem":
-        raise _parse_error("problem", path, "expected (define (problem NAME) ...)")
-    if not any(_head(section) == ":domain" for section in form[2:]):
-        raise _parse_error("problem", path, "no (:domain ...) section")
+    _, sections = _define(_read_form(text, "problem", path), "problem", None, path)
+    _section(sections, ":domain", path)
     return Source(path, text, find_domain(path, text, domain))
 
 

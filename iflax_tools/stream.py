@@ -18,8 +18,7 @@ from . import exitcodes
 from .exitcodes import BAD_INPUT, Interrupted, ToolError
 from .files import atomic_write
 from .fd_output import format_plan
-from . import processes
-from .processes import child_begins, start_child, stop
+from .processes import child_begins, start_child, stop, wait
 
 REPORT_SUFFIX = ".json"
 NO_PLAN = (exitcodes.UNSOLVED, exitcodes.UNSOLVABLE)
@@ -114,7 +113,7 @@ class Batch:
                     rec = queue.pop(0)
                     p = start_child(_child, (process, rec), f"iflax-{stem(rec)}")
                     live[p.sentinel] = (p, stem(rec))
-                for sentinel in processes.wait(list(live)):
+                for sentinel in wait(list(live)):
                     p, name = live.pop(sentinel)
                     p.join()
                     code = p.exitcode

@@ -18,8 +18,13 @@ PIPELINE = "pddl2graph p.pddl | score | plan3r --budget 30 > plan.txt && validat
 def installed(tmp_path_factory):
     """Return (venv bin folder, a working folder outside the checkout) with the built wheel installed."""
     tmp = tmp_path_factory.mktemp("wheel")
+    src = tmp / "src"  # built from a copy of what the wheel takes: setuptools writes build/ beside its input
+    (src / "data").mkdir(parents=True)
+    shutil.copy(ROOT / "pyproject.toml", src)
+    for part in ("iflax_tools", "generators", "domains", "data/models"):
+        shutil.copytree(ROOT / part, src / part, ignore=shutil.ignore_patterns("__pycache__"))
     subprocess.run([sys.executable, "-m", "pip", "wheel", "--quiet", "--no-deps", "--no-build-isolation", "-w",
-                    str(tmp / "dist"), str(ROOT)], check=True, capture_output=True, timeout=300)
+                    str(tmp / "dist"), str(src)], check=True, capture_output=True, timeout=300)
     wheel = next((tmp / "dist").glob("iflax_tools-*.whl"))
     subprocess.run([sys.executable, "-m", "venv", str(tmp / "venv")], check=True, capture_output=True, timeout=300)
     pip = subprocess.run([str(tmp / "venv" / "bin" / "python"), "-m", "pip", "install", "--quiet", "-c",

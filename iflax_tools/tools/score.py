@@ -75,11 +75,8 @@ def main(graphs, model_path, init, domain, hidden, steps, seed, device, each_dir
         model_path = str(path)
     from .. import model_file  # numpy: only once inputs are known good
 
-    from ..transfer import for_model
-
     model = model_file.read(model_path)
-    inputs, mapping = for_model(records, model)  # another domain's records, through its declared mapping
-    model_file.check_records(model, inputs, str(graphs))
+    inputs, mapping = model_file.inputs_for(model, records, str(graphs))  # another domain's: its declared mapping
     if device == "cuda":
         torch = torch_model("score --device cuda")
         scores = torch.Model.from_file(model).score(inputs, torch.pick_device(device))
