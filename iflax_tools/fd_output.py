@@ -83,7 +83,7 @@ def check_alias(alias: str) -> str:
 
 
 # The per-call time split and grounded size that every report's planner calls carry.
-SPLIT = ("translate_time", "search_time", "atoms", "variables", "facts", "operators")
+SPLIT = ("translate_time", "search_time", "atoms", "variables", "facts", "operators", "grounder")
 # The translator's own log lines for the grounded size (the driver prints all four; the warm engine's child
 # reads the SAS task's sizes directly and only the atoms from its log).
 SIZE_PATTERNS = {"atoms": r"(\d+) relevant atoms", "variables": r"Translator variables: (\d+)",
@@ -121,6 +121,7 @@ class PlanResult:
     variables: int | None = None
     facts: int | None = None
     operators: int | None = None
+    grounder: str | None = None  # who wrote the SAS task: "translator" (FD's) or "iflax" (`grounder`)
 
     @property
     def solved(self) -> bool:

@@ -2,6 +2,8 @@
 
 - ``warm`` (the default, `warm_engine`): the translator imported once in this process, each task translated
   in a forked child and searched by the `downward` binary directly;
+- ``ground``: the warm engine with our own grounder (`grounder`) in place of FD's translator wherever the
+  task is in its fragment (plain STRIPS with types), the translator elsewhere;
 - ``driver`` (the reference): FD's `fast-downward.py` driver as a subprocess, a new interpreter per call.
 
 Each call plans in its own temporary directory, so calls can run in parallel; the directory and the planner's
@@ -26,7 +28,7 @@ from .fd_output import (  # noqa: F401 - FD_STATUS ... parse_plan re-exported: t
 from .files import problem_file
 from .processes import run_killable
 
-ENGINES = ("warm", "driver")
+ENGINES = ("warm", "ground", "driver")
 DEFAULT_ENGINE = os.environ.get("IFLAX_ENGINE", "warm")
 
 
@@ -38,8 +40,8 @@ def plan(domain_path, problem, time_limit: float, memory_limit_mb: int | None = 
     config = config or Configuration(alias)
     if config.search is None:
         check_alias(config.alias)
-    if engine == "warm":
-        result = warm_engine.plan(domain_path, problem, time_limit, memory_limit_mb, config)
+    if engine in ("warm", "ground"):
+        result = warm_engine.plan(domain_path, problem, time_limit, memory_limit_mb, config, ground=engine == "ground")
     elif engine == "driver":
         result = _plan_by_driver(domain_path, problem, time_limit, memory_limit_mb, config)
     else:

@@ -14,7 +14,7 @@ from __future__ import annotations
 import os
 import time
 from collections import defaultdict, deque
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from functools import lru_cache
 
 REACHABLE, UNREACHABLE = True, False
@@ -118,8 +118,8 @@ def relaxed_domain(domain_lists: list) -> RelaxedDomain | None:
             chain.append(t)
         supertypes[typ] = frozenset(chain + ["object"])
     triggers = defaultdict(list)
-    for schema in schemas:
-        for trigger in _triggers(schema):
+    for index, schema in enumerate(schemas):
+        for trigger in _triggers(schema, index):
             triggers[trigger.first.atom[0]].append(trigger)
     return RelaxedDomain(tuple(schemas), supertypes, constants, dict(triggers))
 
@@ -154,6 +154,31 @@ def goal_reachable(task, deadline: float | None = None) -> bool | None:
     domain = domain_relaxation(task.domain.path)
     if domain is None:
         return None
+    return _spread(task, domain, deadline, stop_at_goal=True)[0]
+
+
+@dataclass
+class Explored:
+    """The whole relaxed fixpoint of a task: every reachable fact, and every ground action whose
+    positive preconditions are all reachable (schema index, arguments in parameter order)."""
+
+    reachable: bool  # the goal is among the facts
+    facts: set
+    actions: set
+
+
+def explore(task, deadline: float | None = None) -> Explored | None:
+    """Return the full relaxed fixpoint of a task (facts and ground actions), or None when the domain is
+    unsupported or the deadline (time.monotonic) came first."""
+    domain = domain_relaxation(task.domain.path)
+    if domain is None:
+        return None
+    reached, facts, actions = _spread(task, domain, deadline, stop_at_goal=False)
+    return None if reached is None else Explored(reached, facts, actions)
+
+
+def _spread(task, domain: RelaxedDomain, deadline, stop_at_goal: bool) -> tuple:
+    """Return (goal reached: True/False, None at the deadline; the facts; the ground actions found)."""
     low = str.lower
     objects = {low(o): low(t) for o, t in task.objects.items()}
     objects.update({low(c): low(t) for c, t in domain.constants.items()})
@@ -164,9 +189,11 @@ def goal_reachable(task, deadline: float | None = None) -> bool | None:
     is_of = {typ: {o for o in objs} for typ, objs in by_type.items()}
     goal = {tuple(map(low, atom)) for atom in task.goal}
     queue = deque(tuple(map(low, atom)) for atom in task.init)
-    for schema in domain.schemas:
+    actions = set()
+    for index, schema in enumerate(domain.schemas):
         if not schema.pre:
             for binding in _complete(schema, {}, by_type):
+                actions.add((index, tuple(binding[v] for v, _ in schema.params)))
                 queue.extend(_ground(schema.adds, binding))
     facts, by_pred, by_arg = set(), defaultdict(list), defaultdict(list)
     missing = len(goal)
@@ -182,21 +209,19 @@ def goal_reachable(task, deadline: float | None = None) -> bool | None:
             by_arg[(pred, pos, fact[pos])].append(fact)
         if fact in goal:
             missing -= 1
-            if missing == 0:
-                return REACHABLE
+            if missing == 0 and stop_at_goal:
+                return REACHABLE, facts, actions
         count += 1
         if deadline is not None and count % _CHECK_EVERY == 0 and time.monotonic() > deadline:
-            return None
+            return None, facts, actions
         for trigger in domain.triggers.get(pred, ()):
-            binding = trigger.first.match(fact, {}, is_of)
-            if binding is None:
-                continue
-            for full in _join(trigger.steps, 0, binding, by_pred, by_arg, is_of):
-                for complete in _complete(trigger.schema, full, by_type):
-                    for added in _ground(trigger.schema.adds, complete):
-                        if added not in facts:
-                            queue.append(added)
-    return REACHABLE if missing == 0 else UNREACHABLE
+            for args in trigger.join(fact, facts, by_pred, by_arg, is_of, by_type):
+                if not stop_at_goal:
+                    actions.add((trigger.index, args))
+                for added in trigger.adds(args):
+                    if added not in facts:
+                        queue.append(added)
+    return (REACHABLE if missing == 0 else UNREACHABLE), facts, actions
 
 
 @dataclass(frozen=True)
@@ -235,8 +260,11 @@ class _Trigger:
     """A schema woken by a new fact of its precondition ``first``; ``steps`` joins the other atoms."""
 
     schema: Schema
+    index: int  # the schema's position in RelaxedDomain.schemas
     first: _Step
     steps: tuple
+    join: object = None  # (fact, facts, by_pred, by_arg, is_of, by_type) -> yields argument tuples
+    adds: object = None  # argument tuple -> the add effects, ground
 
 
 def _step(atom: tuple, bound: set, types: dict) -> _Step:
@@ -250,7 +278,7 @@ def _step(atom: tuple, bound: set, types: dict) -> _Step:
     return _Step(atom, checks[0] if checks else (), tuple(checks), tuple(binds))
 
 
-def _triggers(schema: Schema) -> list:
+def _triggers(schema: Schema, index: int) -> list:
     """Return one trigger per precondition atom, the others ordered so each shares bound variables."""
     types = dict(schema.params)
     out = []
@@ -263,8 +291,73 @@ def _triggers(schema: Schema) -> list:
             rest.remove(nxt)
             steps.append(_step(nxt, bound, types))
             bound |= {t for t in nxt[1:] if t[0] == "?"}
-        out.append(_Trigger(schema, first, tuple(steps)))
+        trigger = _Trigger(schema, index, first, tuple(steps))
+        out.append(replace(trigger, join=_compiled_join(trigger), adds=_compiled_adds(schema)))
     return out
+
+
+def _compiled_join(trigger: _Trigger):
+    """Return the trigger's join as a generated Python function: nested loops over the fact indexes with
+    the checks inlined, yielding each binding as the schema's argument tuple (the hot loop of the fixpoint)."""
+    params = [v for v, _ in trigger.schema.params]
+    types = dict(trigger.schema.params)
+    local = {v: f"b{i}" for i, v in enumerate(params)}
+    lines = ["def join(fact, facts, by_pred, by_arg, is_of, by_type):"]
+    type_sets = sorted({t for t in types.values() if t != "object"})
+    lines += [f"    t{i} = is_of.get({t!r}, ())" for i, t in enumerate(type_sets)]
+    type_var = {t: f"t{i}" for i, t in enumerate(type_sets)}
+    term = lambda t: local[t] if t in local else repr(t)  # noqa: E731
+    bound: set = set()
+
+    def bind(fact_name: str, atom: tuple, indent: str, skip: str) -> list:
+        out = []
+        for pos, t in enumerate(atom[1:], 1):
+            if t in local and t not in bound:
+                out.append(f"{indent}{local[t]} = {fact_name}[{pos}]")
+                if types.get(t, "object") != "object":
+                    out.append(f"{indent}if {local[t]} not in {type_var[types[t]]}: {skip}")
+                bound.add(t)
+            else:
+                out.append(f"{indent}if {fact_name}[{pos}] != {term(t)}: {skip}")
+        return out
+
+    lines += bind("fact", trigger.first.atom, "    ", "return")
+    indent = "    "
+    for k, step in enumerate(trigger.steps):
+        atom = step.atom
+        if all(t not in local or t in bound for t in atom[1:]):
+            lines.append(f"{indent}if ({', '.join([repr(atom[0])] + [term(t) for t in atom[1:]])},) not in facts: "
+                         + ("continue" if indent != "    " else "return"))
+            continue
+        known = [(pos, t) for pos, t in enumerate(atom[1:], 1) if t not in local or t in bound]
+        name = f"f{k}"
+        if known:
+            pos, t = known[0]
+            lines.append(f"{indent}for {name} in by_arg.get(({atom[0]!r}, {pos}, {term(t)}), ()):")
+        else:
+            lines.append(f"{indent}for {name} in by_pred.get({atom[0]!r}, ()):")
+        indent += "    "
+        lines += bind(name, atom, indent, "continue")
+    for v in params:
+        if v not in bound:
+            lines.append(f"{indent}for {local[v]} in by_type.get({types.get(v, 'object')!r}, ()):")
+            indent += "    "
+    lines.append(f"{indent}yield ({', '.join(local[v] for v in params)},)")
+    return _define("\n".join(lines), "join")
+
+
+def _compiled_adds(schema: Schema):
+    """Return a function from the schema's argument tuple to its ground add effects."""
+    index = {v: i for i, (v, _) in enumerate(schema.params)}
+    term = lambda t: f"a[{index[t]}]" if t in index else repr(t)  # noqa: E731
+    atoms = ", ".join(f"({', '.join([repr(atom[0])] + [term(t) for t in atom[1:]])},)" for atom in schema.adds)
+    return _define(f"def adds(a):\n    return ({atoms}{',' if schema.adds else ''})", "adds")
+
+
+def _define(source: str, name: str):
+    namespace: dict = {}
+    exec(compile(source, f"<reachability {name}>", "exec"), namespace)  # noqa: S102 - our own generated code
+    return namespace[name]
 
 
 def _join(steps: tuple, k: int, binding: dict, by_pred: dict, by_arg: dict, is_of: dict):

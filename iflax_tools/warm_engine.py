@@ -25,7 +25,7 @@ import tempfile
 import time
 from pathlib import Path
 
-from . import processes, reachability
+from . import grounder, processes, reachability
 from .fd_output import ALIAS, ERROR, MEMOUT, TIMEOUT, UNSOLVABLE, Configuration, PlanResult, grounded_size, \
     result_from_output, stopped_at_deadline
 from .files import package_file, problem_file
@@ -43,29 +43,8 @@ def search_options(alias: str = ALIAS) -> tuple:
     return Configuration(alias).search_args()
 
 
-def _problem_lists(task) -> list:
-    """Return a Task as the nested lists the translator's lisp parser would make of its PDDL (lower-cased)."""
-    low = str.lower
-    objects = []
-    for name, typ in task.objects.items():
-        objects += [low(name), "-", low(typ)] if task.domain.typed else [low(name)]
-    return [
-        "define", ["problem", low(task.name)], [":domain", low(task.domain.name)],
-        [":objects", *objects],
-        [":init", *[[low(x) for x in atom] for atom in sorted(task.init)],
-         *[["=", [low(x) for x in fluent], value] for fluent, value in task.numeric]],
-        [":goal", ["and", *[[low(x) for x in atom] for atom in task.goal],
-                   *[["not", [low(x) for x in atom]] for atom in task.negative_goal]]],
-        *([[":metric", *_lists(task.metric)]] if task.metric is not None else []),
-    ]
-
-
-def _lists(form):
-    """Return a form held as tuples as the translator's nested lists, lower-cased."""
-    return form.lower() if isinstance(form, str) else [_lists(x) for x in form]
-
-
-def _translate_child(domain_path: str, problem, sas_file: str, log_file: str, conn: int, options: tuple) -> None:
+def _translate_child(domain_path: str, problem, sas_file: str, log_file: str, conn: int, options: tuple,
+                     ground: bool) -> None:
     """In the forked child: translate, write the SAS file, send one JSON verdict line, never return."""
     code = 0
     gc.freeze()  # the inherited heap (a whole tool, a test runner) is not the translator's: keep GC off it
@@ -75,7 +54,11 @@ def _translate_child(domain_path: str, problem, sas_file: str, log_file: str, co
         os.dup2(out, 1)
         os.dup2(out, 2)
         sys.stdout = sys.stderr = open(out, "w", closefd=False)  # even where sys.stdout was not fd 1 (pytest)
-        verdict = _translate(domain_path, problem, sas_file, log_file, options)
+        verdict = None
+        if ground and not options:
+            verdict = _ground(domain_path, problem, sas_file)
+        if verdict is None:
+            verdict = _translate(domain_path, problem, sas_file, log_file, options)
     except MemoryError:
         verdict = {"status": MEMOUT, "message": "the translator ran out of memory"}
     except BaseException as err:  # noqa: BLE001 - anything else is the translator's error, reported as such
@@ -85,6 +68,30 @@ def _translate_child(domain_path: str, problem, sas_file: str, log_file: str, co
     except BaseException:  # noqa: BLE001 - the parent is gone or stopped listening
         code = 1
     os._exit(code)
+
+
+def _ground(domain_path: str, problem, sas_file: str) -> dict | None:
+    """Return the verdict of our own grounder (`grounder`), or None where the translator must decide."""
+    start = time.monotonic()
+    if isinstance(problem, str):
+        from .pddl_task import load_task
+
+        try:
+            problem = load_task(problem, domain=domain_path)
+        except Exception:  # noqa: BLE001 - what our reader refuses, the translator reads or reports
+            return None
+    encoded = grounder.encode(domain_path, problem)
+    if encoded is None:
+        return None
+    verdict = {"translate_time": None, "size": encoded.size, "grounder": "iflax"}
+    if encoded.sas is None:
+        verdict.update(status=UNSOLVABLE, proof="grounder", message=encoded.message)
+    else:
+        with open(sas_file, "w") as f:
+            f.write(encoded.sas)
+        verdict["status"] = "translated"
+    verdict["translate_time"] = round(time.monotonic() - start, 4)
+    return verdict
 
 
 class _Refuted(Exception):
@@ -101,7 +108,7 @@ def _translate(domain_path: str, problem, sas_file: str, log_file: str, translat
     if isinstance(problem, str):
         problem_lists = parse_pddl_file("problem", problem)
     else:
-        problem_lists = _problem_lists(problem)
+        problem_lists = grounder.problem_lists(problem)
     task = parsing_functions.parse_task(reachability.parsed_domain(domain_path), problem_lists)
     normalize.normalize(task)
 
@@ -112,14 +119,15 @@ def _translate(domain_path: str, problem, sas_file: str, log_file: str, translat
     try:
         sas_task = translator.pddl_to_sas(task)
     except _Refuted as verdict:
-        return {"status": UNSOLVABLE, "proof": "translator", "message": str(verdict),
+        return {"status": UNSOLVABLE, "proof": "translator", "message": str(verdict), "grounder": "translator",
                 "translate_time": round(time.monotonic() - start, 4), "size": _logged_size(log_file)}
     with open(sas_file, "w") as f:
         sas_task.output(f)
     ranges = sas_task.variables.ranges
     size = {**_logged_size(log_file), "variables": len(ranges), "facts": sum(ranges),
             "operators": len(sas_task.operators)}
-    return {"status": "translated", "translate_time": round(time.monotonic() - start, 4), "size": size}
+    return {"status": "translated", "translate_time": round(time.monotonic() - start, 4), "size": size,
+            "grounder": "translator"}
 
 
 def _logged_size(log_file: str) -> dict:
@@ -149,10 +157,13 @@ def _wait_translation(pid: int, conn: int, deadline: float) -> dict | None:
         return {"status": ERROR, "message": "the translator process died without a verdict"}
 
 
-def translate(domain_path: str, problem, sas_file: str, deadline: float, options: tuple = ()) -> dict | None:
+def translate(domain_path: str, problem, sas_file: str, deadline: float, options: tuple = (),
+              ground: bool = False) -> dict | None:
     """Return the translation verdict of a problem (path, or Task) written to ``sas_file``; None on timeout.
+    With ``ground``, our own grounder writes the SAS task where it can, FD's translator elsewhere.
 
-    A verdict is {"status": "translated" | "unsolvable" | "memout" | "error", "translate_time", ...}."""
+    A verdict is {"status": "translated" | "unsolvable" | "memout" | "error", "translate_time", "grounder",
+    ...}."""
     reachability.parsed_domain(domain_path)  # parsed here, before the fork, so every later call finds it parsed
     from fast_downward.translate import main as _  # noqa: F401 - imported once, inherited by each child
 
@@ -161,7 +172,7 @@ def translate(domain_path: str, problem, sas_file: str, deadline: float, options
 
     def child():
         os.close(reader)
-        _translate_child(domain_path, problem, sas_file, log, writer, options)
+        _translate_child(domain_path, problem, sas_file, log, writer, options, ground)
 
     pid = processes.fork(child)
     os.close(writer)
@@ -169,9 +180,9 @@ def translate(domain_path: str, problem, sas_file: str, deadline: float, options
 
 
 def plan(domain_path, problem, time_limit: float, memory_limit_mb: int | None = None,
-         config: Configuration = Configuration()) -> PlanResult:
+         config: Configuration = Configuration(), ground: bool = False) -> PlanResult:
     """Return the result of a configuration (an alias, or a search of one's own) on a problem (path, PDDL text or
-    Task) within ``time_limit`` wall seconds."""
+    Task) within ``time_limit`` wall seconds; ``ground`` grounds with our own grounder where it can."""
     start = time.monotonic()
     if time_limit <= 0:
         return PlanResult(TIMEOUT, message="no time left")
@@ -185,7 +196,7 @@ def plan(domain_path, problem, time_limit: float, memory_limit_mb: int | None = 
                               message="the goal is unreachable in the delete relaxation")
         sas_file = os.path.join(tmp, "output.sas")
         try:
-            verdict = translate(domain_path, problem, sas_file, deadline, config.translate)
+            verdict = translate(domain_path, problem, sas_file, deadline, config.translate, ground)
         except OSError as err:
             return PlanResult(ERROR, wall_time=time.monotonic() - start, message=f"cannot translate: {err}")
         if verdict is None:
@@ -197,8 +208,10 @@ def plan(domain_path, problem, time_limit: float, memory_limit_mb: int | None = 
                               wall_time=translated - start, translate_time=verdict.get("translate_time"),
                               fd_exit_code=10 if verdict["status"] == UNSOLVABLE else None,
                               message=verdict.get("message", ""), proof=verdict.get("proof"),
-                              **verdict.get("size", {}))
-        return _search(tmp, sas_file, deadline, start, verdict, time_limit, memory_limit_mb, config)
+                              grounder=verdict.get("grounder"), **verdict.get("size", {}))
+        result = _search(tmp, sas_file, deadline, start, verdict, time_limit, memory_limit_mb, config)
+        result.grounder = verdict.get("grounder")
+        return result
 
 
 def _search(tmp, sas_file, deadline, start, verdict, time_limit, memory_limit_mb, config) -> PlanResult:

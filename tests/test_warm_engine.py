@@ -1,4 +1,5 @@
-"""The warm engine against the driver: same verdicts on real expansion sub-tasks, sound reachability, deadlines."""
+"""The warm engine and our own grounder against the driver: same verdicts on real expansion sub-tasks, valid plans,
+sound reachability, deadlines."""
 
 import json
 import multiprocessing
@@ -52,26 +53,35 @@ def corpus(request):
     return least, out
 
 
-def _warm_verdicts(corpus, conn):
-    conn.send([planner.plan(task.domain.path, sub, BUDGET, engine="warm") for task, sub in corpus])
+def _forked_verdicts(corpus, conn):
+    conn.send([[planner.plan(task.domain.path, sub, BUDGET, engine=engine) for task, sub in corpus]
+               for engine in ("warm", "ground")])
     conn.close()
 
 
 @pytest.fixture(scope="module")
-def verdicts(corpus):
-    """Return (minimum counts, [(task, sub, driver result, warm result)]). The warm calls run one after the other
-    in a forked process (the engine forks: no threads there), meanwhile the driver calls two at a time here."""
+def engines(corpus):
+    """Return (minimum counts, [(task, sub, driver result, warm result, ground result)]). The warm and ground
+    calls run one after the other in a forked process (the engines fork: no threads there), meanwhile the driver
+    calls two at a time here."""
     least, corpus = corpus
     ctx = multiprocessing.get_context("fork")
     reader, writer = ctx.Pipe(duplex=False)
-    warm_process = ctx.Process(target=_warm_verdicts, args=(corpus, writer))
-    warm_process.start()
+    forked = ctx.Process(target=_forked_verdicts, args=(corpus, writer))
+    forked.start()
     writer.close()
     with ThreadPoolExecutor(2) as pool:
         driver = list(pool.map(lambda c: planner.plan(c[0].domain.path, c[1], BUDGET, engine="driver"), corpus))
-    warm = reader.recv()
-    warm_process.join()
-    return least, [(t, s, d, w) for (t, s), d, w in zip(corpus, driver, warm)]
+    warm, ground = reader.recv()
+    forked.join()
+    return least, [(t, s, d, w, g) for (t, s), d, w, g in zip(corpus, driver, warm, ground)]
+
+
+@pytest.fixture(scope="module")
+def verdicts(engines):
+    """Return (minimum counts, [(task, sub, driver result, warm result)])."""
+    least, rows = engines
+    return least, [row[:4] for row in rows]
 
 
 def decided(verdicts) -> list:
@@ -111,6 +121,27 @@ def test_both_engines_report_the_same_grounded_size_and_a_time_split(verdicts):
 def test_every_warm_plan_is_valid_on_the_full_problem(verdicts):
     least, verdicts = verdicts
     solved = [(t, w) for t, _, _, w in verdicts if w.solved]
+    assert len(solved) >= least["solved"]
+    for task, result in solved:
+        verdict = validate(task.domain.path, task.path, result.plan)
+        assert verdict.valid, (task.path, verdict.reason)
+
+
+def test_ground_and_warm_agree_on_solvability(engines):
+    """Our own grounder gives the translator's verdict on every decided sub-task of all three domains."""
+    least, rows = engines
+    both = [(s, w, g) for _, s, _, w, g in rows if {w.status, g.status} <= {"solved", "unsolvable"}]
+    assert len(both) >= least["decided"]
+    disagree = [(s.name, len(s.objects), w.status, g.status, g.message) for s, w, g in both if w.status != g.status]
+    assert not disagree, disagree[:5]
+    searched = [g for _, g in ((w, g) for _, w, g in both) if g.proof is None]
+    assert searched and all(g.grounder == "iflax" for g in searched)  # no silent fall-back to the translator
+    assert all(0 < g.translate_time and g.operators > 0 and g.variables > 0 for g in searched)
+
+
+def test_every_ground_plan_is_valid_on_the_full_problem(engines):
+    least, rows = engines
+    solved = [(t, g) for t, _, _, _, g in rows if g.solved]
     assert len(solved) >= least["solved"]
     for task, result in solved:
         verdict = validate(task.domain.path, task.path, result.plan)

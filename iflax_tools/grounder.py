@@ -1,0 +1,338 @@
+"""Our own grounding of a STRIPS task into Fast Downward's SAS format, for FD's search binary.
+
+FD's translator grounds through a Python datalog program and then encodes, simplifies and writes the task
+through heavy objects: on a 126-object MazeNamo sub-task that is 18.6 s for a search of 0.22 s. Here the
+ground actions are those of the project's own relaxed fixpoint (`reachability.explore`), the variables are
+FD's own mutex groups (its invariant synthesis, then its greedy cover, called as library functions), and
+the operators are encoded from precompiled atom templates, as the translator encodes them: a delete of an
+atom not in the precondition becomes a conditional "none of those" (unconditional on a binary variable),
+an add wins over a delete on the same variable, no-ops are dropped, and variables that no goal depends on
+(through the causal graph) are left out.
+
+A negative precondition is encoded as the translator does: dropped where a positive one ensures it, the
+other value of a binary variable, and a static one decides whether the action exists. What this grounder does
+not encode gets no SAS task (`encode` returns None) and the translator decides: a negative precondition on a
+many-valued variable (the translator multiplies it out), equality, conditional or quantified effects, derived
+predicates, negative goals, action costs.
+"""
+
+from __future__ import annotations
+
+import time
+from collections import defaultdict
+from dataclasses import dataclass
+
+from . import reachability
+
+UNSUPPORTED = None
+
+
+def problem_lists(task) -> list:
+    """Return a Task as the nested lists the translator's lisp parser would make of its PDDL (lower-cased)."""
+    low = str.lower
+    objects = []
+    for name, typ in task.objects.items():
+        objects += [low(name), "-", low(typ)] if task.domain.typed else [low(name)]
+    return [
+        "define", ["problem", low(task.name)], [":domain", low(task.domain.name)],
+        [":objects", *objects],
+        [":init", *[[low(x) for x in atom] for atom in sorted(task.init)],
+         *[["=", [low(x) for x in fluent], value] for fluent, value in task.numeric]],
+        [":goal", ["and", *[[low(x) for x in atom] for atom in task.goal],
+                   *[["not", [low(x) for x in atom]] for atom in task.negative_goal]]],
+        *([[":metric", *_lists(task.metric)]] if task.metric is not None else []),
+    ]
+
+
+def _lists(form):
+    """Return a form held as tuples as the translator's nested lists, lower-cased."""
+    return form.lower() if isinstance(form, str) else [_lists(x) for x in form]
+
+
+def fd_task(domain_path: str, task):
+    """Return the translator's normalized task of a Task (parsed from its lists, no PDDL text written)."""
+    from fast_downward.translate import normalize
+    from fast_downward.translate.pddl_parser import parsing_functions
+
+    parsed = parsing_functions.parse_task(reachability.parsed_domain(domain_path), problem_lists(task))
+    normalize.normalize(parsed)
+    return parsed
+
+
+@dataclass(frozen=True)
+class _Template:
+    """One action schema, its atoms precompiled: (predicate, ((True, parameter index) | (False, constant), ...))."""
+
+    name: str
+    pre: tuple
+    neg: tuple  # negative preconditions
+    adds: tuple
+    dels: tuple
+
+
+def _atom_template(atom, index: dict) -> tuple:
+    return (atom.predicate, tuple((True, index[a]) if a in index else (False, a) for a in atom.args))
+
+
+def _templates(task, schemas: tuple) -> list | None:
+    """Return the schemas' templates in `schemas`' order, or None when one is outside this grounder's fragment."""
+    from fast_downward.translate import pddl
+
+    if task.axioms or task.use_min_cost_metric or any(not isinstance(g, pddl.Atom) for g in _parts(task.goal)):
+        return UNSUPPORTED
+    by_name = {action.name: action for action in task.actions}
+    out = []
+    for schema in schemas:
+        action = by_name.get(schema.name)
+        if action is None or len(action.parameters) != len(schema.params):
+            return UNSUPPORTED
+        index = {p.name: i for i, p in enumerate(action.parameters)}
+        if [p.name for p in action.parameters] != [v for v, _ in schema.params]:
+            return UNSUPPORTED
+        pre = _parts(action.precondition)
+        if pre is UNSUPPORTED or any(a.predicate == "=" for a in pre):
+            return UNSUPPORTED
+        adds, dels = [], []
+        for effect in action.effects:
+            if effect.parameters or not isinstance(effect.condition, pddl.Truth):
+                return UNSUPPORTED
+            (dels if effect.literal.negated else adds).append(_atom_template(effect.literal.positive(), index))
+        out.append(_Template(action.name, tuple(_atom_template(a, index) for a in pre if not a.negated),
+                             tuple(_atom_template(a.positive(), index) for a in pre if a.negated),
+                             tuple(adds), tuple(dels)))
+    return out
+
+
+def _parts(condition) -> list | None:
+    """Return the literals of a conjunction (a lone literal, or Truth), or None for anything else."""
+    from fast_downward.translate import pddl
+
+    if isinstance(condition, pddl.Truth):
+        return []
+    if isinstance(condition, pddl.Literal):
+        return [condition]
+    if isinstance(condition, pddl.Conjunction) and all(isinstance(p, pddl.Literal) for p in condition.parts):
+        return list(condition.parts)
+    return UNSUPPORTED
+
+
+class Disjunctive(Exception):
+    """A negative precondition on a many-valued variable: the translator multiplies it out; here it decides."""
+
+
+@dataclass
+class Encoded:
+    """A SAS task as text, with its size, or the grounder's own verdict that no plan exists."""
+
+    sas: str | None  # None: unsolvable (``message`` says why)
+    message: str
+    size: dict
+
+
+def encode(domain_path: str, task, deadline: float | None = None) -> Encoded | None:
+    """Return the SAS encoding of a Task, None when it is outside this grounder's fragment or the deadline
+    (time.monotonic) came first."""
+    from fast_downward.translate import options
+
+    relaxed = reachability.domain_relaxation(domain_path)
+    if relaxed is None:
+        return UNSUPPORTED
+    if options.options is None:
+        options.set_options([domain_path, "problem.pddl"])
+    parsed = fd_task(domain_path, task)
+    templates = _templates(parsed, relaxed.schemas)
+    if templates is UNSUPPORTED:
+        return UNSUPPORTED
+    explored = reachability.explore(task, deadline)
+    if explored is None:
+        return UNSUPPORTED
+    if not explored.reachable:
+        return Encoded(None, "the goal is unreachable in the delete relaxation", {"operators": 0})
+    fluent = {t[0] for tpl in templates for t in tpl.adds + tpl.dels}
+    atoms = {fact for fact in explored.facts if fact[0] in fluent}
+    groups, mutex_groups = _fact_groups(parsed, templates, explored.actions, atoms)
+    try:
+        return _sas(task, templates, sorted(explored.actions), atoms, groups, mutex_groups)
+    except Disjunctive:
+        return UNSUPPORTED
+
+
+def _fact_groups(parsed, templates: list, actions, atoms: set) -> tuple:
+    """Return (the chosen variables, all mutex groups), each a list of atom tuples, from FD's invariants."""
+    from fast_downward.translate import fact_groups, invariant_finder, pddl
+
+    by_action = {action.name: action for action in parsed.actions}
+    params = defaultdict(list)
+    for index, args in actions:
+        params[by_action[templates[index].name]].append(args)
+    lifted = invariant_finder.get_groups(parsed, params)
+    index = defaultdict(list)  # (predicate, position of ?X, the other arguments) -> atoms
+    for atom in atoms:
+        for pos in range(1, len(atom)):
+            index[(atom[0], pos, atom[1:pos] + atom[pos + 1:])].append(atom)
+    instantiated = []
+    for group in lifted:
+        members = []
+        for fact in group:
+            key = (fact.predicate, *fact.args)
+            if "?X" in fact.args:
+                pos = fact.args.index("?X") + 1
+                members += index.get((key[0], pos, key[1:pos] + key[pos + 1:]), ())
+            elif key in atoms:
+                members.append(key)
+        instantiated.append([pddl.Atom(a[0], a[1:]) for a in members])
+    instantiated = fact_groups.sort_groups(instantiated)
+    fd_atoms = {pddl.Atom(a[0], a[1:]) for a in atoms}
+    mutex_groups = [g for g in instantiated if len(g) > 1]
+    chosen = fact_groups.sort_groups(fact_groups.choose_groups(instantiated, fd_atoms, set()))
+    as_tuples = lambda groups: [[(a.predicate, *a.args) for a in g] for g in groups]  # noqa: E731
+    return as_tuples(chosen), as_tuples(mutex_groups)
+
+
+def _sas(task, templates: list, actions: list, atoms: set, groups: list, mutex_groups: list) -> Encoded:
+    low = str.lower
+    fact_of = {}  # atom -> (variable, value)
+    for var, group in enumerate(groups):
+        for val, atom in enumerate(group):
+            fact_of[atom] = (var, val)
+    ranges = [len(g) + 1 for g in groups]
+    init = [r - 1 for r in ranges]
+    for atom in task.init:
+        fact = fact_of.get(tuple(map(low, atom)))
+        if fact is not None:
+            init[fact[0]] = fact[1]
+    static_init = {tuple(map(low, a)) for a in task.init}
+    goal = {}
+    for atom in task.goal:
+        atom = tuple(map(low, atom))
+        fact = fact_of.get(atom)
+        if fact is None:
+            if atom in static_init:
+                continue
+            return Encoded(None, f"the goal atom {atom} is never true", {"operators": 0})
+        if goal.get(fact[0], fact[1]) != fact[1]:
+            return Encoded(None, "the goal violates a mutex", {"operators": 0})
+        goal[fact[0]] = fact[1]
+    fluent = {atom[0] for atom in atoms}
+    encoders = [_compiled_operator(t, fluent) for t in templates]
+    operators = []
+    for index, args in actions:
+        op = encoders[index](args, fact_of, ranges, static_init)
+        if op is not None:
+            operators.append(op)
+    keep = _relevant(goal, operators)
+    return _write(groups, ranges, init, goal, operators, keep, mutex_groups, fact_of, len(atoms))
+
+
+def _compiled_operator(template: _Template, fluent: set):
+    """Return the template's encoder as a generated function (arguments, fact_of, ranges) -> (name, prevail
+    {var: val}, [(var, pre, post, effect condition)]), or None for a no-op or an operator whose precondition
+    violates a mutex. Static preconditions are left out: the fixpoint only produced actions where they hold."""
+    atom = lambda tpl: "(" + ", ".join([repr(tpl[0])] + [f"a[{x}]" if p else repr(x) for p, x in tpl[1]]) + ",)"  # noqa: E731
+    lines = ["def encode(a, F, R, I):", "    cond = {}"]
+    for tpl in template.pre:
+        if tpl[0] in fluent:
+            lines += [f"    v, x = F[{atom(tpl)}]", "    if cond.setdefault(v, x) != x: return None"]
+    for tpl in template.neg:  # after the positive ones, which may already ensure them (as the translator does)
+        if tpl[0] not in fluent:
+            lines.append(f"    if {atom(tpl)} in I: return None")
+            continue
+        lines += [f"    f = F.get({atom(tpl)})",
+                  "    if f is not None:",  # else the atom is never true
+                  "        v, x = f",
+                  "        if v in cond:",
+                  "            if cond[v] == x: return None",
+                  "        elif R[v] == 2: cond[v] = 1 - x",
+                  "        else: raise Disjunctive(v)"]
+    lines.append("    posts = {}")
+    for tpl in template.adds:
+        lines += [f"    v, x = F[{atom(tpl)}]", "    if posts.setdefault(v, x) != x: return None"]
+    lines.append("    conditional = []")
+    for tpl in template.dels:
+        lines += [f"    f = F.get({atom(tpl)})",
+                  "    if f is not None and f[0] not in posts:",  # the add wins
+                  "        v, x = f",
+                  "        if v in cond:",
+                  "            if cond[v] == x: posts[v] = R[v] - 1",
+                  "        elif R[v] == 2: posts[v] = 1",  # deleting a binary atom: its negation, whatever it was
+                  "        else: conditional.append((v, -1, R[v] - 1, ((v, x),)))"]
+    lines += ["    effects = [(v, cond.pop(v, -1), p, ()) for v, p in posts.items() if cond.get(v, -1) != p]",
+              "    if not effects and not conditional: return None",
+              f"    return ' '.join(({template.name!r}, *a)), cond, effects + conditional"]
+    namespace: dict = {"Disjunctive": Disjunctive}
+    exec(compile("\n".join(lines), f"<grounder {template.name}>", "exec"), namespace)  # noqa: S102 - generated here
+    return namespace["encode"]
+
+
+def _relevant(goal: dict, operators: list) -> set:
+    """Return the variables that the goal depends on through the causal graph (FD's unimportant-variable
+    filter): goal variables, and the condition variables of every operator with an effect on a relevant one."""
+    needs = defaultdict(set)  # variable -> the variables its changes depend on
+    for _, prevail, effects in operators:
+        conditions = set(prevail).union(var for var, pre, _, _ in effects if pre != -1)
+        for var, _, _, ec in effects:
+            needs[var] |= conditions
+            needs[var].update(c for c, _ in ec)
+    relevant, todo = set(goal), list(goal)
+    while todo:
+        for var in needs.get(todo.pop(), ()):
+            if var not in relevant:
+                relevant.add(var)
+                todo.append(var)
+    return relevant
+
+
+def _write(groups, ranges, init, goal, operators, keep, mutex_groups, fact_of, n_atoms) -> Encoded:
+    from fast_downward.translate import pddl
+
+    order = sorted(keep)
+    new = {var: i for i, var in enumerate(order)}
+    identity = len(order) == len(groups)
+    none_reached = {var for var in order if init[var] == ranges[var] - 1}
+    kept_ops = []
+    for name, prevail, effects in operators:
+        if not identity:
+            effects = [(new[v], pre, post, tuple((new[c], x) for c, x in ec))
+                       for v, pre, post, ec in effects if v in new]
+            if not effects:
+                continue
+            prevail = {new[v]: x for v, x in prevail.items()}
+        kept_ops.append((name, prevail, effects))
+    last = {new[var]: ranges[var] - 1 for var in order}
+    for _, _, effects in kept_ops:
+        none_reached.update(order[v] for v, _, post, _ in effects if post == last[v])
+    out = ["begin_version\n3\nend_version\nbegin_metric\n0\nend_metric\n", f"{len(order)}\n"]
+    sizes = []
+    for i, var in enumerate(order):
+        group = groups[var]
+        names = [str(pddl.Atom(a[0], a[1:])) for a in group]
+        if len(group) == 1:
+            names.append(str(pddl.NegatedAtom(group[0][0], group[0][1:])))
+        elif var in none_reached:
+            names.append("<none of those>")
+        sizes.append(len(names))
+        out.append(f"begin_variable\nvar{i}\n-1\n{len(names)}\n" + "\n".join(names) + "\nend_variable\n")
+    mutexes = []
+    for group in mutex_groups:
+        facts = [(new[var], val) for var, val in (fact_of[a] for a in group) if var in new]
+        if len({v for v, _ in facts}) > 1:
+            mutexes.append(f"begin_mutex_group\n{len(facts)}\n" + "".join(f"{v} {x}\n" for v, x in facts)
+                           + "end_mutex_group\n")
+    out.append(f"{len(mutexes)}\n")
+    out += mutexes
+    out.append("begin_state\n" + "".join(f"{init[var]}\n" for var in order) + "end_state\n")
+    out.append(f"begin_goal\n{len(goal)}\n" + "".join(f"{new[v]} {x}\n" for v, x in sorted(goal.items()))
+               + "end_goal\n")
+    out.append(f"{len(kept_ops)}\n")
+    for name, prevail, effects in kept_ops:
+        text = [f"begin_operator\n{name}\n{len(prevail)}\n"]
+        text += ["%d %d\n" % fact for fact in sorted(prevail.items())]
+        text.append(f"{len(effects)}\n")
+        for var, pre, post, ec in sorted(effects):
+            text.append(f"{len(ec)} " + "".join("%d %d " % c for c in ec) + f"{var} {pre} {post}\n" if ec
+                        else f"0 {var} {pre} {post}\n")
+        text.append("1\nend_operator\n")
+        out.append("".join(text))
+    out.append("0\n")
+    size = {"atoms": n_atoms, "variables": len(order), "facts": sum(sizes), "operators": len(kept_ops)}
+    return Encoded("".join(out), "", size)

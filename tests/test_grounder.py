@@ -1,0 +1,105 @@
+"""Our own grounder (`grounder`, the `ground` engine): what it encodes, what it leaves to the translator, and that
+its SAS tasks plan as the translator's do. Real search binary, real VAL; the agreement corpus over all three
+domains is in test_warm_engine.py."""
+
+import pytest
+
+from conftest import ROOT, TEST_DATA
+from iflax_tools import grounder, planner, reachability
+from iflax_tools.pddl_task import load_task
+from iflax_tools.validator import validate
+
+BUDGET = 20.0
+
+
+def _task(tmp_path, domain_text: str, problem_text: str):
+    domain = tmp_path / "domain.pddl"
+    domain.write_text(domain_text)
+    problem = tmp_path / "problem.pddl"
+    problem.write_text(problem_text)
+    return load_task(problem, domain=domain)
+
+
+def _plan_both(task) -> tuple:
+    return tuple(planner.plan(task.domain.path, task, BUDGET, engine=e) for e in ("warm", "ground"))
+
+
+# Objects stand on places (one place each: a many-valued variable). `zap` deletes an `at` atom that is not in
+# its precondition, which the translator encodes as a conditional effect to "none of those"; `mark` has a
+# negative precondition on the same variable, which the translator multiplies out.
+PLACES = """(define (domain places)
+  (:requirements :strips :typing :negative-preconditions)
+  (:types thing place)
+  (:predicates (at ?t - thing ?p - place) (free ?p - place) (wand) (road ?a ?b - place) (marked ?p - place))
+  (:action go :parameters (?t - thing ?a ?b - place)
+    :precondition (and (at ?t ?a) (road ?a ?b) (free ?b))
+    :effect (and (at ?t ?b) (not (at ?t ?a)) (free ?a) (not (free ?b))))
+  (:action zap :parameters (?t - thing ?p - place)
+    :precondition (and (wand))
+    :effect (and (not (at ?t ?p)) (free ?p)))
+  %s)"""
+MARK = """(:action mark :parameters (?t - thing ?p - place) :precondition (and (not (at ?t ?p))) :effect (marked ?p))"""
+PROBLEM = """(define (problem p) (:domain places)
+  (:objects box ball - thing a b c - place)
+  (:init (at box a) (at ball c) (free b) (road a b) (road b a) (road b c) (road c b) (wand))
+  (:goal (and %s)))"""
+
+
+def test_a_delete_outside_the_precondition_is_a_conditional_effect(tmp_path):
+    task = _task(tmp_path, PLACES % "", PROBLEM % "(free a) (free c) (at box b)")
+    encoded = grounder.encode(task.domain.path, task)
+    assert encoded is not None and encoded.sas
+    assert any(line.startswith("1 ") and line.split()[-2] == "-1" for line in encoded.sas.splitlines())
+    warm, ground = _plan_both(task)
+    assert ground.grounder == "iflax" and ground.status == warm.status == "solved"
+    assert validate(task.domain.path, task.to_pddl(), ground.plan).valid
+
+
+def test_a_negative_precondition_on_a_many_valued_variable_is_left_to_the_translator(tmp_path):
+    task = _task(tmp_path, PLACES % MARK, PROBLEM % "(marked b) (marked a)")
+    assert grounder.encode(task.domain.path, task) is None
+    warm, ground = _plan_both(task)
+    assert ground.grounder == "translator" and ground.status == warm.status == "solved"
+    assert validate(task.domain.path, task.to_pddl(), ground.plan).valid
+
+
+def test_an_unreachable_goal_is_refuted_by_the_grounder(tmp_path):
+    cut_off = PROBLEM.replace("(road a b) (road b a) (road b c) (road c b) (wand)", "")
+    task = _task(tmp_path, PLACES % "", cut_off % "(at ball a)")
+    encoded = grounder.encode(task.domain.path, task)
+    assert encoded is not None and encoded.sas is None and "unreachable" in encoded.message
+
+
+@pytest.mark.parametrize("name, ours", [("gripper-costs", False), ("lights-negative", False),
+                                        ("depot-constants", None)])
+def test_classic_constructs_are_grounded_here_or_by_the_translator(name, ours):
+    """Action costs and negative goals go to the translator; what the grounder takes plans validly either way."""
+    domain = TEST_DATA / "classic" / name / "domain.pddl"
+    problem = TEST_DATA / "classic" / name / "problem.pddl"
+    task = load_task(problem, domain=domain)
+    if ours is False:
+        assert grounder.encode(str(domain), task) is None
+    result = planner.plan(domain, str(problem), BUDGET, engine="ground")
+    assert result.solved and result.grounder in ("iflax", "translator")
+    assert ours is not False or result.grounder == "translator"
+    assert validate(domain, str(problem), result.plan).valid
+
+
+def test_a_full_maze_is_grounded_here_with_the_translators_size():
+    """On a whole published-style maze the SAS task has the translator's operators and plans alike."""
+    problem = sorted((ROOT / "data" / "mazenamo" / "train").glob("*.pddl"))[0]
+    task = load_task(problem)
+    warm, ground = _plan_both(task)
+    assert ground.grounder == "iflax" and warm.solved and ground.solved
+    assert ground.operators == warm.operators and ground.variables > 0
+    assert validate(task.domain.path, str(problem), ground.plan).valid
+
+
+def test_the_fixpoint_collects_every_action_the_goal_check_would_fire():
+    problem = sorted((ROOT / "data" / "sokomindplus" / "train").glob("*.pddl"))[0]
+    task = load_task(problem)
+    explored = reachability.explore(task)
+    assert explored.reachable is reachability.goal_reachable(task) is True
+    assert explored.actions and all(isinstance(a, tuple) and len(a) == 2 for a in explored.actions)
+    names = {reachability.domain_relaxation(task.domain.path).schemas[i].name for i, _ in explored.actions}
+    assert len(names) > 1
