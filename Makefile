@@ -21,7 +21,7 @@ batch_ok = [ $$rc -eq $(EXIT_OK) ] || [ $$rc -eq $(EXIT_UNSOLVED) ] || [ $$rc -e
 # Keep every intermediate artifact (graphs, scores, reports): they are what a user opens to inspect a run.
 .SECONDARY:
 
-.PHONY: install test test-all bench bench-warm bench-cluster demo clean data epoch one-epoch train offline ship \
+.PHONY: install test test-all bench bench-warm bench-ground bench-cluster demo clean data epoch one-epoch train offline ship \
         eval eval-reports eval-rules results curves speed-ratio coverage pick val-fr levers-3r FORCE
 
 install: $(VENV)/.installed
@@ -47,6 +47,7 @@ bench: install
 	$(PY) bench/bench_upper.py | tee bench/results/upper.md
 	$(PY) bench/bench_plan3r.py $(BENCH_ARGS) | tee bench/results/plan3r.md
 	$(MAKE) bench-warm
+	$(MAKE) bench-ground
 	$(MAKE) bench-cluster
 
 # One epoch's planning (200 training tasks) through make -j2 and through a local Ray instance, side by side.
@@ -62,6 +63,13 @@ bench-warm: install
 	mkdir -p bench/results
 	$(PY) bench/bench_warm.py $(WARM_ARGS) > bench/results/warm.md.tmp && mv bench/results/warm.md.tmp bench/results/warm.md
 	cat bench/results/warm.md
+
+# Our grounder vs FD's translator on published dev sub-tasks of all three domains; resumes from bench/results/ground.jsonl.
+GROUND_ARGS ?= --count 3 --steps 12 --repeat 3
+bench-ground: install
+	mkdir -p bench/results
+	$(PY) bench/bench_ground.py $(GROUND_ARGS) > bench/results/ground.md.tmp && mv bench/results/ground.md.tmp bench/results/ground.md
+	cat bench/results/ground.md
 
 # The main job on embedded defaults: one 10x10 maze, the shipped model, a validated plan, pictures.
 DEMO ?= runs/demo

@@ -129,9 +129,9 @@ domain_option = click.option(
 # The choices are planner.ENGINES, spelled out: importing the planner here would cost every tool ~14 ms.
 engine_option = click.option(
     "--engine", type=click.Choice(["warm", "ground", "driver"]), default=None,
-    help="Planner engine: warm (translator in this process, search binary per task; the default, "
-         "or $IFLAX_ENGINE), ground (our own grounder in place of the translator where the task is plain "
-         "typed STRIPS) or driver (Fast Downward's fast-downward.py per task, the reference).",
+    help="Planner engine: ground (our own grounder, the translator where a task is beyond typed STRIPS; "
+         "the default, or $IFLAX_ENGINE), warm (FD's translator in this process, search binary per task) or "
+         "driver (Fast Downward's fast-downward.py per task, the reference).",
 )
 cluster_option = click.option(
     "--cluster", envvar="IFLAX_CLUSTER", default=None, metavar="ADDRESS",

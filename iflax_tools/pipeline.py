@@ -14,10 +14,11 @@ from __future__ import annotations
 import shutil
 import tempfile
 import time
-from dataclasses import dataclass, field
+from dataclasses import asdict, dataclass, field
 
 from . import planner, processes, rules as rules_mod
-from .expansion import GAMMA, Q_MAX, Attempt, Context, Outcome, incremental_expansion, iterative_expansion, plan_objects
+from .expansion import EXPAND, GAMMA, Q_MAX, Attempt, Context, Outcome, incremental_expansion, iterative_expansion, \
+    plan_objects, threshold_schedule
 from .pddl_task import Task, natural_key
 
 
@@ -65,6 +66,7 @@ class Settings:
     t1_share: float | None = None  # T1 = t1_share·B (None: the method's share); --t1 in seconds overrides it
     early_relax: bool | None = None  # 3R: the relaxed plan from t = 0, beside expansion; None: the method's
     call_cap: float | None = None  # seconds an expansion step may take before expansion moves on; None: no cap
+    expansion_jobs: int = 1  # threshold steps planned at once, each in its own process (1: one after another)
 
     def relax_early(self) -> bool:
         """Return whether 3R's relaxed plan starts at t = 0 (this run's choice, else the method's)."""
@@ -159,7 +161,7 @@ def _run_scored(ctx: Context, method: str, settings: Settings, start: float, end
 def _expand_then_recover(ctx: Context, recovery: str, settings: Settings, start: float, end: float, log,
                          early) -> Result:
     t1, t2 = settings.budgets()
-    outcome = iterative_expansion(ctx, ctx.task.goal_objects(), start + t1, settings.q_max, settings.gamma)
+    outcome = expand(ctx, ctx.task.goal_objects(), start + t1, settings)
     if outcome.solved or outcome.status != "stuck" or recovery == "none":
         return Result.of(outcome, "expansion")
     stuck = {k: getattr(outcome, k) for k in ("current", "previous", "q", "n", "trace")}
@@ -172,6 +174,79 @@ def _expand_then_recover(ctx: Context, recovery: str, settings: Settings, start:
     if winner is None:
         return Result(branches=branches, stuck=stuck)
     return Result.of(winner, winner["branch"], branches, stuck)
+
+
+def expand(ctx: Context, base, deadline: float, settings: Settings) -> Outcome:
+    """Return the outcome of score-guided expansion from ``base`` until ``deadline``: one step after another,
+    or with ``settings.expansion_jobs`` > 1 that many steps at once (`parallel_expansion`)."""
+    if settings.expansion_jobs > 1:
+        return parallel_expansion(ctx, base, deadline, settings)
+    return iterative_expansion(ctx, base, deadline, settings.q_max, settings.gamma)
+
+
+def parallel_expansion(ctx: Context, base, deadline: float, settings: Settings) -> Outcome:
+    """Return the outcome of expansion with up to ``settings.expansion_jobs`` threshold steps planned at once, each
+    in its own process, the next step starting as soon as one ends. A step whose goal is unreachable in the delete
+    relaxation is decided here, in milliseconds. Deploy mode: the first valid plan wins, whatever its step. Train
+    mode: the steps already running finish, and the valid plan with the fewest evaluated states wins. Stuck at the
+    deadline: at the lowest step that did not end in a "go on" verdict, as one step after another would be."""
+    from . import reachability
+
+    steps = threshold_schedule(ctx.scores, base, ctx.task.objects, settings.q_max, settings.gamma)
+    pool = _Branches(ctx, None, settings, deadline)
+    done, solved, nxt = {}, [], 0
+    try:
+        while True:
+            while len(pool.live) < settings.expansion_jobs and nxt < len(steps) and not solved \
+                    and time.monotonic() < deadline:
+                q, objs = steps[nxt]
+                capped = nxt < len(steps) - 1  # the last (largest) set: no cap
+                if reachability.goal_reachable(ctx.task.restrict(objs), deadline) is reachability.UNREACHABLE:
+                    done[nxt] = {**asdict(ctx.attempt(objs, deadline, "expansion", q, capped=capped)), "n": nxt}
+                else:
+                    pool.start(f"step:{nxt}", (nxt, q, sorted(objs), capped))
+                nxt += 1
+            if not pool.live:
+                break
+            conns = {conn: name for name, (_, conn, _) in pool.live.items()}
+            grace = deadline + processes.JOIN_TIMEOUT_S
+            ready = processes.wait(list(conns), timeout=max(grace - time.monotonic(), 0.01))
+            if not ready and time.monotonic() >= grace:
+                break
+            for conn in ready:
+                name = conns[conn]
+                try:
+                    kind, payload = conn.recv()
+                except (EOFError, OSError):
+                    pool.finish(name)
+                    continue
+                if kind == "call":
+                    ctx.on_call and ctx.on_call(_AttemptRecord(payload))
+                    continue
+                pool.finish(name)
+                if "n" in payload:
+                    done[payload["n"]] = payload
+                    if payload["status"] == "solved":
+                        solved.append(payload)
+            if solved and settings.mode == "deploy":
+                break
+    finally:
+        pool.terminate_all()
+    trace = [{"n": n, "q": round(done[n]["q"], 6), "n_objects": done[n]["n_objects"], "status": done[n]["status"],
+              "time": done[n]["time"]} for n in sorted(done)]
+    if solved:
+        win = solved[0] if settings.mode == "deploy" else \
+            min(solved, key=lambda a: (a["evaluated"] is None, a["evaluated"] or 0, a["n"]))
+        return Outcome("solved", "expansion", win["plan"], win["objects"], win["evaluated"], q=win["q"], n=win["n"],
+                       trace=trace, cost=win["cost"])
+    n = next((k for k in range(len(steps)) if k not in done or done[k]["status"] not in EXPAND), None)
+    if n is None:
+        return Outcome("unsolvable" if trace and trace[-1]["status"] == "unsolvable" else "exhausted", "expansion",
+                       q=steps[-1][0], n=len(steps) - 1, trace=trace)
+    previous = steps[n - 1][1] if n > 0 else frozenset(base)
+    return Outcome("stuck", "expansion", current=sorted(steps[n][1], key=natural_key),
+                   previous=sorted(previous, key=natural_key), q=steps[n][0], n=n, previous_planned=n - 1 in done,
+                   trace=trace)
 
 
 def relaxed_plan_objects(ctx: Context, rule: str | None, deadline: float, branch: str = "relax") -> list | None:
@@ -215,6 +290,11 @@ def _restart(ctx: Context, stuck: Outcome, sketch: list, settings: Settings, dea
     return iterative_expansion(ctx, base, deadline, settings.q_max, settings.gamma, branch="restart")
 
 
+def _step(ctx: Context, stuck, step: tuple, settings: Settings, deadline: float) -> dict:
+    n, q, objects, capped = step
+    return {**asdict(ctx.attempt(objects, deadline, "expansion", q, capped=capped)), "n": n}
+
+
 def _rollback(ctx: Context, stuck: Outcome, sketch, settings: Settings, deadline: float) -> Outcome:
     return incremental_expansion(ctx, stuck.previous, deadline, try_start=not stuck.previous_planned)
 
@@ -223,7 +303,7 @@ def _relax_step(ctx: Context, stuck: Outcome, sketch, settings: Settings, deadli
     return {"sketch": relaxed_plan_objects(ctx, settings.rule, deadline)}
 
 
-BRANCH_FUNCTIONS = {"repair": _repair, "restart": _restart, "rollback": _rollback, "relax": _relax_step}
+BRANCH_FUNCTIONS = {"repair": _repair, "restart": _restart, "rollback": _rollback, "relax": _relax_step, "step": _step}
 
 
 def _branch_main(name: str, ctx: Context, stuck: Outcome, sketch, settings: Settings, deadline: float, conn,
@@ -236,7 +316,7 @@ def _branch_main(name: str, ctx: Context, stuck: Outcome, sketch, settings: Sett
     processes.child_begins(on_sigterm=processes.exit_on_sigterm, ignore_sigint=True)
     ctx.on_call = lambda a: conn.send(("call", a.record()))
     try:
-        out = BRANCH_FUNCTIONS[name](ctx, stuck, sketch, settings, deadline)
+        out = BRANCH_FUNCTIONS[name.split(":")[0]](ctx, stuck, sketch, settings, deadline)
         conn.send(("done", out if isinstance(out, dict) else out.to_json()))
     except SystemExit:
         pass

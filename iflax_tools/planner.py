@@ -29,7 +29,7 @@ from .files import problem_file
 from .processes import run_killable
 
 ENGINES = ("warm", "ground", "driver")
-DEFAULT_ENGINE = os.environ.get("IFLAX_ENGINE", "warm")
+DEFAULT_ENGINE = os.environ.get("IFLAX_ENGINE", "ground")
 
 
 def plan(domain_path, problem, time_limit: float, memory_limit_mb: int | None = None,

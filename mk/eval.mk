@@ -37,6 +37,8 @@ METHOD_flax := offline --method flax
 METHOD_flax3r := offline --method iflax
 METHOD_iflax-no3r := bilevel --method ploi
 METHOD_iflax := bilevel --method iflax
+METHOD_iflax-warm := bilevel --method iflax --engine warm# FD's translator in place of our grounder (issue 25)
+METHOD_flax3r-warm := offline --method iflax --engine warm
 $(foreach r,$(RULES),$(eval METHOD_iflax-$(r) := bilevel --method iflax --rule $(r)))
 METHODS ?= lama ploi flax flax3r iflax-no3r iflax
 RULE_METHODS := $(RULES:%=iflax-%)

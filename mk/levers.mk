@@ -151,6 +151,13 @@ R3_MODEL_b1 ?= data/models/$(DOMAIN)-bind.npz
 R3_ARGS_bind :=
 R3_SCORER_bind := bind
 
+# The planner engine and expansion's parallel steps (issue 25), each on two cores and pinned to one (R3_CPUS_<lever>:
+# a taskset CPU list): warm = FD's translator, ground = our grounder (the default), x2 = two thresholds at once.
+R3_ARGS_warm := --engine warm
+R3_ARGS_ground := --engine ground
+R3_ARGS_ground-x2 := --engine ground --expansion-jobs 2
+$(foreach l,warm ground ground-x2,$(eval R3_ARGS_$(l)-1core := $(R3_ARGS_$(l)))$(eval R3_CPUS_$(l)-1core := 0))
+
 r3_model = $(or $(R3_MODEL_$(1)),$(call seeded,$(if $(filter offline,$(R3_SCORER_$(1))),$(SHIPPED_OFFLINE),$(or $(SCORER_$(R3_SCORER_$(1))),$(SHIPPED))),$(2)))
 r3_dir = $(R3_DIR)/reports/$(1)/$(2)$(if $(filter 0,$(3)),,@s$(3))
 
@@ -164,7 +171,7 @@ define r3_rule
 $(call r3_dir,$(1),$(2),$(3))/.done: $(R3_DIR)/graphs-$(1).jsonl
 	@mkdir -p $$(@D)
 	score -m $(call r3_model,$(2),$(3)) $$< -o $$(@D).scores.jsonl
-	rc=0; plan3r --method iflax --budget $(R3_BUDGET_$(1)) $(R3_ARGS_$(2)) $$(@D).scores.jsonl --out-dir $$(@D) \
+	rc=0; $(if $(R3_CPUS_$(2)),taskset -c $(R3_CPUS_$(2)) )plan3r --method iflax --budget $(R3_BUDGET_$(1)) $(R3_ARGS_$(2)) $$(@D).scores.jsonl --out-dir $$(@D) \
 	  --jobs $(or $(R3_JOBS_$(2)),1) 2> $$(@D).log || rc=$$$$?; $$(batch_ok)
 	touch $$@
 endef

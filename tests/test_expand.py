@@ -5,14 +5,16 @@ import json
 from click.testing import CliRunner
 
 from iflax_tools import exitcodes, planner
+from iflax_tools.pddl_task import load_task
 from iflax_tools.planner import parse_plan
 from iflax_tools.tools.expand import main
 from iflax_tools.validator import validate
 
-from conftest import TEST_DATA, run_tool
+from conftest import ROOT, TEST_DATA, run_tool
 from lower_records import plan_based_record, uniform_record
 
 MAZE = TEST_DATA / "lower" / "maze3x3.pddl"
+BIG = ROOT / "data" / "mazenamo" / "test" / "12x12-medium" / "mazenamo_problem_0.pddl"
 
 
 def test_perfect_scores_give_a_valid_plan(tmp_path):
@@ -24,9 +26,9 @@ def test_perfect_scores_give_a_valid_plan(tmp_path):
 
 def test_stuck_state_is_json_with_both_sets_and_exit_12(tmp_path):
     rec = tmp_path / "rec.json"
-    uniform_record(MAZE, 0.5, rec)
-    # The first call in a process loads the in-process translator (0.08 s here, later ones 0.002 s), which a 0.05 s budget cannot
-    # spare: pay it once, then measure the stuck state.
+    uniform_record(BIG, 0.5, rec)
+    # The first call in a process loads the translator's modules (0.08 s here, later ones 0.002 s): pay it once,
+    # then measure the stuck state. No engine grounds and searches this 12x12 maze in 0.05 s.
     CliRunner().invoke(main, [str(rec), "--budget", "0.05"])
     result = CliRunner().invoke(main, [str(rec), "--budget", "0.05"])
     assert result.exit_code == exitcodes.UNSOLVED
@@ -35,7 +37,8 @@ def test_stuck_state_is_json_with_both_sets_and_exit_12(tmp_path):
     # the goal objects alone (q = 0.81) are refuted by relaxed reachability at once; the next set,
     # every object at 0.5, cannot be planned in 0.05 s: stuck there, with the goal objects as O_n-1
     assert state["trace"][0]["status"] == "unsolvable" and state["trace"][-1]["status"] == "timeout"
-    assert state["previous"] == ["p2", "r"] and len(state["current"]) > 2 and state["q"] < 0.81
+    assert set(state["previous"]) == load_task(BIG).goal_objects() and len(state["current"]) > 2
+    assert state["q"] < 0.81
     assert [c["status"] for c in state["calls"]] == [t["status"] for t in state["trace"]]
     assert all(set(planner.SPLIT) <= set(c) and c["start"] >= 0 for c in state["calls"])
 

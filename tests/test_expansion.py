@@ -7,7 +7,7 @@ import pytest
 from iflax_tools.expansion import Context, incremental_expansion, iterative_expansion, plan_objects, rollback_order, threshold_schedule
 from iflax_tools.pddl_task import DOMAINS_DIR, load_task
 
-from conftest import TEST_DATA
+from conftest import ROOT, TEST_DATA
 
 MAZE = TEST_DATA / "lower" / "maze3x3.pddl"
 SCORES = {"a": 0.9, "b": 0.85, "c": 0.5, "d": 0.3, "e": 0.0, "f": 0.81}
@@ -78,8 +78,9 @@ def test_expansion_with_no_time_is_stuck_with_its_sets(task):
     assert out.current == ["p0", "p2", "r"] and out.previous == ["p2", "r"] and not out.previous_planned
 
 
-def test_expansion_times_out_into_stuck(task):
-    out = iterative_expansion(Context(task, {}), task.goal_objects(), time.monotonic() + 0.05)
+def test_expansion_times_out_into_stuck():
+    big = load_task(ROOT / "data" / "mazenamo" / "test" / "12x12-medium" / "mazenamo_problem_0.pddl")
+    out = iterative_expansion(Context(big, {}), big.goal_objects(), time.monotonic() + 0.05)  # no engine is that quick
     assert out.status == "stuck" and out.trace and out.trace[-1]["status"] == "timeout"
 
 

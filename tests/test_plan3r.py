@@ -237,3 +237,31 @@ def test_a_call_cap_lets_expansion_move_on_from_a_sub_task_it_cannot_refute(tmp_
     for bad in ("0", "-1", "x%", "ten"):
         result = CliRunner().invoke(main, [str(rec), "--call-cap", bad])
         assert result.exit_code == exitcodes.BAD_INPUT and "--call-cap" in result.output
+
+
+def _shipped_record(problem, tmp_path):
+    graph = run_tool("pddl2graph", problem)
+    scored = run_tool("score", "-", input=graph.stdout)
+    assert scored.returncode == 0, scored.stderr
+    rec = tmp_path / "rec.json"
+    rec.write_text(scored.stdout)
+    return rec
+
+
+def test_expansion_jobs_plan_threshold_steps_at_once(tmp_path):
+    """Two steps run side by side; in train mode both finish and the plan with fewer evaluated states wins."""
+    rec = _shipped_record(ROOT / "data" / "mazenamo" / "test" / "12x12-medium" / "mazenamo_problem_0.pddl", tmp_path)
+    proc, info = plan3r(rec, "--budget", "20", "--expansion-jobs", "2", "--mode", "train", tmp_path=tmp_path)
+    assert_valid(info, proc)
+    searched = sorted((c for c in info["calls"] if c["branch"] == "expansion" and c["proof"] is None),
+                      key=lambda c: c["start"])
+    assert len(searched) >= 2
+    first, second = searched[:2]
+    assert second["start"] < first["start"] + first["time"]  # the second began before the first ended
+    assert info["evaluated"] == min(c["evaluated"] for c in searched if c["status"] == "solved")
+
+
+def test_expansion_jobs_below_one_are_bad_input(tmp_path):
+    rec = _shipped_record(MAZE, tmp_path)
+    proc, _ = plan3r(rec, "--expansion-jobs", "0", tmp_path=tmp_path)
+    assert proc.returncode == exitcodes.BAD_INPUT and "--expansion-jobs" in proc.stderr

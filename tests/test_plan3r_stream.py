@@ -29,7 +29,7 @@ def test_a_set_in_one_pipeline_with_two_jobs(tmp_path):
     for problem in PROBLEMS:
         report = json.loads((out / f"{problem.stem}.json").read_text())
         steps = parse_plan((out / f"{problem.stem}.plan").read_text())
-        assert report["status"] == "solved" and report["plan"] == steps and report["engine"] == "warm"
+        assert report["status"] == "solved" and report["plan"] == steps and report["engine"] == "ground"
         assert validate(report["domain"], str(problem), steps).valid
 
 
