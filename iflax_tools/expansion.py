@@ -82,7 +82,8 @@ class Context:
         names = sorted(sub.objects, key=natural_key)
         start = time.monotonic()
         cap_end = start + self.call_cap if capped and self.call_cap else deadline
-        result = planner.plan(self.task.domain.path, sub, min(deadline, cap_end) - start, engine=self.engine)
+        result = planner.plan(self.task.domain.path, sub, min(deadline, cap_end) - start, engine=self.engine,
+                              config=planner.Configuration(refute=self.refute))
         status, message = result.status, result.message
         if status == planner.TIMEOUT and cap_end < deadline:
             status, message = CAPPED, f"stopped at the {self.call_cap:g} s call cap"

@@ -27,6 +27,10 @@ FD_STATUS = {
 }  # 30-37 and anything else: ERROR
 
 ALIAS = "lama-first"
+# Refuters: complete searches that cost microseconds per state, run beside the configuration on the same SAS task
+# (a sub-task's state space is often small enough to exhaust before lama-first's heuristics have looked at it).
+REFUTERS = {"blind": "astar(blind())"}
+REFUTER_MEMORY_MB = 2048  # the refuter's own memory limit: running out of it ends the refuter, not the call
 
 
 def fast_downward_driver() -> str:
@@ -55,6 +59,9 @@ class Configuration:
     alias: str = ALIAS
     search: str | None = None
     translate: tuple = ()
+    refute: str | None = None  # a cheap complete search run beside it (REFUTERS), which ends a call only by
+    # proving the task unsolvable or by a plan; None: none
+
 
     def search_args(self) -> tuple:
         """Return the search binary's arguments: the alias's from the driver's table, or --search SEARCH."""

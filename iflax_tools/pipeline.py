@@ -67,6 +67,7 @@ class Settings:
     early_relax: bool | None = None  # 3R: the relaxed plan from t = 0, beside expansion; None: the method's
     call_cap: float | None = None  # seconds an expansion step may take before expansion moves on; None: no cap
     expansion_jobs: int = 1  # threshold steps planned at once, each in its own process (1: one after another)
+    refute: str | None = None  # a refuter beside every sub-task call (planner.REFUTERS: blind), or None
 
     def relax_early(self) -> bool:
         """Return whether 3R's relaxed plan starts at t = 0 (this run's choice, else the method's)."""
@@ -119,7 +120,7 @@ def run(task: Task, scores: dict | None, settings: Settings, log=None) -> dict:
     end = start + settings.budget
     calls = []
     ctx = Context(task, scores or {}, rules, on_call=calls.append, engine=settings.engine, t0=start,
-                  call_cap=settings.call_cap)
+                  call_cap=settings.call_cap, refute=settings.refute)
     notes = []
     if METHODS[method].recovery != "none" and rules is None:
         notes.append(f"domain '{task.domain.name}' has no rules: recovery is Rollback only")
@@ -464,6 +465,7 @@ def _report(task: Task, ctx: Context, method: str, settings: Settings, result: R
         "rule": (ctx.rules.relaxation(settings.rule)[0] if ctx.rules and ctx.rules.relaxations else None),
         "rules": ctx.rules.path if ctx.rules else None,
         "fallback_full": settings.fallback_full, "call_cap": settings.call_cap,
+        "expansion_jobs": settings.expansion_jobs, "refute": settings.refute,
         "early_relax": METHODS[method].recovery == "3r" and settings.relax_early(),
         "notes": notes,
     }

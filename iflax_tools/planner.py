@@ -22,7 +22,7 @@ from pathlib import Path
 from . import warm_engine
 from .exitcodes import ToolError
 from .fd_output import (  # noqa: F401 - FD_STATUS ... parse_plan re-exported: the planner's vocabulary for callers
-    ALIAS, FD_STATUS, SOLVED, SPLIT, TIMEOUT, UNSOLVABLE, Configuration, PlanResult, check_alias, fast_downward_driver,
+    ALIAS, FD_STATUS, REFUTERS, SOLVED, SPLIT, TIMEOUT, UNSOLVABLE, Configuration, PlanResult, check_alias, fast_downward_driver,
     format_plan, number, parse_plan, result_from_output, stopped_at_deadline,
 )
 from .files import problem_file

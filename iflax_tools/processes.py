@@ -169,3 +169,55 @@ def run_killable(cmd: list, timeout: float, cwd: str | None = None, stdin=None, 
         if proc is not None:
             _kill_group(proc)
         raise
+
+
+def run_first(cmds: list, timeout: float, stdin_paths: list, decisive, cwd: str | None = None, setups=None) -> tuple:
+    """Run the commands side by side, each in its own process group (stdin from its file, the parent-death signal,
+    ``setups[i]`` run before exec); return (index, exit code, stdout, elapsed) of the first to end with an exit
+    code that ``decisive(index, code)`` accepts, killing the others, or (None, None, "", elapsed) at ``timeout``.
+    The others' ends that are not decisive are waited past; command 0 should always be decisive."""
+    import select
+    import tempfile
+
+    start = time.monotonic()
+    setups = setups or [None] * len(cmds)
+    procs, outs = [], []
+
+    def preexec_for(setup):
+        def preexec():
+            set_parent_death_signal()
+            release_signals()
+            if setup is not None:
+                setup()
+        return preexec
+
+    try:
+        with signals_held():
+            for cmd, path, setup in zip(cmds, stdin_paths, setups):
+                out = tempfile.TemporaryFile(mode="w+", dir=cwd)
+                with open(path) as stdin:
+                    procs.append(subprocess.Popen(cmd, cwd=cwd, stdin=stdin, stdout=out, stderr=subprocess.STDOUT,
+                                                  text=True, start_new_session=True, preexec_fn=preexec_for(setup)))
+                outs.append(out)
+        live = {os.pidfd_open(proc.pid): i for i, proc in enumerate(procs)}
+        try:
+            while live:
+                left = timeout - (time.monotonic() - start)
+                if left <= 0:
+                    break
+                for fd in select.select(list(live), [], [], left)[0]:
+                    i = live.pop(fd)
+                    os.close(fd)
+                    code = procs[i].wait()
+                    if decisive(i, code):
+                        outs[i].seek(0)
+                        return i, code, outs[i].read(), time.monotonic() - start
+        finally:
+            for fd in live:
+                os.close(fd)
+        return None, None, "", time.monotonic() - start
+    finally:  # a win, the timeout, or an interruption: every group goes, whatever it left behind
+        for proc in procs:
+            _kill_group(proc)
+        for out in outs:
+            out.close()

@@ -26,8 +26,8 @@ import time
 from pathlib import Path
 
 from . import grounder, processes, reachability
-from .fd_output import ALIAS, ERROR, MEMOUT, TIMEOUT, UNSOLVABLE, Configuration, PlanResult, grounded_size, \
-    result_from_output, stopped_at_deadline
+from .fd_output import ALIAS, ERROR, MEMOUT, REFUTER_MEMORY_MB, REFUTERS, TIMEOUT, UNSOLVABLE, Configuration, \
+    PlanResult, grounded_size, result_from_output, stopped_at_deadline
 from .files import package_file, problem_file
 
 REACHABILITY = "reachability"  # PlanResult.proof when relaxed reachability refuted the goal
@@ -219,18 +219,33 @@ def _search(tmp, sas_file, deadline, start, verdict, time_limit, memory_limit_mb
     cmd = [search_binary(), *config.search_args(), "--internal-plan-file", plan_file]
     cpu_backstop = max(1, math.ceil(time_limit) + 1)  # the wall deadline rules; this only guards a lost parent
 
-    def limits():
+    def limits(memory_mb=memory_limit_mb):
         resource.setrlimit(resource.RLIMIT_CPU, (cpu_backstop, cpu_backstop + 1))
-        if memory_limit_mb:
-            size = memory_limit_mb * 1024 * 1024
+        if memory_mb:
+            size = memory_mb * 1024 * 1024
             resource.setrlimit(resource.RLIMIT_AS, (size, size))
 
-    with open(sas_file) as sas:
-        code, out, _ = processes.run_killable(cmd, deadline - time.monotonic(), cwd=tmp, stdin=sas, setup=limits)
+    proof = None
+    if config.refute:
+        refuter_plan = os.path.join(tmp, "refuter_plan")
+        refuter = [search_binary(), "--search", REFUTERS[config.refute], "--internal-plan-file", refuter_plan]
+        memory = min(memory_limit_mb or REFUTER_MEMORY_MB, REFUTER_MEMORY_MB)
+        # the refuter counts only when it proves the task unsolvable (11) or finds a plan (0)
+        index, code, out, _ = processes.run_first(
+            [cmd, refuter], deadline - time.monotonic(), [sas_file, sas_file], lambda i, c: i == 0 or c in (0, 11),
+            cwd=tmp, setups=[limits, lambda: limits(memory)])
+        if index == 1:
+            plan_file, proof = refuter_plan, f"{config.refute} search"
+    else:
+        with open(sas_file) as sas:
+            code, out, _ = processes.run_killable(cmd, deadline - time.monotonic(), cwd=tmp, stdin=sas, setup=limits)
     wall = time.monotonic() - start
     if code is None:
         return stopped_at_deadline(plan_file, wall, time_limit, translate_time=verdict.get("translate_time"),
                                    **verdict.get("size", {}))
     if code == -signal.SIGXCPU or code == 128 + signal.SIGXCPU:
         code = 23  # the CPU backstop: FD's own "search out of time"
-    return result_from_output(code, out, plan_file, wall, verdict.get("translate_time"), verdict.get("size"))
+    result = result_from_output(code, out, plan_file, wall, verdict.get("translate_time"), verdict.get("size"))
+    if proof is not None and result.status == UNSOLVABLE:
+        result.proof = proof
+    return result

@@ -151,12 +151,15 @@ R3_MODEL_b1 ?= data/models/$(DOMAIN)-bind.npz
 R3_ARGS_bind :=
 R3_SCORER_bind := bind
 
-# The planner engine and expansion's parallel steps (issue 25), each on two cores and pinned to one (R3_CPUS_<lever>:
-# a taskset CPU list): warm = FD's translator, ground = our grounder (the default), x2 = two thresholds at once.
+# The planner engine, the refuter and expansion's parallel steps (issue 25), each on two cores and pinned to one
+# (R3_CPUS_<lever>: a taskset CPU list): warm = FD's translator, ground = our grounder (the default), blind = the
+# blind refuter beside each call, x2 = two thresholds at once.
 R3_ARGS_warm := --engine warm
 R3_ARGS_ground := --engine ground
 R3_ARGS_ground-x2 := --engine ground --expansion-jobs 2
-$(foreach l,warm ground ground-x2,$(eval R3_ARGS_$(l)-1core := $(R3_ARGS_$(l)))$(eval R3_CPUS_$(l)-1core := 0))
+R3_ARGS_ground-blind := --engine ground --refute blind# a blind search beside each call (the cheap refuter)
+R3_ARGS_ground-blind-x2 := --engine ground --refute blind --expansion-jobs 2
+$(foreach l,warm ground ground-x2 ground-blind ground-blind-x2,$(eval R3_ARGS_$(l)-1core := $(R3_ARGS_$(l)))$(eval R3_CPUS_$(l)-1core := 0))
 
 r3_model = $(or $(R3_MODEL_$(1)),$(call seeded,$(if $(filter offline,$(R3_SCORER_$(1))),$(SHIPPED_OFFLINE),$(or $(SCORER_$(R3_SCORER_$(1))),$(SHIPPED))),$(2)))
 r3_dir = $(R3_DIR)/reports/$(1)/$(2)$(if $(filter 0,$(3)),,@s$(3))

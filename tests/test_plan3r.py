@@ -265,3 +265,10 @@ def test_expansion_jobs_below_one_are_bad_input(tmp_path):
     rec = _shipped_record(MAZE, tmp_path)
     proc, _ = plan3r(rec, "--expansion-jobs", "0", tmp_path=tmp_path)
     assert proc.returncode == exitcodes.BAD_INPUT and "--expansion-jobs" in proc.stderr
+
+
+def test_refute_blind_runs_beside_each_call_and_the_report_says_so(tmp_path):
+    rec = _shipped_record(ROOT / "data" / "mazenamo" / "test" / "12x12-medium" / "mazenamo_problem_0.pddl", tmp_path)
+    proc, info = plan3r(rec, "--budget", "20", "--refute", "blind", "--expansion-jobs", "2", tmp_path=tmp_path)
+    assert_valid(info, proc)
+    assert info["refute"] == "blind" and info["expansion_jobs"] == 2

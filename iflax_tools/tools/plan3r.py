@@ -46,6 +46,9 @@ Methods: {METHOD_HELP}. Budgets: T1 = share x B (iflax 1/6, flax 1/6, ploi 1), T
 @click.option("--expansion-jobs", type=int, default=1, show_default=True,
               help="Threshold steps that expansion plans at once, each in its own process (deploy: the first valid "
                    "plan wins; train: the fewest evaluated states among the steps that ran).")
+@click.option("--refute", type=click.Choice(["none", "blind"]), default="none", show_default=True,
+              help="Beside each sub-task's search, a blind search that ends the call when it proves the sub-task "
+                   "unsolvable or finds a plan first (a second process per call; ground and warm engines).")
 @click.option("--q-max", type=float, default=Q_MAX, show_default=True, help="First score threshold.")
 @click.option("--gamma", type=float, default=GAMMA, show_default=True, help="Threshold decay per step.")
 @click.option("--rule", default=None, help="Relaxation rule for Repair/Restart (default: the domain's default).")
@@ -62,8 +65,8 @@ Methods: {METHOD_HELP}. Budgets: T1 = share x B (iflax 1/6, flax 1/6, ploi 1), T
 @output_option
 @version_option
 @tool
-def main(records, domain, method, budget, t1, t2, t1_share, early_relax, call_cap, expansion_jobs, q_max, gamma, rule,
-         mode, fallback_full, ssp, report, clock_start, out_dir, plan_dir, jobs, cluster, quiet, engine, output):
+def main(records, domain, method, budget, t1, t2, t1_share, early_relax, call_cap, expansion_jobs, refute, q_max, gamma,
+         rule, mode, fallback_full, ssp, report, clock_start, out_dir, plan_dir, jobs, cluster, quiet, engine, output):
     check_schedule(budget, q_max, gamma, t1, t2)
     if t1_share is not None and not 0 < t1_share <= 1:
         raise ToolError(f"--t1-share must be in (0, 1], got {t1_share:g}", BAD_INPUT)
@@ -75,7 +78,7 @@ def main(records, domain, method, budget, t1, t2, t1_share, early_relax, call_ca
     settings = Settings(method=method, budget=budget, t1=t1, t2=t2, q_max=q_max, gamma=gamma, rule=rule, mode=mode,
                         fallback_full=fallback_full, ssp=ssp, engine=engine, t1_share=t1_share,
                         early_relax=early_relax, call_cap=cap_seconds(call_cap, budget),
-                        expansion_jobs=expansion_jobs)
+                        expansion_jobs=expansion_jobs, refute=None if refute == "none" else refute)
     log = lambda msg: click.echo(f"plan3r: {msg}", err=True)  # noqa: E731
     if out_dir is None:
         if plan_dir:

@@ -1,0 +1,62 @@
+"""The blind refuter beside a sub-task's search (`--refute blind`): it ends a call only with a proof of
+unsolvability or a plan, and a refuter that fails otherwise leaves the call to the main search. Real search
+binaries, real VAL; the main search is made slow on purpose (h^3 on a maze) so that the refuter decides first."""
+
+import json
+
+import pytest
+
+from conftest import ROOT, run_tool
+from iflax_tools import planner, reachability, warm_engine
+from iflax_tools.expansion import threshold_schedule
+from iflax_tools.pddl_task import load_task
+from iflax_tools.validator import validate
+
+SLOW = "astar(hm(m=3))"  # seconds to evaluate a maze's first state: the refuter ends the call long before
+
+
+def _sub_tasks():
+    """Yield (task, sub-task) of the first real expansion steps on generated training mazes (shipped model)."""
+    files = sorted((ROOT / "data" / "mazenamo" / "train").glob("*.pddl"))[:6]
+    scored = run_tool("score", "-", input=run_tool("pddl2graph", *files).stdout)
+    for line in scored.stdout.splitlines():
+        rec = json.loads(line)
+        task = load_task(rec["problem"])
+        for _, objs in threshold_schedule(dict(zip(rec["objects"], rec["scores"])), task.goal_objects(),
+                                          task.objects)[:6]:
+            yield task, task.restrict(objs)
+
+
+@pytest.fixture(scope="module")
+def unsolvable_and_solvable():
+    """Return a relaxed-reachable sub-task that has no plan, and one that has."""
+    found = {}
+    for task, sub in _sub_tasks():
+        if reachability.goal_reachable(sub) is not True:
+            continue
+        result = planner.plan(task.domain.path, sub, 20)
+        found.setdefault(result.status, (task, sub))
+        if {"solved", "unsolvable"} <= set(found):
+            return found["unsolvable"], found["solved"]
+    pytest.fail(f"no reachable unsolvable and solvable sub-tasks among the first steps: {sorted(found)}")
+
+
+def test_the_refuter_proves_a_reachable_sub_task_unsolvable(unsolvable_and_solvable):
+    (task, sub), _ = unsolvable_and_solvable
+    result = planner.plan(task.domain.path, sub, 60, config=planner.Configuration(search=SLOW, refute="blind"))
+    assert result.status == "unsolvable" and result.proof == "blind search" and result.evaluated > 0
+
+
+def test_a_plan_the_refuter_finds_is_valid_on_the_full_problem(unsolvable_and_solvable):
+    _, (task, sub) = unsolvable_and_solvable
+    result = planner.plan(task.domain.path, sub, 60, config=planner.Configuration(search=SLOW, refute="blind"))
+    assert result.solved and result.proof is None
+    assert validate(task.domain.path, task.path, result.plan).valid
+
+
+def test_a_refuter_out_of_memory_leaves_the_call_to_the_main_search(unsolvable_and_solvable, monkeypatch):
+    """The refuter dies at once (no memory); the call waits for the slow main search, to its deadline."""
+    _, (task, sub) = unsolvable_and_solvable
+    monkeypatch.setattr(warm_engine, "REFUTER_MEMORY_MB", 1)
+    result = planner.plan(task.domain.path, sub, 2, config=planner.Configuration(search=SLOW, refute="blind"))
+    assert result.status == "timeout" and result.wall_time >= 1.9
