@@ -66,6 +66,7 @@ class Context:
     engine: str | None = None  # planner engine (planner.ENGINES); None: planner.DEFAULT_ENGINE
     t0: float = field(default_factory=time.monotonic)  # the run's start: calls record their start from it
     call_cap: float | None = None  # seconds one expansion step may take before expansion moves on (None: no cap)
+    refute: str | None = None  # a refuter run beside each call (planner.REFUTERS), or None
 
     def __post_init__(self):
         if not self.source:
