@@ -11,9 +11,11 @@ times, and on it the translator's options (judged by the search time that follow
 
 Per call: verdict, wall time, translate (grounding) time, search time, grounded size. Rows go to
 bench/results/ground.jsonl as they are measured; a rerun skips what is there (delete it to measure afresh).
-The Markdown report goes to stdout.
+--refuter adds a pass over the corpus's searched sub-tasks: the ground engine with the blind refuter beside its
+search (`--refute blind`), alternating with the ground engine alone again (except where that one ran out of the
+budget in the first pass: it cannot end sooner). The Markdown report goes to stdout.
 
-    .venv/bin/python bench/bench_ground.py [--count 3] [--steps 12] [--repeat 3]
+    .venv/bin/python bench/bench_ground.py [--count 3] [--steps 12] [--repeat 3] [--refuter]
 """
 
 import argparse
@@ -63,6 +65,25 @@ def measure(problem: Path, domain: str, budget: float, steps: int) -> dict:
         if pair["warm"]["status"] == "solved":
             break
     return {"set": problem.parent.name, "domain": domain, "problem": problem.name, "budget": budget, "calls": calls}
+
+
+def refuter_pass(row: dict) -> None:
+    """Add "blind" (ground + the blind refuter) and "ground2" (ground again) to a row's searched sub-tasks."""
+    domain = row["domain"]
+    task = api.load(RELEASE / "test" / domain / row["set"] / row["problem"],
+                    ROOT / "domains" / DOMAIN_DIR[domain] / "domain.pddl")
+    steps = threshold_schedule(api.score(task), task.goal_objects(), task.objects)
+    for pair in row["calls"]:
+        if category(pair) == "refuted by reachability" or "blind" in pair:
+            continue
+        sub = task.restrict(steps[pair["step"]][1])
+        order = ("blind", "ground2") if pair["step"] % 2 == 0 else ("ground2", "blind")
+        for name in order:
+            if name == "blind":
+                pair[name] = call(task, sub, row["budget"], "ground", Configuration(refute="blind"))
+            elif pair["ground"]["status"] != "timeout":
+                pair[name] = call(task, sub, row["budget"], "ground")
+    row["refuter"] = True
 
 
 def measure_frozen(repeat: int) -> dict:
@@ -153,6 +174,29 @@ def report(rows: list) -> str:
                 f"{fmt(median([ratio(c['ground']['search_time'], c['warm']['search_time']) for c in searched]), 2)}; "
                 f"evaluated states equal on {sum(c['ground']['evaluated'] == c['warm']['evaluated'] for c in searched)}.",
                 ""]
+    with_refuter = [c for c in pairs if "blind" in c]
+    if with_refuter:
+        out += ["## The blind refuter beside the search (`--refute blind`), on the searched sub-tasks (median wall s)", "",
+                "Ground again (`ground2`) alternating with ground + refuter in a second pass; where the ground engine "
+                "had run out of the budget in the first pass it is not run again (it cannot end sooner): its wall "
+                "is the budget.", "",
+                "| set | warm verdict | calls | ground | ground + refuter | ratio | refuter's verdicts |",
+                "|---|---|---|---|---|---|---|"]
+        for domain, name, budget in SETS:
+            cs = [c for r in subs if r["set"] == name and r["domain"] == domain for c in r["calls"] if "blind" in c]
+            for cat in ("search-refuted", "solved", "timeout"):
+                group = [c for c in cs if category(c) == cat]
+                if not group:
+                    continue
+                g = median([c.get("ground2", c["ground"])["wall"] for c in group])
+                b = median([c["blind"]["wall"] for c in group])
+                verdicts = ", ".join(f"{v} {sum(c['blind']['status'] == v for c in group)}"
+                                     for v in ("solved", "unsolvable", "timeout") if any(c["blind"]["status"] == v for c in group))
+                out.append(f"| {domain} {name} | {cat} | {len(group)} | {fmt(g)} | {fmt(b)} | {fmt(ratio(b, g), 2)} | "
+                           f"{verdicts} |")
+        wrong = [c for c in with_refuter if {c["blind"]["status"], c["warm"]["status"]} == {"solved", "unsolvable"}]
+        out += ["", f"Verdicts against the warm engine's: {len(wrong)} contradict (solved vs unsolvable) of "
+                    f"{len(with_refuter)}.", ""]
     for r in rows:
         if r["set"] != "frozen":
             continue
@@ -176,6 +220,7 @@ def main():
     ap.add_argument("--steps", type=int, default=12, help="threshold-schedule steps per problem, at most")
     ap.add_argument("--repeat", type=int, default=3, help="runs of the frozen sub-task")
     ap.add_argument("--rows", type=Path, default=ROOT / "bench" / "results" / "ground.jsonl")
+    ap.add_argument("--refuter", action="store_true", help="the refuter pass over the measured rows")
     args = ap.parse_args()
     if not RELEASE.is_dir():
         print(f"bench: {RELEASE} is absent: nothing to measure", file=sys.stderr)
@@ -201,6 +246,12 @@ def main():
             row = measure(problem, domain, budget, args.steps)
             keep(row)
             print(f"bench: {domain}/{name}/{problem.name}: {len(row['calls'])} sub-tasks", file=sys.stderr)
+    if args.refuter:
+        for row in rows:
+            if row["set"] != "frozen" and not row.get("refuter"):
+                refuter_pass(row)
+                args.rows.write_text("".join(json.dumps(r) + "\n" for r in rows))  # rewritten whole, row by row
+                print(f"bench: refuter pass {row['domain']}/{row['set']}/{row['problem']}", file=sys.stderr)
     sys.stdout.write(report(rows))
 
 
