@@ -18,9 +18,10 @@ predicates, negative goals, action costs.
 
 from __future__ import annotations
 
-import time
+import os
 from collections import defaultdict
 from dataclasses import dataclass
+from functools import lru_cache
 
 from . import reachability
 
@@ -49,12 +50,23 @@ def _lists(form):
     return form.lower() if isinstance(form, str) else [_lists(x) for x in form]
 
 
-def fd_task(domain_path: str, task):
-    """Return the translator's normalized task of a Task (parsed from its lists, no PDDL text written)."""
-    from fast_downward.translate import normalize
+def domain_task(domain_path: str):
+    """Return the translator's normalized task of a domain with an empty problem (parsed once per process): the
+    lifted actions, predicates and types that invariant synthesis reads; the caller sets its ``init``."""
+    path = os.path.abspath(domain_path)
+    return _domain_task(path, os.path.getmtime(path))
+
+
+@lru_cache(maxsize=8)
+def _domain_task(path: str, mtime: float):
+    from fast_downward.translate import normalize, options
     from fast_downward.translate.pddl_parser import parsing_functions
 
-    parsed = parsing_functions.parse_task(reachability.parsed_domain(domain_path), problem_lists(task))
+    if options.options is None:
+        options.set_options([path, "problem.pddl"])
+    domain = reachability.parsed_domain(path)
+    empty = ["define", ["problem", "empty"], [":domain", domain[1][1]], [":objects"], [":init"], [":goal", ["and"]]]
+    parsed = parsing_functions.parse_task(domain, empty)
     normalize.normalize(parsed)
     return parsed
 
@@ -78,8 +90,7 @@ def _templates(task, schemas: tuple) -> list | None:
     """Return the schemas' templates in `schemas`' order, or None when one is outside this grounder's fragment."""
     from fast_downward.translate import pddl
 
-    if task.axioms or task.use_min_cost_metric or any(not isinstance(g, pddl.Atom) for g in _parts(task.goal)):
-        return UNSUPPORTED
+    # derived predicates: the relaxation (`reachability.relaxed_domain`) refuses them before this is called
     by_name = {action.name: action for action in task.actions}
     out = []
     for schema in schemas:
@@ -132,14 +143,15 @@ class Encoded:
 def encode(domain_path: str, task, deadline: float | None = None) -> Encoded | None:
     """Return the SAS encoding of a Task, None when it is outside this grounder's fragment or the deadline
     (time.monotonic) came first."""
-    from fast_downward.translate import options
+    from fast_downward.translate import pddl
 
     relaxed = reachability.domain_relaxation(domain_path)
-    if relaxed is None:
+    if relaxed is None or task.negative_goal or task.metric is not None:
         return UNSUPPORTED
-    if options.options is None:
-        options.set_options([domain_path, "problem.pddl"])
-    parsed = fd_task(domain_path, task)
+    try:
+        parsed = domain_task(domain_path)
+    except Exception:  # noqa: BLE001 - what the translator's parser refuses, the translator itself reports
+        return UNSUPPORTED
     templates = _templates(parsed, relaxed.schemas)
     if templates is UNSUPPORTED:
         return UNSUPPORTED
@@ -150,6 +162,7 @@ def encode(domain_path: str, task, deadline: float | None = None) -> Encoded | N
         return Encoded(None, "the goal is unreachable in the delete relaxation", {"operators": 0})
     fluent = {t[0] for tpl in templates for t in tpl.adds + tpl.dels}
     atoms = {fact for fact in explored.facts if fact[0] in fluent}
+    parsed.init = [pddl.Atom(a[0].lower(), tuple(x.lower() for x in a[1:])) for a in task.init]
     groups, mutex_groups = _fact_groups(parsed, templates, explored.actions, atoms)
     try:
         return _sas(task, templates, sorted(explored.actions), atoms, groups, mutex_groups)
@@ -158,8 +171,9 @@ def encode(domain_path: str, task, deadline: float | None = None) -> Encoded | N
 
 
 def _fact_groups(parsed, templates: list, actions, atoms: set) -> tuple:
-    """Return (the chosen variables, all mutex groups), each a list of atom tuples, from FD's invariants."""
-    from fast_downward.translate import fact_groups, invariant_finder, pddl
+    """Return (the chosen variables, all mutex groups), each a list of atom tuples, from FD's invariants (its
+    greedy cover run on our atom tuples)."""
+    from fast_downward.translate import fact_groups, invariant_finder
 
     by_action = {action.name: action for action in parsed.actions}
     params = defaultdict(list)
@@ -180,13 +194,11 @@ def _fact_groups(parsed, templates: list, actions, atoms: set) -> tuple:
                 members += index.get((key[0], pos, key[1:pos] + key[pos + 1:]), ())
             elif key in atoms:
                 members.append(key)
-        instantiated.append([pddl.Atom(a[0], a[1:]) for a in members])
-    instantiated = fact_groups.sort_groups(instantiated)
-    fd_atoms = {pddl.Atom(a[0], a[1:]) for a in atoms}
+        instantiated.append(members)
+    instantiated = sorted(sorted(g) for g in instantiated)
     mutex_groups = [g for g in instantiated if len(g) > 1]
-    chosen = fact_groups.sort_groups(fact_groups.choose_groups(instantiated, fd_atoms, set()))
-    as_tuples = lambda groups: [[(a.predicate, *a.args) for a in g] for g in groups]  # noqa: E731
-    return as_tuples(chosen), as_tuples(mutex_groups)
+    chosen = sorted(sorted(g) for g in fact_groups.choose_groups(instantiated, set(atoms), set()))
+    return chosen, mutex_groups
 
 
 def _sas(task, templates: list, actions: list, atoms: set, groups: list, mutex_groups: list) -> Encoded:

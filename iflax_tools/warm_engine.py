@@ -13,6 +13,7 @@ or a trivially false goal), the child says so and no search runs either.
 
 from __future__ import annotations
 
+import contextlib
 import gc
 import json
 import math
@@ -165,6 +166,9 @@ def translate(domain_path: str, problem, sas_file: str, deadline: float, options
     A verdict is {"status": "translated" | "unsolvable" | "memout" | "error", "translate_time", "grounder",
     ...}."""
     reachability.parsed_domain(domain_path)  # parsed here, before the fork, so every later call finds it parsed
+    if ground:
+        with contextlib.suppress(Exception):  # a domain the grounder cannot read goes to the translator, in the child
+            grounder.domain_task(domain_path)
     from fast_downward.translate import main as _  # noqa: F401 - imported once, inherited by each child
 
     reader, writer = os.pipe()
