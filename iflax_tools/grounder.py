@@ -7,7 +7,7 @@ FD's own mutex groups (its invariant synthesis, then its greedy cover, called as
 the operators are encoded from precompiled atom templates, as the translator encodes them: a delete of an
 atom not in the precondition becomes a conditional "none of those" (unconditional on a binary variable),
 an add wins over a delete on the same variable, no-ops are dropped, and variables that no goal depends on
-(through the causal graph) are left out.
+(through the causal graph) are made inert (no effect changes them; the translator removes them).
 
 A negative precondition is encoded as the translator does: dropped where a positive one ensures it, the
 other value of a binary variable, and a static one decides whether the action exists. What this grounder does
@@ -227,21 +227,22 @@ def _sas(task, templates: list, actions: list, atoms: set, groups: list, mutex_g
         goal[fact[0]] = fact[1]
     fluent = {atom[0] for atom in atoms}
     encoders = [_compiled_operator(t, fluent) for t in templates]
-    operators = []
+    operators, none_set = [], set()
     for index, args in actions:
-        op = encoders[index](args, fact_of, ranges, static_init)
+        op = encoders[index](args, fact_of, ranges, static_init, none_set)
         if op is not None:
             operators.append(op)
     keep = _relevant(goal, operators)
-    return _write(groups, ranges, init, goal, operators, keep, mutex_groups, fact_of, len(atoms))
+    return _write(groups, ranges, init, goal, operators, keep, mutex_groups, fact_of, len(atoms), none_set)
 
 
 def _compiled_operator(template: _Template, fluent: set):
-    """Return the template's encoder as a generated function (arguments, fact_of, ranges) -> (name, prevail
-    {var: val}, [(var, pre, post, effect condition)]), or None for a no-op or an operator whose precondition
-    violates a mutex. Static preconditions are left out: the fixpoint only produced actions where they hold."""
+    """Return the template's encoder as a generated function (arguments, fact_of, ranges, static init, the set of
+    variables some effect sets to "none of those") -> (name, prevail {var: val}, [(var, pre, post, effect
+    condition)]), or None for a no-op or an operator whose precondition violates a mutex. Static preconditions are
+    left out: the fixpoint only produced actions where they hold."""
     atom = lambda tpl: "(" + ", ".join([repr(tpl[0])] + [f"a[{x}]" if p else repr(x) for p, x in tpl[1]]) + ",)"  # noqa: E731
-    lines = ["def encode(a, F, R, I):", "    cond = {}"]
+    lines = ["def encode(a, F, R, I, N):", "    cond = {}"]
     for tpl in template.pre:
         if tpl[0] in fluent:
             lines += [f"    v, x = F[{atom(tpl)}]", "    if cond.setdefault(v, x) != x: return None"]
@@ -265,9 +266,9 @@ def _compiled_operator(template: _Template, fluent: set):
                   "    if f is not None and f[0] not in posts:",  # the add wins
                   "        v, x = f",
                   "        if v in cond:",
-                  "            if cond[v] == x: posts[v] = R[v] - 1",
+                  "            if cond[v] == x: posts[v] = R[v] - 1; N.add(v)",
                   "        elif R[v] == 2: posts[v] = 1",  # deleting a binary atom: its negation, whatever it was
-                  "        else: conditional.append((v, -1, R[v] - 1, ((v, x),)))"]
+                  "        else: conditional.append((v, -1, R[v] - 1, ((v, x),))); N.add(v)"]
     lines += ["    effects = [(v, cond.pop(v, -1), p, ()) for v, p in posts.items() if cond.get(v, -1) != p]",
               "    if not effects and not conditional: return None",
               f"    return ' '.join(({template.name!r}, *a)), cond, effects + conditional"]
@@ -294,46 +295,43 @@ def _relevant(goal: dict, operators: list) -> set:
     return relevant
 
 
-def _write(groups, ranges, init, goal, operators, keep, mutex_groups, fact_of, n_atoms) -> Encoded:
+def _write(groups, ranges, init, goal, operators, keep, mutex_groups, fact_of, n_atoms, none_set) -> Encoded:
+    """Return the SAS text. A variable that no goal depends on stays, inert: its effects are dropped (and operators
+    left without effects), so that no operator need be renumbered."""
     from fast_downward.translate import pddl
 
-    order = sorted(keep)
-    new = {var: i for i, var in enumerate(order)}
-    identity = len(order) == len(groups)
-    none_reached = {var for var in order if init[var] == ranges[var] - 1}
-    kept_ops = []
-    for name, prevail, effects in operators:
-        if not identity:
-            effects = [(new[v], pre, post, tuple((new[c], x) for c, x in ec))
-                       for v, pre, post, ec in effects if v in new]
-            if not effects:
-                continue
-            prevail = {new[v]: x for v, x in prevail.items()}
-        kept_ops.append((name, prevail, effects))
-    last = {new[var]: ranges[var] - 1 for var in order}
-    for _, _, effects in kept_ops:
-        none_reached.update(order[v] for v, _, post, _ in effects if post == last[v])
-    out = ["begin_version\n3\nend_version\nbegin_metric\n0\nend_metric\n", f"{len(order)}\n"]
+    removed = set(range(len(groups))) - keep
+    kept_ops = operators
+    if removed:
+        kept_ops = []
+        for op in operators:
+            if any(e[0] in removed for e in op[2]):
+                effects = [e for e in op[2] if e[0] not in removed]
+                if not effects:
+                    continue
+                op = (op[0], op[1], effects)
+            kept_ops.append(op)
+    none_reached = none_set | {var for var in range(len(groups)) if init[var] == ranges[var] - 1}
+    out = ["begin_version\n3\nend_version\nbegin_metric\n0\nend_metric\n", f"{len(groups)}\n"]
     sizes = []
-    for i, var in enumerate(order):
-        group = groups[var]
+    for var, group in enumerate(groups):
         names = [str(pddl.Atom(a[0], a[1:])) for a in group]
         if len(group) == 1:
             names.append(str(pddl.NegatedAtom(group[0][0], group[0][1:])))
         elif var in none_reached:
             names.append("<none of those>")
         sizes.append(len(names))
-        out.append(f"begin_variable\nvar{i}\n-1\n{len(names)}\n" + "\n".join(names) + "\nend_variable\n")
+        out.append(f"begin_variable\nvar{var}\n-1\n{len(names)}\n" + "\n".join(names) + "\nend_variable\n")
     mutexes = []
     for group in mutex_groups:
-        facts = [(new[var], val) for var, val in (fact_of[a] for a in group) if var in new]
+        facts = [fact_of[a] for a in group]
         if len({v for v, _ in facts}) > 1:
             mutexes.append(f"begin_mutex_group\n{len(facts)}\n" + "".join(f"{v} {x}\n" for v, x in facts)
                            + "end_mutex_group\n")
     out.append(f"{len(mutexes)}\n")
     out += mutexes
-    out.append("begin_state\n" + "".join(f"{init[var]}\n" for var in order) + "end_state\n")
-    out.append(f"begin_goal\n{len(goal)}\n" + "".join(f"{new[v]} {x}\n" for v, x in sorted(goal.items()))
+    out.append("begin_state\n" + "".join(f"{value}\n" for value in init) + "end_state\n")
+    out.append(f"begin_goal\n{len(goal)}\n" + "".join(f"{v} {x}\n" for v, x in sorted(goal.items()))
                + "end_goal\n")
     out.append(f"{len(kept_ops)}\n")
     for name, prevail, effects in kept_ops:
@@ -346,5 +344,5 @@ def _write(groups, ranges, init, goal, operators, keep, mutex_groups, fact_of, n
         text.append("1\nend_operator\n")
         out.append("".join(text))
     out.append("0\n")
-    size = {"atoms": n_atoms, "variables": len(order), "facts": sum(sizes), "operators": len(kept_ops)}
+    size = {"atoms": n_atoms, "variables": len(groups), "facts": sum(sizes), "operators": len(kept_ops)}
     return Encoded("".join(out), "", size)

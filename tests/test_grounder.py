@@ -91,7 +91,7 @@ def test_a_full_maze_is_grounded_here_with_the_translators_size():
     task = load_task(problem)
     warm, ground = _plan_both(task)
     assert ground.grounder == "iflax" and warm.solved and ground.solved
-    assert ground.operators == warm.operators and ground.variables > 0
+    assert ground.operators == warm.operators and ground.variables >= warm.variables  # ours keeps inert variables
     assert validate(task.domain.path, str(problem), ground.plan).valid
 
 
