@@ -28,28 +28,6 @@ from . import reachability
 UNSUPPORTED = None
 
 
-def problem_lists(task) -> list:
-    """Return a Task as the nested lists the translator's lisp parser would make of its PDDL (lower-cased)."""
-    low = str.lower
-    objects = []
-    for name, typ in task.objects.items():
-        objects += [low(name), "-", low(typ)] if task.domain.typed else [low(name)]
-    return [
-        "define", ["problem", low(task.name)], [":domain", low(task.domain.name)],
-        [":objects", *objects],
-        [":init", *[[low(x) for x in atom] for atom in sorted(task.init)],
-         *[["=", [low(x) for x in fluent], value] for fluent, value in task.numeric]],
-        [":goal", ["and", *[[low(x) for x in atom] for atom in task.goal],
-                   *[["not", [low(x) for x in atom]] for atom in task.negative_goal]]],
-        *([[":metric", *_lists(task.metric)]] if task.metric is not None else []),
-    ]
-
-
-def _lists(form):
-    """Return a form held as tuples as the translator's nested lists, lower-cased."""
-    return form.lower() if isinstance(form, str) else [_lists(x) for x in form]
-
-
 def domain_task(domain_path: str):
     """Return the translator's normalized task of a domain with an empty problem (parsed once per process): the
     lifted actions, predicates and types that invariant synthesis reads; the caller sets its ``init``."""

@@ -44,6 +44,28 @@ def search_options(alias: str = ALIAS) -> tuple:
     return Configuration(alias).search_args()
 
 
+def _problem_lists(task) -> list:
+    """Return a Task as the nested lists the translator's lisp parser would make of its PDDL (lower-cased)."""
+    low = str.lower
+    objects = []
+    for name, typ in task.objects.items():
+        objects += [low(name), "-", low(typ)] if task.domain.typed else [low(name)]
+    return [
+        "define", ["problem", low(task.name)], [":domain", low(task.domain.name)],
+        [":objects", *objects],
+        [":init", *[[low(x) for x in atom] for atom in sorted(task.init)],
+         *[["=", [low(x) for x in fluent], value] for fluent, value in task.numeric]],
+        [":goal", ["and", *[[low(x) for x in atom] for atom in task.goal],
+                   *[["not", [low(x) for x in atom]] for atom in task.negative_goal]]],
+        *([[":metric", *_lists(task.metric)]] if task.metric is not None else []),
+    ]
+
+
+def _lists(form):
+    """Return a form held as tuples as the translator's nested lists, lower-cased."""
+    return form.lower() if isinstance(form, str) else [_lists(x) for x in form]
+
+
 def _translate_child(domain_path: str, problem, sas_file: str, log_file: str, conn: int, options: tuple,
                      ground: bool) -> None:
     """In the forked child: translate, write the SAS file, send one JSON verdict line, never return."""
@@ -109,7 +131,7 @@ def _translate(domain_path: str, problem, sas_file: str, log_file: str, translat
     if isinstance(problem, str):
         problem_lists = parse_pddl_file("problem", problem)
     else:
-        problem_lists = grounder.problem_lists(problem)
+        problem_lists = _problem_lists(problem)
     task = parsing_functions.parse_task(reachability.parsed_domain(domain_path), problem_lists)
     normalize.normalize(task)
 
