@@ -143,7 +143,7 @@ def encode(domain_path: str, task, deadline: float | None = None) -> Encoded | N
     parsed.init = [pddl.Atom(a[0].lower(), tuple(x.lower() for x in a[1:])) for a in task.init]
     groups, mutex_groups = _fact_groups(parsed, templates, explored.actions, atoms)
     try:
-        return _sas(task, templates, sorted(explored.actions), atoms, groups, mutex_groups)
+        return _sas(task, templates, explored.actions, atoms, groups, mutex_groups)
     except Disjunctive:
         return UNSUPPORTED
 
@@ -210,6 +210,9 @@ def _sas(task, templates: list, actions: list, atoms: set, groups: list, mutex_g
         op = encoders[index](args, fact_of, ranges, static_init, none_set)
         if op is not None:
             operators.append(op)
+    # The translator's operators come sorted by name, and lama-first's lazy search breaks its ties in operator
+    # order: on a SokoMindPlus sub-task our (schema, arguments) order made it evaluate 29,185 states, not 4,262.
+    operators.sort(key=lambda op: op[0])
     keep = _relevant(goal, operators)
     return _write(groups, ranges, init, goal, operators, keep, mutex_groups, fact_of, len(atoms), none_set)
 
