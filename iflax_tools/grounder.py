@@ -28,25 +28,47 @@ from . import reachability
 UNSUPPORTED = None
 
 
-def domain_task(domain_path: str):
-    """Return the translator's normalized task of a domain with an empty problem (parsed once per process): the
-    lifted actions, predicates and types that invariant synthesis reads; the caller sets its ``init``."""
+@dataclass(frozen=True)
+class _Domain:
+    """A domain as this grounder uses it, read and compiled once per process: the translator's normalized task
+    (what invariant synthesis reads; its ``init`` is set per task), the action templates, the fluent predicates and
+    one generated operator encoder per template."""
+
+    parsed: object
+    templates: list
+    fluent: frozenset
+    encoders: list
+
+
+def prepare(domain_path: str) -> _Domain | None:
+    """Return the domain read and compiled for grounding (once per process), or None when it is outside this
+    grounder's fragment."""
     path = os.path.abspath(domain_path)
-    return _domain_task(path, os.path.getmtime(path))
+    return _prepared(path, os.path.getmtime(path))
 
 
 @lru_cache(maxsize=8)
-def _domain_task(path: str, mtime: float):
+def _prepared(path: str, mtime: float) -> _Domain | None:
     from fast_downward.translate import normalize, options
     from fast_downward.translate.pddl_parser import parsing_functions
 
+    relaxed = reachability.domain_relaxation(path)
+    if relaxed is None:
+        return UNSUPPORTED
     if options.options is None:
         options.set_options([path, "problem.pddl"])
     domain = reachability.parsed_domain(path)
     empty = ["define", ["problem", "empty"], [":domain", domain[1][1]], [":objects"], [":init"], [":goal", ["and"]]]
-    parsed = parsing_functions.parse_task(domain, empty)
-    normalize.normalize(parsed)
-    return parsed
+    try:
+        parsed = parsing_functions.parse_task(domain, empty)
+        normalize.normalize(parsed)
+    except Exception:  # noqa: BLE001 - what the translator's parser refuses, the translator itself reports
+        return UNSUPPORTED
+    templates = _templates(parsed, relaxed.schemas)
+    if templates is UNSUPPORTED:
+        return UNSUPPORTED
+    fluent = frozenset(t[0] for tpl in templates for t in tpl.adds + tpl.dels)
+    return _Domain(parsed, templates, fluent, [_compiled_operator(t, fluent) for t in templates])
 
 
 @dataclass(frozen=True)
@@ -123,41 +145,34 @@ def encode(domain_path: str, task, deadline: float | None = None) -> Encoded | N
     (time.monotonic) came first."""
     from fast_downward.translate import pddl
 
-    relaxed = reachability.domain_relaxation(domain_path)
-    if relaxed is None or task.negative_goal or task.metric is not None:
-        return UNSUPPORTED
-    try:
-        parsed = domain_task(domain_path)
-    except Exception:  # noqa: BLE001 - what the translator's parser refuses, the translator itself reports
-        return UNSUPPORTED
-    templates = _templates(parsed, relaxed.schemas)
-    if templates is UNSUPPORTED:
+    domain = prepare(domain_path)
+    if domain is UNSUPPORTED or task.negative_goal or task.metric is not None:
         return UNSUPPORTED
     explored = reachability.explore(task, deadline)
     if explored is None:
         return UNSUPPORTED
     if not explored.reachable:
         return Encoded(None, "the goal is unreachable in the delete relaxation", {"operators": 0})
-    fluent = {t[0] for tpl in templates for t in tpl.adds + tpl.dels}
-    atoms = {fact for fact in explored.facts if fact[0] in fluent}
-    parsed.init = [pddl.Atom(a[0].lower(), tuple(x.lower() for x in a[1:])) for a in task.init]
-    groups, mutex_groups = _fact_groups(parsed, templates, explored.actions, atoms)
+    atoms = {fact for fact in explored.facts if fact[0] in domain.fluent}
+    init = {tuple(map(str.lower, a)) for a in task.init}
+    domain.parsed.init = [pddl.Atom(a[0], a[1:]) for a in init]
+    groups, mutex_groups = _fact_groups(domain, explored.actions, atoms)
     try:
-        return _sas(task, templates, explored.actions, atoms, groups, mutex_groups)
+        return _sas(task, domain, init, explored.actions, atoms, groups, mutex_groups)
     except Disjunctive:
         return UNSUPPORTED
 
 
-def _fact_groups(parsed, templates: list, actions, atoms: set) -> tuple:
+def _fact_groups(domain: _Domain, actions, atoms: set) -> tuple:
     """Return (the chosen variables, all mutex groups), each a list of atom tuples, from FD's invariants (its
     greedy cover run on our atom tuples)."""
     from fast_downward.translate import fact_groups, invariant_finder
 
-    by_action = {action.name: action for action in parsed.actions}
+    by_action = {action.name: action for action in domain.parsed.actions}
     params = defaultdict(list)
     for index, args in actions:
-        params[by_action[templates[index].name]].append(args)
-    lifted = invariant_finder.get_groups(parsed, params)
+        params[by_action[domain.templates[index].name]].append(args)
+    lifted = invariant_finder.get_groups(domain.parsed, params)
     index = defaultdict(list)  # (predicate, position of ?X, the other arguments) -> atoms
     for atom in atoms:
         for pos in range(1, len(atom)):
@@ -179,35 +194,31 @@ def _fact_groups(parsed, templates: list, actions, atoms: set) -> tuple:
     return chosen, mutex_groups
 
 
-def _sas(task, templates: list, actions: list, atoms: set, groups: list, mutex_groups: list) -> Encoded:
-    low = str.lower
+def _sas(task, domain: _Domain, init_atoms: set, actions, atoms: set, groups: list, mutex_groups: list) -> Encoded:
     fact_of = {}  # atom -> (variable, value)
     for var, group in enumerate(groups):
         for val, atom in enumerate(group):
             fact_of[atom] = (var, val)
     ranges = [len(g) + 1 for g in groups]
     init = [r - 1 for r in ranges]
-    for atom in task.init:
-        fact = fact_of.get(tuple(map(low, atom)))
+    for atom in init_atoms:
+        fact = fact_of.get(atom)
         if fact is not None:
             init[fact[0]] = fact[1]
-    static_init = {tuple(map(low, a)) for a in task.init}
     goal = {}
     for atom in task.goal:
-        atom = tuple(map(low, atom))
+        atom = tuple(map(str.lower, atom))
         fact = fact_of.get(atom)
         if fact is None:
-            if atom in static_init:
+            if atom in init_atoms:
                 continue
             return Encoded(None, f"the goal atom {atom} is never true", {"operators": 0})
         if goal.get(fact[0], fact[1]) != fact[1]:
             return Encoded(None, "the goal violates a mutex", {"operators": 0})
         goal[fact[0]] = fact[1]
-    fluent = {atom[0] for atom in atoms}
-    encoders = [_compiled_operator(t, fluent) for t in templates]
     operators, none_set = [], set()
     for index, args in actions:
-        op = encoders[index](args, fact_of, ranges, static_init, none_set)
+        op = domain.encoders[index](args, fact_of, ranges, init_atoms, none_set)
         if op is not None:
             operators.append(op)
     # The translator's operators come sorted by name, and lama-first's lazy search breaks its ties in operator

@@ -16,7 +16,7 @@ import tempfile
 import time
 from dataclasses import asdict, dataclass, field
 
-from . import planner, processes, rules as rules_mod
+from . import planner, processes, reachability, rules as rules_mod
 from .expansion import EXPAND, GAMMA, Q_MAX, Attempt, Context, Outcome, incremental_expansion, iterative_expansion, \
     plan_objects, threshold_schedule
 from .pddl_task import Task, natural_key
@@ -191,8 +191,6 @@ def parallel_expansion(ctx: Context, base, deadline: float, settings: Settings) 
     relaxation is decided here, in milliseconds. Deploy mode: the first valid plan wins, whatever its step. Train
     mode: the steps already running finish, and the valid plan with the fewest evaluated states wins. Stuck at the
     deadline: at the lowest step that did not end in a "go on" verdict, as one step after another would be."""
-    from . import reachability
-
     steps = threshold_schedule(ctx.scores, base, ctx.task.objects, settings.q_max, settings.gamma)
     pool = _Branches(ctx, None, settings, deadline)
     done, solved, nxt = {}, [], 0

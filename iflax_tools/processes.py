@@ -14,10 +14,12 @@ import contextlib
 import ctypes
 import multiprocessing
 import os
+import select
 import shutil
 import signal
 import subprocess
 import sys
+import tempfile
 import time
 from multiprocessing.connection import wait  # noqa: F401 - the children's pipes and sentinels, waited on here
 
@@ -135,6 +137,17 @@ def _kill_group(proc: subprocess.Popen, wait: bool = True) -> None:
         proc.wait()
 
 
+def _child_setup(setup):
+    """Return the pre-exec function of a planner child: the parent-death signal, the stop signals let in, then
+    ``setup`` (resource limits) when given."""
+    def preexec():
+        set_parent_death_signal()
+        release_signals()
+        if setup is not None:
+            setup()
+    return preexec
+
+
 def run_killable(cmd: list, timeout: float, cwd: str | None = None, stdin=None, setup=None) -> tuple:
     """Run ``cmd`` in its own process group; return (exit code or None on timeout, stdout, elapsed).
 
@@ -144,11 +157,7 @@ def run_killable(cmd: list, timeout: float, cwd: str | None = None, stdin=None, 
     start = time.monotonic()
     preexec, held = None, contextlib.nullcontext()
     if setup is not None:
-        def preexec():
-            set_parent_death_signal()
-            release_signals()
-            setup()
-
+        preexec = _child_setup(setup)
         held = signals_held()  # Python's fork hooks run only on this path
     elif _SETPRIV:
         cmd = [_SETPRIV, "--pdeathsig", "KILL", "--", *cmd]
@@ -176,28 +185,16 @@ def run_first(cmds: list, timeout: float, stdin_paths: list, decisive, cwd: str 
     ``setups[i]`` run before exec); return (index, exit code, stdout, elapsed) of the first to end with an exit
     code that ``decisive(index, code)`` accepts, killing the others, or (None, None, "", elapsed) at ``timeout``.
     The others' ends that are not decisive are waited past; command 0 should always be decisive."""
-    import select
-    import tempfile
-
     start = time.monotonic()
     setups = setups or [None] * len(cmds)
     procs, outs = [], []
-
-    def preexec_for(setup):
-        def preexec():
-            set_parent_death_signal()
-            release_signals()
-            if setup is not None:
-                setup()
-        return preexec
-
     try:
         with signals_held():
             for cmd, path, setup in zip(cmds, stdin_paths, setups):
                 out = tempfile.TemporaryFile(mode="w+", dir=cwd)
                 with open(path) as stdin:
                     procs.append(subprocess.Popen(cmd, cwd=cwd, stdin=stdin, stdout=out, stderr=subprocess.STDOUT,
-                                                  text=True, start_new_session=True, preexec_fn=preexec_for(setup)))
+                                                  text=True, start_new_session=True, preexec_fn=_child_setup(setup)))
                 outs.append(out)
         live = {os.pidfd_open(proc.pid): i for i, proc in enumerate(procs)}
         try:

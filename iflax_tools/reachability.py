@@ -14,7 +14,7 @@ from __future__ import annotations
 import os
 import time
 from collections import defaultdict, deque
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 from functools import lru_cache
 
 REACHABLE, UNREACHABLE = True, False
@@ -120,7 +120,7 @@ def relaxed_domain(domain_lists: list) -> RelaxedDomain | None:
     triggers = defaultdict(list)
     for index, schema in enumerate(schemas):
         for trigger in _triggers(schema, index):
-            triggers[trigger.first.atom[0]].append(trigger)
+            triggers[trigger.first[0]].append(trigger)
     return RelaxedDomain(tuple(schemas), supertypes, constants, dict(triggers))
 
 
@@ -225,82 +225,38 @@ def _spread(task, domain: RelaxedDomain, deadline, stop_at_goal: bool) -> tuple:
 
 
 @dataclass(frozen=True)
-class _Step:
-    """One precondition atom of a join: what is bound when it is matched, and what it binds."""
-
-    atom: tuple
-    lookup: tuple  # (position, term) used to find candidate facts, or () to scan the predicate
-    checks: tuple  # ((position, term), ...) bound terms (variables or constants) to compare
-    binds: tuple  # ((position, variable, type), ...) first occurrences of unbound variables
-
-    def match(self, fact: tuple, binding: dict, is_of: dict):
-        """Return ``binding`` extended by this atom matching ``fact``, or None."""
-        if len(fact) != len(self.atom):
-            return None
-        for pos, term in self.checks:
-            if fact[pos] != binding.get(term, term):
-                return None
-        if not self.binds:
-            return binding
-        out = dict(binding)
-        for pos, var, typ in self.binds:
-            value = fact[pos]
-            if var in out:  # the same new variable twice in one atom
-                if out[var] != value:
-                    return None
-            elif typ != "object" and value not in is_of.get(typ, ()):
-                return None
-            else:
-                out[var] = value
-        return out
-
-
-@dataclass(frozen=True)
 class _Trigger:
-    """A schema woken by a new fact of its precondition ``first``; ``steps`` joins the other atoms."""
+    """A schema woken by a new fact of its precondition ``first``; ``steps`` are the other atoms in join order."""
 
     schema: Schema
     index: int  # the schema's position in RelaxedDomain.schemas
-    first: _Step
+    first: tuple
     steps: tuple
-    join: object = None  # (fact, facts, by_pred, by_arg, is_of, by_type) -> yields argument tuples
-    adds: object = None  # argument tuple -> the add effects, ground
-
-
-def _step(atom: tuple, bound: set, types: dict) -> _Step:
-    checks, binds, seen = [], [], set()
-    for pos, term in enumerate(atom[1:], 1):
-        if term[0] != "?" or term in bound:
-            checks.append((pos, term))
-        else:
-            binds.append((pos, term, types.get(term, "object")))
-            seen.add(term)
-    return _Step(atom, checks[0] if checks else (), tuple(checks), tuple(binds))
+    join: object  # (fact, facts, by_pred, by_arg, is_of, by_type) -> yields argument tuples
+    adds: object  # argument tuple -> the add effects, ground
 
 
 def _triggers(schema: Schema, index: int) -> list:
     """Return one trigger per precondition atom, the others ordered so each shares bound variables."""
-    types = dict(schema.params)
     out = []
-    for i, atom in enumerate(schema.pre):
-        bound = {t for t in atom[1:] if t[0] == "?"}
-        first = _step(atom, set(), types)
+    for i, first in enumerate(schema.pre):
+        bound = {t for t in first[1:] if t[0] == "?"}
         rest, steps = list(schema.pre[:i] + schema.pre[i + 1:]), []
         while rest:
             nxt = max(rest, key=lambda a: sum(1 for t in a[1:] if t[0] != "?" or t in bound) - 0.01 * len(a))
             rest.remove(nxt)
-            steps.append(_step(nxt, bound, types))
+            steps.append(nxt)
             bound |= {t for t in nxt[1:] if t[0] == "?"}
-        trigger = _Trigger(schema, index, first, tuple(steps))
-        out.append(replace(trigger, join=_compiled_join(trigger), adds=_compiled_adds(schema)))
+        out.append(_Trigger(schema, index, first, tuple(steps), _compiled_join(schema, first, steps),
+                            _compiled_adds(schema)))
     return out
 
 
-def _compiled_join(trigger: _Trigger):
-    """Return the trigger's join as a generated Python function: nested loops over the fact indexes with
-    the checks inlined, yielding each binding as the schema's argument tuple (the hot loop of the fixpoint)."""
-    params = [v for v, _ in trigger.schema.params]
-    types = dict(trigger.schema.params)
+def _compiled_join(schema: Schema, first: tuple, steps: list):
+    """Return the join of ``first`` with ``steps`` as a generated Python function: nested loops over the fact
+    indexes with the checks inlined, yielding each binding as the schema's argument tuple (the fixpoint's hot loop)."""
+    params = [v for v, _ in schema.params]
+    types = dict(schema.params)
     local = {v: f"b{i}" for i, v in enumerate(params)}
     lines = ["def join(fact, facts, by_pred, by_arg, is_of, by_type):"]
     type_sets = sorted({t for t in types.values() if t != "object"})
@@ -321,10 +277,9 @@ def _compiled_join(trigger: _Trigger):
                 out.append(f"{indent}if {fact_name}[{pos}] != {term(t)}: {skip}")
         return out
 
-    lines += bind("fact", trigger.first.atom, "    ", "return")
+    lines += bind("fact", first, "    ", "return")
     indent = "    "
-    for k, step in enumerate(trigger.steps):
-        atom = step.atom
+    for k, atom in enumerate(steps):
         if all(t not in local or t in bound for t in atom[1:]):
             lines.append(f"{indent}if ({', '.join([repr(atom[0])] + [term(t) for t in atom[1:]])},) not in facts: "
                          + ("continue" if indent != "    " else "return"))
@@ -358,22 +313,6 @@ def _define(source: str, name: str):
     namespace: dict = {}
     exec(compile(source, f"<reachability {name}>", "exec"), namespace)  # noqa: S102 - our own generated code
     return namespace[name]
-
-
-def _join(steps: tuple, k: int, binding: dict, by_pred: dict, by_arg: dict, is_of: dict):
-    if k == len(steps):
-        yield binding
-        return
-    step = steps[k]
-    if step.lookup:
-        pos, term = step.lookup
-        candidates = by_arg.get((step.atom[0], pos, binding.get(term, term)), ())
-    else:
-        candidates = by_pred.get(step.atom[0], ())
-    for fact in list(candidates):
-        extended = step.match(fact, binding, is_of)
-        if extended is not None:
-            yield from _join(steps, k + 1, extended, by_pred, by_arg, is_of)
 
 
 def _complete(schema: Schema, binding: dict, by_type: dict):

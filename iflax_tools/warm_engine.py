@@ -13,7 +13,6 @@ or a trivially false goal), the child says so and no search runs either.
 
 from __future__ import annotations
 
-import contextlib
 import gc
 import json
 import math
@@ -106,15 +105,14 @@ def _ground(domain_path: str, problem, sas_file: str) -> dict | None:
     encoded = grounder.encode(domain_path, problem)
     if encoded is None:
         return None
-    verdict = {"translate_time": None, "size": encoded.size, "grounder": "iflax"}
     if encoded.sas is None:
-        verdict.update(status=UNSOLVABLE, proof="grounder", message=encoded.message)
+        verdict = {"status": UNSOLVABLE, "proof": "grounder", "message": encoded.message}
     else:
         with open(sas_file, "w") as f:
             f.write(encoded.sas)
-        verdict["status"] = "translated"
-    verdict["translate_time"] = round(time.monotonic() - start, 4)
-    return verdict
+        verdict = {"status": "translated"}
+    return {**verdict, "translate_time": round(time.monotonic() - start, 4), "size": encoded.size,
+            "grounder": "iflax"}
 
 
 class _Refuted(Exception):
@@ -189,8 +187,7 @@ def translate(domain_path: str, problem, sas_file: str, deadline: float, options
     ...}."""
     reachability.parsed_domain(domain_path)  # parsed here, before the fork, so every later call finds it parsed
     if ground:
-        with contextlib.suppress(Exception):  # a domain the grounder cannot read goes to the translator, in the child
-            grounder.domain_task(domain_path)
+        grounder.prepare(domain_path)  # read and compiled here too, once, for every child
     from fast_downward.translate import main as _  # noqa: F401 - imported once, inherited by each child
 
     reader, writer = os.pipe()
