@@ -6,8 +6,10 @@ ground actions are those of the project's own relaxed fixpoint (`reachability.ex
 FD's own mutex groups (its invariant synthesis, then its greedy cover, called as library functions), and
 the operators are encoded from precompiled atom templates, as the translator encodes them: a delete of an
 atom not in the precondition becomes a conditional "none of those" (unconditional on a binary variable),
-an add wins over a delete on the same variable, no-ops are dropped, and variables that no goal depends on
-(through the causal graph) are made inert (no effect changes them; the translator removes them).
+an add wins over a delete on the same variable, no-ops and operators whose preconditions violate a mutex group
+are dropped. Then, as the translator's last steps do, the values that no transition reaches (in each variable's
+domain transition graph) go, the variables take the order of FD's causal graph, and those that no goal depends on
+go: the SAS file is the translator's, byte for byte (tests/test_grounder.py), so the search is the same.
 
 A negative precondition is encoded as the translator does: dropped where a positive one ensures it, the
 other value of a binary variable, and a static one decides whether the action exists. What this grounder does
@@ -199,7 +201,7 @@ def _sas(task, domain: _Domain, init_atoms: set, actions, atoms: set, groups: li
     for var, group in enumerate(groups):
         for val, atom in enumerate(group):
             fact_of[atom] = (var, val)
-    ranges = [len(g) + 1 for g in groups]
+    ranges = [len(g) + 1 for g in groups]  # the last value: the atom's negation, or "none of those"
     init = [r - 1 for r in ranges]
     for atom in init_atoms:
         fact = fact_of.get(atom)
@@ -216,25 +218,246 @@ def _sas(task, domain: _Domain, init_atoms: set, actions, atoms: set, groups: li
         if goal.get(fact[0], fact[1]) != fact[1]:
             return Encoded(None, "the goal violates a mutex", {"operators": 0})
         goal[fact[0]] = fact[1]
-    operators, none_set = [], set()
+    clashes = _mutex_clashes(domain, [g for g in mutex_groups if len({fact_of[a][0] for a in g}) > 1])
+    operators = []
     for index, args in actions:
-        op = domain.encoders[index](args, fact_of, ranges, init_atoms, none_set)
+        if clashes[index] and any(clash(args) for clash in clashes[index]):
+            continue
+        op = domain.encoders[index](args, fact_of, ranges, init_atoms)
         if op is not None:
             operators.append(op)
     # The translator's operators come sorted by name, and lama-first's lazy search breaks its ties in operator
     # order: on a SokoMindPlus sub-task our (schema, arguments) order made it evaluate 29,185 states, not 4,262.
     operators.sort(key=lambda op: op[0])
-    keep = _relevant(goal, operators)
-    return _write(groups, ranges, init, goal, operators, keep, mutex_groups, fact_of, len(atoms), none_set)
+    mutexes = [sorted(fact_of[a] for a in group) for group in mutex_groups]
+    sas = _Sas(_value_names(groups), init, goal, operators, mutexes)
+    try:
+        sas = _pruned(sas)
+    except _Unsolvable as verdict:
+        return Encoded(None, str(verdict), {"operators": 0})
+    if not sas.goal:
+        sas = _Sas([["Atom dummy(val1)", "Atom dummy(val2)"]], [0], {0: 0}, [], [])  # the translator's trivial task
+    order = _ordered(sas)
+    text, n_operators = _text(sas, order)
+    size = {"atoms": len(atoms), "variables": len(order), "facts": sum(len(sas.names[v]) for v in order),
+            "operators": n_operators}
+    return Encoded(text, "", size)
+
+
+def _mutex_clashes(domain: _Domain, mutex_groups: list) -> list:
+    """Return per action template the tests (arguments -> bool) that two of its preconditions are atoms of one of
+    the mutex groups (those over several variables: within one, the encoder sees the clash): the translator drops
+    such an operator even where its variables do not show it."""
+    groups_of = defaultdict(set)  # atom -> the mutex groups it is in
+    together = set()  # predicate pairs that share a group
+    for gid, group in enumerate(mutex_groups):
+        predicates = {atom[0] for atom in group}
+        together.update((p, q) for p in predicates for q in predicates)
+        for atom in group:
+            groups_of[atom].add(gid)
+
+    def clash(first, second):
+        build = lambda tpl: lambda a: (tpl[0], *[a[x] if param else x for param, x in tpl[1]])  # noqa: E731
+        one, two = build(first), build(second)
+
+        def test(args):
+            x, y = one(args), two(args)
+            return x != y and not groups_of.get(x, set()).isdisjoint(groups_of.get(y, ()))
+        return test
+
+    out = []
+    for template in domain.templates:
+        pre = [tpl for tpl in template.pre if tpl[0] in domain.fluent]
+        out.append([clash(pre[i], pre[j]) for i in range(len(pre)) for j in range(i + 1, len(pre))
+                    if (pre[i][0], pre[j][0]) in together])
+    return out
+
+
+def _value_names(groups: list) -> list:
+    """Return each variable's value names as the translator writes them."""
+    from fast_downward.translate import pddl
+
+    names = []
+    for group in groups:
+        values = [str(pddl.Atom(a[0], a[1:])) for a in group]
+        values.append(str(pddl.NegatedAtom(group[0][0], group[0][1:])) if len(group) == 1 else NONE)
+        names.append(values)
+    return names
+
+
+@dataclass
+class _Sas:
+    """A SAS task in the making: value names per variable, the initial values, the goal {var: value}, the
+    operators (name, prevail {var: value}, [(var, pre, post, effect condition pairs)]) and the mutex groups."""
+
+    names: list
+    init: list
+    goal: dict
+    operators: list
+    mutexes: list
+
+
+class _Unsolvable(Exception):
+    pass
+
+
+NONE = "<none of those>"
+_FALSE, _TRUE = -2, -3  # a value never reached; the one value of a variable that never changes
+
+
+def _pruned(sas: _Sas) -> _Sas:
+    """Return the task without the values that no transition reaches from the initial one (in its variable's
+    domain transition graph), as the translator's `simplify` does, and so without the operators that need one and
+    the effects that can no longer fire or change anything. A variable left with one value is true: no condition,
+    effect or goal mentions it any more, and `_ordered` drops it; the variables keep their numbers until then."""
+    n = len(sas.names)
+    # An effect condition here is only ever the effect's own variable's value (a delete outside the precondition).
+    transitions = {(var, cond[0][1] if cond else pre, post) for _, _, effects in sas.operators
+                   for var, pre, post, cond in effects}
+    arcs = [defaultdict(set) for _ in range(n)]  # var -> pre -> posts
+    anywhere = [set() for _ in range(n)]  # posts reached from every value
+    for var, pre, post in transitions:
+        (anywhere[var] if pre == -1 else arcs[var][pre]).add(post)
+    new_val, touched = [], set()
+    for var in range(n):
+        reached, todo = {sas.init[var], *anywhere[var]}, [sas.init[var], *anywhere[var]]
+        while todo:
+            for post in arcs[var].get(todo.pop(), ()):
+                if post not in reached:
+                    reached.add(post)
+                    todo.append(post)
+        size = len(sas.names[var])
+        if len(reached) == 1:
+            new_val.append([_TRUE if v in reached else _FALSE for v in range(size)])
+            touched.add(var)
+            continue
+        counter = iter(range(size))
+        new_val.append([next(counter) if v in reached else _FALSE for v in range(size)])
+        # An unreached "none of those" is in no operator (a condition is on an atom, and an effect to it is reached
+        # when its own condition is), so only a variable with another value gone makes operators change.
+        if new_val[var][:-1] != list(range(size - 1)) or (len(reached) < size and sas.names[var][-1] != NONE):
+            touched.add(var)
+
+    def pairs(items):  # None: a pair is false
+        out = []
+        for var, val in items:
+            x = new_val[var][val]
+            if x == _FALSE:
+                return None
+            if x != _TRUE:
+                out.append((var, x))
+        return out
+
+    goal = pairs(sorted(sas.goal.items()))
+    if goal is None:
+        raise _Unsolvable("the goal needs a value that no transition reaches")
+    operators = []
+    for op in sas.operators:
+        name, prevail, effects = op
+        if touched.isdisjoint(prevail) and not any(e[0] in touched for e in effects):  # effect conditions: on e[0]
+            operators.append(op)
+            continue
+        conditions = pairs([*prevail.items(), *((v, pre) for v, pre, _, _ in effects if pre != -1)])
+        if conditions is None:
+            continue
+        conditions = dict(conditions)
+        new_effects = []
+        for var, pre, post, cond in effects:
+            x = new_val[var][post]
+            if x == _TRUE:
+                continue
+            p = -1 if pre == -1 else new_val[var][pre]
+            if p == x:
+                continue
+            c = pairs(cond)
+            if c is None or any(conditions.get(v, w) != w for v, w in c):
+                continue
+            new_effects.append((var, p, x, tuple(c)))
+        if new_effects:
+            changed = {e[0] for e in new_effects}
+            operators.append((name, {v: x for v, x in conditions.items() if v not in changed}, new_effects))
+    mutexes = []
+    for group in sas.mutexes:
+        facts = [(v, new_val[v][x]) for v, x in group if new_val[v][x] >= 0]
+        if len(facts) >= 2:
+            mutexes.append(facts)
+    names = [[names[v] for v, x in enumerate(m) if x >= 0] for m, names in zip(new_val, sas.names)]
+    return _Sas(names, [m[x] for m, x in zip(new_val, sas.init)], dict(goal), operators, mutexes)
+
+
+def _causal_graph(sas: _Sas):
+    """Return FD's causal graph (`variable_order.CausalGraph`) of the task: an edge from each condition variable
+    of an operator to each of its effect variables, weighted by the number of such operators."""
+    from collections import Counter
+    from types import SimpleNamespace
+
+    from fast_downward.translate import variable_order
+
+    n = len(sas.names)
+    edges = Counter(source * n + target  # one generator for the whole count: Counter counts it in C
+                    for _, prevail, effects in sas.operators
+                    for sources in ((*prevail, *(v for v, pre, _, _ in effects if pre != -1)),)
+                    for target, _, _, cond in effects
+                    for source in (*sources, *(v for v, _ in cond)) if source != target)
+
+    class Graph(variable_order.CausalGraph):
+        def weight_graph_from_ops(self, operators):
+            for edge, weight in edges.items():
+                source, target = divmod(edge, n)
+                self.weighted_graph[source][target] = weight
+                self.predecessor_graph[target].add(source)
+
+    view = SimpleNamespace(operators=(), axioms=(), variables=SimpleNamespace(ranges=[len(v) for v in sas.names]),
+                           goal=SimpleNamespace(pairs=sorted(sas.goal.items())))
+    return Graph(view), view
+
+
+def _ordered(sas: _Sas) -> list:
+    """Return the translator's variable order (its causal graph's), without the variables that no goal depends
+    on."""
+    graph, view = _causal_graph(sas)
+    necessary = graph.calculate_important_vars(view.goal)
+    return [var for var in graph.get_ordering() if necessary[var]]
+
+
+def _text(sas: _Sas, order: list) -> tuple:
+    """Return the task in FD's SAS file format with its variables in ``order`` (the others dropped, and the
+    operators left without effects), as the translator writes it, and the number of operators written."""
+    new = {var: i for i, var in enumerate(order)}
+    out = ["begin_version\n3\nend_version\nbegin_metric\n0\nend_metric\n", f"{len(order)}\n"]
+    for i, var in enumerate(order):
+        names = sas.names[var]
+        out.append(f"begin_variable\nvar{i}\n-1\n{len(names)}\n" + "\n".join(names) + "\nend_variable\n")
+    mutexes = [facts for facts in ([(new[v], x) for v, x in group if v in new] for group in sas.mutexes)
+               if len({v for v, _ in facts}) > 1]
+    out.append(f"{len(mutexes)}\n")
+    for facts in mutexes:
+        out.append(f"begin_mutex_group\n{len(facts)}\n" + "".join(f"{v} {x}\n" for v, x in facts)
+                   + "end_mutex_group\n")
+    out.append("begin_state\n" + "".join(f"{sas.init[var]}\n" for var in order) + "end_state\n")
+    goal = sorted((new[v], x) for v, x in sas.goal.items() if v in new)
+    out.append(f"begin_goal\n{len(goal)}\n" + "".join(f"{v} {x}\n" for v, x in goal) + "end_goal\n")
+    operators = []
+    for name, prevail, effects in sas.operators:
+        # listed in the old variables' order, as the translator leaves them
+        text = [f"{len(cond)} " + "".join(f"{new[c]} {x} " for c, x in cond if c in new) + f"{new[v]} {pre} {post}\n"
+                if cond else f"0 {new[v]} {pre} {post}\n" for v, pre, post, cond in sorted(effects) if v in new]
+        if text:
+            conditions = [f"{new[v]} {x}\n" for v, x in sorted(prevail.items()) if v in new]
+            operators.append(f"begin_operator\n{name}\n{len(conditions)}\n{''.join(conditions)}{len(text)}\n"
+                             f"{''.join(text)}1\nend_operator\n")
+    out.append(f"{len(operators)}\n")
+    out += operators
+    out.append("0\n")
+    return "".join(out), len(operators)
 
 
 def _compiled_operator(template: _Template, fluent: set):
-    """Return the template's encoder as a generated function (arguments, fact_of, ranges, static init, the set of
-    variables some effect sets to "none of those") -> (name, prevail {var: val}, [(var, pre, post, effect
-    condition)]), or None for a no-op or an operator whose precondition violates a mutex. Static preconditions are
+    """Return the template's encoder as a generated function (arguments, fact_of, ranges, static init) -> (name,
+    prevail {var: val}, [(var, pre, post, effect condition)]), or None for a no-op or an operator whose precondition violates a mutex. Static preconditions are
     left out: the fixpoint only produced actions where they hold."""
     atom = lambda tpl: "(" + ", ".join([repr(tpl[0])] + [f"a[{x}]" if p else repr(x) for p, x in tpl[1]]) + ",)"  # noqa: E731
-    lines = ["def encode(a, F, R, I, N):", "    cond = {}"]
+    lines = ["def encode(a, F, R, I):", "    cond = {}"]
     for tpl in template.pre:
         if tpl[0] in fluent:
             lines += [f"    v, x = F[{atom(tpl)}]", "    if cond.setdefault(v, x) != x: return None"]
@@ -258,83 +481,12 @@ def _compiled_operator(template: _Template, fluent: set):
                   "    if f is not None and f[0] not in posts:",  # the add wins
                   "        v, x = f",
                   "        if v in cond:",
-                  "            if cond[v] == x: posts[v] = R[v] - 1; N.add(v)",
+                  "            if cond[v] == x: posts[v] = R[v] - 1",
                   "        elif R[v] == 2: posts[v] = 1",  # deleting a binary atom: its negation, whatever it was
-                  "        else: conditional.append((v, -1, R[v] - 1, ((v, x),))); N.add(v)"]
+                  "        else: conditional.append((v, -1, R[v] - 1, ((v, x),)))"]
     lines += ["    effects = [(v, cond.pop(v, -1), p, ()) for v, p in posts.items() if cond.get(v, -1) != p]",
               "    if not effects and not conditional: return None",
               f"    return ' '.join(({template.name!r}, *a)), cond, effects + conditional"]
     namespace: dict = {"Disjunctive": Disjunctive}
     exec(compile("\n".join(lines), f"<grounder {template.name}>", "exec"), namespace)  # noqa: S102 - generated here
     return namespace["encode"]
-
-
-def _relevant(goal: dict, operators: list) -> set:
-    """Return the variables that the goal depends on through the causal graph (FD's unimportant-variable
-    filter): goal variables, and the condition variables of every operator with an effect on a relevant one."""
-    needs = defaultdict(set)  # variable -> the variables its changes depend on
-    for _, prevail, effects in operators:
-        conditions = set(prevail).union(var for var, pre, _, _ in effects if pre != -1)
-        for var, _, _, ec in effects:
-            needs[var] |= conditions
-            needs[var].update(c for c, _ in ec)
-    relevant, todo = set(goal), list(goal)
-    while todo:
-        for var in needs.get(todo.pop(), ()):
-            if var not in relevant:
-                relevant.add(var)
-                todo.append(var)
-    return relevant
-
-
-def _write(groups, ranges, init, goal, operators, keep, mutex_groups, fact_of, n_atoms, none_set) -> Encoded:
-    """Return the SAS text. A variable that no goal depends on stays, inert: its effects are dropped (and operators
-    left without effects), so that no operator need be renumbered."""
-    from fast_downward.translate import pddl
-
-    removed = set(range(len(groups))) - keep
-    kept_ops = operators
-    if removed:
-        kept_ops = []
-        for op in operators:
-            if any(e[0] in removed for e in op[2]):
-                effects = [e for e in op[2] if e[0] not in removed]
-                if not effects:
-                    continue
-                op = (op[0], op[1], effects)
-            kept_ops.append(op)
-    none_reached = none_set | {var for var in range(len(groups)) if init[var] == ranges[var] - 1}
-    out = ["begin_version\n3\nend_version\nbegin_metric\n0\nend_metric\n", f"{len(groups)}\n"]
-    sizes = []
-    for var, group in enumerate(groups):
-        names = [str(pddl.Atom(a[0], a[1:])) for a in group]
-        if len(group) == 1:
-            names.append(str(pddl.NegatedAtom(group[0][0], group[0][1:])))
-        elif var in none_reached:
-            names.append("<none of those>")
-        sizes.append(len(names))
-        out.append(f"begin_variable\nvar{var}\n-1\n{len(names)}\n" + "\n".join(names) + "\nend_variable\n")
-    mutexes = []
-    for group in mutex_groups:
-        facts = [fact_of[a] for a in group]
-        if len({v for v, _ in facts}) > 1:
-            mutexes.append(f"begin_mutex_group\n{len(facts)}\n" + "".join(f"{v} {x}\n" for v, x in facts)
-                           + "end_mutex_group\n")
-    out.append(f"{len(mutexes)}\n")
-    out += mutexes
-    out.append("begin_state\n" + "".join(f"{value}\n" for value in init) + "end_state\n")
-    out.append(f"begin_goal\n{len(goal)}\n" + "".join(f"{v} {x}\n" for v, x in sorted(goal.items()))
-               + "end_goal\n")
-    out.append(f"{len(kept_ops)}\n")
-    for name, prevail, effects in kept_ops:
-        text = [f"begin_operator\n{name}\n{len(prevail)}\n"]
-        text += ["%d %d\n" % fact for fact in sorted(prevail.items())]
-        text.append(f"{len(effects)}\n")
-        for var, pre, post, ec in sorted(effects):
-            text.append(f"{len(ec)} " + "".join("%d %d " % c for c in ec) + f"{var} {pre} {post}\n" if ec
-                        else f"0 {var} {pre} {post}\n")
-        text.append("1\nend_operator\n")
-        out.append("".join(text))
-    out.append("0\n")
-    size = {"atoms": n_atoms, "variables": len(groups), "facts": sum(sizes), "operators": len(kept_ops)}
-    return Encoded("".join(out), "", size)

@@ -2,10 +2,12 @@
 its SAS tasks plan as the translator's do. Real search binary, real VAL; the agreement corpus over all three
 domains is in test_warm_engine.py."""
 
+import time
+
 import pytest
 
 from conftest import ROOT, TEST_DATA
-from iflax_tools import grounder, planner, reachability
+from iflax_tools import grounder, planner, reachability, warm_engine
 from iflax_tools.pddl_task import load_task
 from iflax_tools.validator import validate
 
@@ -91,7 +93,8 @@ def test_a_full_maze_is_grounded_here_with_the_translators_size():
     task = load_task(problem)
     warm, ground = _plan_both(task)
     assert ground.grounder == "iflax" and warm.solved and ground.solved
-    assert ground.operators == warm.operators and ground.variables >= warm.variables  # ours keeps inert variables
+    assert ground.operators == warm.operators and ground.variables == warm.variables
+    assert ground.plan == warm.plan and ground.evaluated == warm.evaluated  # the same SAS task: the same search
     assert validate(task.domain.path, str(problem), ground.plan).valid
 
 
@@ -103,3 +106,17 @@ def test_the_fixpoint_collects_every_action_the_goal_check_would_fire():
     assert explored.actions and all(isinstance(a, tuple) and len(a) == 2 for a in explored.actions)
     names = {reachability.domain_relaxation(task.domain.path).schemas[i].name for i, _ in explored.actions}
     assert len(names) > 1
+
+
+@pytest.mark.parametrize("split", ["mazenamo/train", "sokomindplus/train", "logisticsplus/train"])
+def test_the_sas_task_is_the_translators_byte_for_byte(split, tmp_path):
+    """The same variables in the same order (the translator's causal-graph order, unreached values and unimportant
+    variables gone), operators and mutex groups: the search that follows is the translator's, state for state."""
+    for problem in sorted((ROOT / "data" / split).glob("*.pddl"))[:2]:
+        task = load_task(problem)
+        for name, ground in (("translator", False), ("ours", True)):
+            sas = tmp_path / f"{name}.sas"
+            verdict = warm_engine.translate(task.domain.path, task, str(sas), time.monotonic() + 120, ground=ground)
+            assert verdict["status"] == "translated", verdict
+            assert verdict["grounder"] == ("iflax" if ground else "translator")
+        assert (tmp_path / "ours.sas").read_text() == (tmp_path / "translator.sas").read_text(), problem.name

@@ -137,6 +137,9 @@ def test_ground_and_warm_agree_on_solvability(engines):
     searched = [g for _, g in ((w, g) for _, w, g in both) if g.proof is None]
     assert searched and all(g.grounder == "iflax" for g in searched)  # no silent fall-back to the translator
     assert all(0 < g.translate_time and g.operators > 0 and g.variables > 0 for g in searched)
+    # The same SAS task as the translator's, so the same search: the same plan after the same evaluated states.
+    both_solved = [(w, g) for _, w, g in both if w.solved and g.solved and g.grounder == "iflax"]
+    assert both_solved and all(w.plan == g.plan and w.evaluated == g.evaluated for w, g in both_solved)
 
 
 def test_every_ground_plan_is_valid_on_the_full_problem(engines):
