@@ -26,7 +26,8 @@ test_dir = $(call pub_test_dir,$(1))
 eval_tasks = $(call first_by_number,$(call pub_test_dir,$(1)))
 endif
 # The paper's numbers (data/paper/) go beside ours on the published sets.
-PAPER_ARG = $(if $(filter generated,$(TESTS)),,--paper data/paper/results.jsonl)
+# PAPER_AS (OURS=THEIRS ...): our methods set beside a paper method of another name (experiment.mk).
+PAPER_ARG = $(if $(filter generated,$(TESTS)),,--paper data/paper/results.jsonl $(PAPER_AS:%=--paper-as %))
 
 # The methods, as data: METHOD_<label> := SCORER PLAN3R-ARGS. A scorer is none (the full problem, no model),
 # offline, bilevel, or a name with SCORER_<name> (a model file; seed N reads its -sN file) in experiment.mk,

@@ -218,6 +218,13 @@ def test_tables_set_the_papers_numbers_beside_ours(tmp_path):
     # ours: LAMA fails both (WPT 5.00), iFlax one (WPT (1 + 5) / 2); the paper: 0.250 / 4.27 and 0.035 / 1.04
     assert "| 10x10_hard | 1.000 / 0.250 | 5.00 / 4.27 | 0.500 / 0.035 | 3.00 / 1.04 |" in res.stdout
     assert "| *Average over these sets* (WPT as % of budget) | 1.000 / 0.250 | 100.0 % / 85.4 % |" in res.stdout
+    # --paper-as sets one of ours beside a paper method of another name: here iFlax beside the paper's PLOI (0.251)
+    res = CliRunner().invoke(tables_cmd, [str(rows), "--paper", str(ROOT / "data" / "paper" / "results.jsonl"),
+                                          "--paper-as", "iflax=ploi", "--paper-as", "lama=flax"])
+    assert res.exit_code == 0, res.output
+    assert "| 10x10_hard | 1.000 / 0.104 | 5.00 / 1.90 | 0.500 / 0.251 | 3.00 / 1.90 |" in res.stdout
+    res = CliRunner().invoke(tables_cmd, [str(rows), "--paper-as", "iflax"])
+    assert res.exit_code == 2 and "OURS=THEIRS" in res.stderr
 
 
 def test_curves_pool_seeds_into_a_mean_line_with_a_band_and_a_table(tmp_path):

@@ -84,5 +84,8 @@ PUB_SPEED_SETS := 10x10_easy 12x12_easy
 # per task, T1 = B/6, the relaxed plan from t = 0, epoch 20 (seed N: -sN). `make eval METHODS=iflax-bind`.
 SCORER_bind := data/models/mazenamo-bind.npz
 METHOD_iflax-bind := bind --method iflax
+# Beside the paper's iFlax and iFlax w/o 3R in the tables: the binding-trained scorers (iflax-no3r-bind: issue 24's
+# pair "Flax vs iFlax w/o 3R", the Flax planner with a scorer trained with the Flax planner, docs/results.md).
+PAPER_AS := iflax-bind=iflax iflax-no3r-bind=iflax-no3r
 # iflax as it was before the recovery levers (T1 = B/2, the relaxed plan only once expansion is stuck).
 METHOD_iflax-before := bilevel --method iflax --t1-share 0.5 --no-early-relax

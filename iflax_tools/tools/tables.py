@@ -10,7 +10,8 @@ from ..metrics import STAGES, summarize
 # Display names of the methods, in the paper's column order; unknown labels follow, as written.
 METHOD_NAMES = {
     "lama": "LAMA", "ploi": "PLOI", "flax": "Flax", "flax3r": "Flax3R", "iflax-no3r": "iFlax w/o 3R",
-    "iflax": "iFlax", **{f"iflax-RR{i}": f"iFlax (RR{i})" for i in range(1, 6)},
+    "iflax": "iFlax", "iflax-no3r-bind": "iFlax w/o 3R (binding-trained, Flax planner)",
+    "iflax-bind": "iFlax (binding-trained scorer)", **{f"iflax-RR{i}": f"iFlax (RR{i})" for i in range(1, 6)},
     "iflax-zeroshot": "iFlax (MazeNamo model, zero-shot)", "iflax-untrained": "iFlax (untrained model)",
     "iflax-trained": "iFlax (containers model, bilevel)",
 }
@@ -129,20 +130,24 @@ def _recovery_table(sets, methods, names, groups) -> list:
     return out
 
 
-def render_beside_paper(rows: list, paper: list) -> str:
+def render_beside_paper(rows: list, paper: list, paper_as: dict | None = None) -> str:
     """Return a Markdown table of our FR and WPT (seed means) beside the paper's, for the sets and methods that
-    both have, with the average over those sets."""
+    both have, with the average over those sets. ``paper_as`` maps our method labels to the paper's where they
+    differ (our iflax-bind is the paper's iflax)."""
     sets, methods, groups = _grouped(rows)
-    theirs = {(p["set"], p["method"]): p for p in paper}
+    paper_as = paper_as or {}
+    raw = {(p["set"], p["method"]): p for p in paper}
+    theirs = {(s, m): raw[(s, paper_as.get(m, m))] for s in sets for m in methods if (s, paper_as.get(m, m)) in raw}
     sets = [s for s in sets if any((s, m) in theirs for m in methods)]
     methods = [m for m in methods if any((s, m) in theirs for s in sets)]
     if not sets:
         return ""
     ours = _seed_stats(groups)
+    names = [METHOD_NAMES.get(m, m) + (f" (paper: {METHOD_NAMES.get(paper_as[m], paper_as[m])})" if m in paper_as
+                                       else "") for m in methods]
     mean = lambda key, k: statistics.fmean(st[k] for st in ours[key]) if key in ours else None  # noqa: E731
     out = ["### Beside the paper (ours / paper)", "",
-           "| Set | " + " | ".join(f"{METHOD_NAMES.get(m, m)} FR | {METHOD_NAMES.get(m, m)} WPT (s)" for m in methods)
-           + " |", "|---|" + "---|---|" * len(methods)]
+           "| Set | " + " | ".join(f"{n} FR | {n} WPT (s)" for n in names) + " |", "|---|" + "---|---|" * len(methods)]
     for s in sets:
         cells = []
         for m in methods:
@@ -184,17 +189,22 @@ def _pooled(groups, sets, method):
 @click.option("--paper", type=click.Path(dir_okay=False, exists=True), default=None,
               help="The paper's numbers (JSON lines: set, method, fr, wpt, budget; data/paper/results.jsonl) to set "
                    "beside ours.")
+@click.option("--paper-as", "paper_as", multiple=True, metavar="OURS=THEIRS",
+              help="Set our method OURS beside the paper's THEIRS (e.g. iflax-bind=iflax); repeatable.")
 @click.option("-o", "--output", type=click.Path(dir_okay=False), default=None)
 @version_option
 @tool
-def main(rows_file, paper, output):
+def main(rows_file, paper, paper_as, output):
     """Render RESULTS (JSON lines from collect-results) as Markdown tables."""
+    aliases = dict(pair.split("=", 1) for pair in paper_as if "=" in pair)
+    if len(aliases) != len(paper_as):
+        raise click.BadParameter("expected OURS=THEIRS", param_hint="--paper-as")
     rows = read_records(rows_file)
     for r in rows:
         r.setdefault("budget", None)
     text = render_tables(rows)
     if paper:
-        beside = render_beside_paper(rows, read_records(paper))
+        beside = render_beside_paper(rows, read_records(paper), aliases)
         text += "\n" + beside if beside else ""
     emit(text, output)
 
