@@ -26,6 +26,7 @@ from dataclasses import dataclass
 from functools import lru_cache
 
 from . import reachability
+from .sas_task import NONE, SasTask, Unsolvable, pruned, sas_text, variable_order
 
 UNSUPPORTED = None
 
@@ -230,15 +231,15 @@ def _sas(task, domain: _Domain, init_atoms: set, actions, atoms: set, groups: li
     # order: on a SokoMindPlus sub-task our (schema, arguments) order made it evaluate 29,185 states, not 4,262.
     operators.sort(key=lambda op: op[0])
     mutexes = [sorted(fact_of[a] for a in group) for group in mutex_groups]
-    sas = _Sas(_value_names(groups), init, goal, operators, mutexes)
+    sas = SasTask(_value_names(groups), init, goal, operators, mutexes)
     try:
-        sas = _pruned(sas)
-    except _Unsolvable as verdict:
+        sas = pruned(sas)
+    except Unsolvable as verdict:
         return Encoded(None, str(verdict), {"operators": 0})
     if not sas.goal:
-        sas = _Sas([["Atom dummy(val1)", "Atom dummy(val2)"]], [0], {0: 0}, [], [])  # the translator's trivial task
-    order = _ordered(sas)
-    text, n_operators = _text(sas, order)
+        sas = SasTask([["Atom dummy(val1)", "Atom dummy(val2)"]], [0], {0: 0}, [], [])  # the translator's trivial task
+    order = variable_order(sas)
+    text, n_operators = sas_text(sas, order)
     size = {"atoms": len(atoms), "variables": len(order), "facts": sum(len(sas.names[v]) for v in order),
             "operators": n_operators}
     return Encoded(text, "", size)
@@ -283,173 +284,6 @@ def _value_names(groups: list) -> list:
         values.append(str(pddl.NegatedAtom(group[0][0], group[0][1:])) if len(group) == 1 else NONE)
         names.append(values)
     return names
-
-
-@dataclass
-class _Sas:
-    """A SAS task in the making: value names per variable, the initial values, the goal {var: value}, the
-    operators (name, prevail {var: value}, [(var, pre, post, effect condition pairs)]) and the mutex groups."""
-
-    names: list
-    init: list
-    goal: dict
-    operators: list
-    mutexes: list
-
-
-class _Unsolvable(Exception):
-    pass
-
-
-NONE = "<none of those>"
-_FALSE, _TRUE = -2, -3  # a value never reached; the one value of a variable that never changes
-
-
-def _pruned(sas: _Sas) -> _Sas:
-    """Return the task without the values that no transition reaches from the initial one (in its variable's
-    domain transition graph), as the translator's `simplify` does, and so without the operators that need one and
-    the effects that can no longer fire or change anything. A variable left with one value is true: no condition,
-    effect or goal mentions it any more, and `_ordered` drops it; the variables keep their numbers until then."""
-    n = len(sas.names)
-    # An effect condition here is only ever the effect's own variable's value (a delete outside the precondition).
-    transitions = {(var, cond[0][1] if cond else pre, post) for _, _, effects in sas.operators
-                   for var, pre, post, cond in effects}
-    arcs = [defaultdict(set) for _ in range(n)]  # var -> pre -> posts
-    anywhere = [set() for _ in range(n)]  # posts reached from every value
-    for var, pre, post in transitions:
-        (anywhere[var] if pre == -1 else arcs[var][pre]).add(post)
-    new_val, touched = [], set()
-    for var in range(n):
-        reached, todo = {sas.init[var], *anywhere[var]}, [sas.init[var], *anywhere[var]]
-        while todo:
-            for post in arcs[var].get(todo.pop(), ()):
-                if post not in reached:
-                    reached.add(post)
-                    todo.append(post)
-        size = len(sas.names[var])
-        if len(reached) == 1:
-            new_val.append([_TRUE if v in reached else _FALSE for v in range(size)])
-            touched.add(var)
-            continue
-        counter = iter(range(size))
-        new_val.append([next(counter) if v in reached else _FALSE for v in range(size)])
-        # An unreached "none of those" is in no operator (a condition is on an atom, and an effect to it is reached
-        # when its own condition is), so only a variable with another value gone makes operators change.
-        if new_val[var][:-1] != list(range(size - 1)) or (len(reached) < size and sas.names[var][-1] != NONE):
-            touched.add(var)
-
-    def pairs(items):  # None: a pair is false
-        out = []
-        for var, val in items:
-            x = new_val[var][val]
-            if x == _FALSE:
-                return None
-            if x != _TRUE:
-                out.append((var, x))
-        return out
-
-    goal = pairs(sorted(sas.goal.items()))
-    if goal is None:
-        raise _Unsolvable("the goal needs a value that no transition reaches")
-    operators = []
-    for op in sas.operators:
-        name, prevail, effects = op
-        if touched.isdisjoint(prevail) and not any(e[0] in touched for e in effects):  # effect conditions: on e[0]
-            operators.append(op)
-            continue
-        conditions = pairs([*prevail.items(), *((v, pre) for v, pre, _, _ in effects if pre != -1)])
-        if conditions is None:
-            continue
-        conditions = dict(conditions)
-        new_effects = []
-        for var, pre, post, cond in effects:
-            x = new_val[var][post]
-            if x == _TRUE:
-                continue
-            p = -1 if pre == -1 else new_val[var][pre]
-            if p == x:
-                continue
-            c = pairs(cond)
-            if c is None or any(conditions.get(v, w) != w for v, w in c):
-                continue
-            new_effects.append((var, p, x, tuple(c)))
-        if new_effects:
-            changed = {e[0] for e in new_effects}
-            operators.append((name, {v: x for v, x in conditions.items() if v not in changed}, new_effects))
-    mutexes = []
-    for group in sas.mutexes:
-        facts = [(v, new_val[v][x]) for v, x in group if new_val[v][x] >= 0]
-        if len(facts) >= 2:
-            mutexes.append(facts)
-    names = [[names[v] for v, x in enumerate(m) if x >= 0] for m, names in zip(new_val, sas.names)]
-    return _Sas(names, [m[x] for m, x in zip(new_val, sas.init)], dict(goal), operators, mutexes)
-
-
-def _causal_graph(sas: _Sas):
-    """Return FD's causal graph (`variable_order.CausalGraph`) of the task: an edge from each condition variable
-    of an operator to each of its effect variables, weighted by the number of such operators."""
-    from collections import Counter
-    from types import SimpleNamespace
-
-    from fast_downward.translate import variable_order
-
-    n = len(sas.names)
-    edges = Counter(source * n + target  # one generator for the whole count: Counter counts it in C
-                    for _, prevail, effects in sas.operators
-                    for sources in ((*prevail, *(v for v, pre, _, _ in effects if pre != -1)),)
-                    for target, _, _, cond in effects
-                    for source in (*sources, *(v for v, _ in cond)) if source != target)
-
-    class Graph(variable_order.CausalGraph):
-        def weight_graph_from_ops(self, operators):
-            for edge, weight in edges.items():
-                source, target = divmod(edge, n)
-                self.weighted_graph[source][target] = weight
-                self.predecessor_graph[target].add(source)
-
-    view = SimpleNamespace(operators=(), axioms=(), variables=SimpleNamespace(ranges=[len(v) for v in sas.names]),
-                           goal=SimpleNamespace(pairs=sorted(sas.goal.items())))
-    return Graph(view), view
-
-
-def _ordered(sas: _Sas) -> list:
-    """Return the translator's variable order (its causal graph's), without the variables that no goal depends
-    on."""
-    graph, view = _causal_graph(sas)
-    necessary = graph.calculate_important_vars(view.goal)
-    return [var for var in graph.get_ordering() if necessary[var]]
-
-
-def _text(sas: _Sas, order: list) -> tuple:
-    """Return the task in FD's SAS file format with its variables in ``order`` (the others dropped, and the
-    operators left without effects), as the translator writes it, and the number of operators written."""
-    new = {var: i for i, var in enumerate(order)}
-    out = ["begin_version\n3\nend_version\nbegin_metric\n0\nend_metric\n", f"{len(order)}\n"]
-    for i, var in enumerate(order):
-        names = sas.names[var]
-        out.append(f"begin_variable\nvar{i}\n-1\n{len(names)}\n" + "\n".join(names) + "\nend_variable\n")
-    mutexes = [facts for facts in ([(new[v], x) for v, x in group if v in new] for group in sas.mutexes)
-               if len({v for v, _ in facts}) > 1]
-    out.append(f"{len(mutexes)}\n")
-    for facts in mutexes:
-        out.append(f"begin_mutex_group\n{len(facts)}\n" + "".join(f"{v} {x}\n" for v, x in facts)
-                   + "end_mutex_group\n")
-    out.append("begin_state\n" + "".join(f"{sas.init[var]}\n" for var in order) + "end_state\n")
-    goal = sorted((new[v], x) for v, x in sas.goal.items() if v in new)
-    out.append(f"begin_goal\n{len(goal)}\n" + "".join(f"{v} {x}\n" for v, x in goal) + "end_goal\n")
-    operators = []
-    for name, prevail, effects in sas.operators:
-        # listed in the old variables' order, as the translator leaves them
-        text = [f"{len(cond)} " + "".join(f"{new[c]} {x} " for c, x in cond if c in new) + f"{new[v]} {pre} {post}\n"
-                if cond else f"0 {new[v]} {pre} {post}\n" for v, pre, post, cond in sorted(effects) if v in new]
-        if text:
-            conditions = [f"{new[v]} {x}\n" for v, x in sorted(prevail.items()) if v in new]
-            operators.append(f"begin_operator\n{name}\n{len(conditions)}\n{''.join(conditions)}{len(text)}\n"
-                             f"{''.join(text)}1\nend_operator\n")
-    out.append(f"{len(operators)}\n")
-    out += operators
-    out.append("0\n")
-    return "".join(out), len(operators)
 
 
 def _compiled_operator(template: _Template, fluent: set):
