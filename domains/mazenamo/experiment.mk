@@ -84,6 +84,11 @@ PUB_SPEED_SETS := 10x10_easy 12x12_easy
 # per task, T1 = B/6, the relaxed plan from t = 0, epoch 20 (seed N: -sN). `make eval METHODS=iflax-bind`.
 SCORER_bind := data/models/mazenamo-bind.npz
 METHOD_iflax-bind := bind --method iflax
+# The same regime with the Flax planner in the loop (bilevel without 3R; one seed), for the pair "Flax vs iFlax w/o
+# 3R" that differs only in the scorer: make -j2 train RUN=runs/mazenamo-bilevel-b1-flax EPOCHS=20 TRAIN_BUDGET=1
+#   INIT_ARGS="--steps 16" TRAIN_PLAN_ARGS="--method flax"   (from runs/mazenamo-bilevel-b1's init.npz; epoch 20)
+SCORER_bind-flax := data/models/mazenamo-bind-flax.npz
+METHOD_iflax-no3r-bind := bind-flax --method flax
 # Beside the paper's iFlax and iFlax w/o 3R in the tables: the binding-trained scorers (iflax-no3r-bind: issue 24's
 # pair "Flax vs iFlax w/o 3R", the Flax planner with a scorer trained with the Flax planner, docs/results.md).
 PAPER_AS := iflax-bind=iflax iflax-no3r-bind=iflax-no3r
