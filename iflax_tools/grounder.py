@@ -258,11 +258,8 @@ def _mutex_clashes(domain: _Domain, mutex_groups: list) -> list:
             groups_of[atom].add(gid)
 
     def clash(first, second):
-        build = lambda tpl: lambda a: (tpl[0], *[a[x] if param else x for param, x in tpl[1]])  # noqa: E731
-        one, two = build(first), build(second)
-
         def test(args):
-            x, y = one(args), two(args)
+            x, y = _ground(first, args), _ground(second, args)
             return x != y and not groups_of.get(x, set()).isdisjoint(groups_of.get(y, ()))
         return test
 
@@ -272,6 +269,11 @@ def _mutex_clashes(domain: _Domain, mutex_groups: list) -> list:
         out.append([clash(pre[i], pre[j]) for i in range(len(pre)) for j in range(i + 1, len(pre))
                     if (pre[i][0], pre[j][0]) in together])
     return out
+
+
+def _ground(template: tuple, args: tuple) -> tuple:
+    """Return an atom template (see `_Template`) ground with an action's arguments."""
+    return (template[0], *[args[x] if param else x for param, x in template[1]])
 
 
 def _value_names(groups: list) -> list:
@@ -288,8 +290,9 @@ def _value_names(groups: list) -> list:
 
 def _compiled_operator(template: _Template, fluent: set):
     """Return the template's encoder as a generated function (arguments, fact_of, ranges, static init) -> (name,
-    prevail {var: val}, [(var, pre, post, effect condition)]), or None for a no-op or an operator whose precondition violates a mutex. Static preconditions are
-    left out: the fixpoint only produced actions where they hold."""
+    prevail {var: val}, [(var, pre, post, effect condition)]), or None for a no-op or an operator whose precondition
+    violates a mutex within a variable. Static preconditions are left out: the fixpoint only produced actions where
+    they hold."""
     atom = lambda tpl: "(" + ", ".join([repr(tpl[0])] + [f"a[{x}]" if p else repr(x) for p, x in tpl[1]]) + ",)"  # noqa: E731
     lines = ["def encode(a, F, R, I):", "    cond = {}"]
     for tpl in template.pre:

@@ -163,9 +163,10 @@ def sas_text(sas: SasTask, order: list) -> tuple:
     out.append(f"begin_goal\n{len(goal)}\n" + "".join(f"{v} {x}\n" for v, x in goal) + "end_goal\n")
     operators = []
     for name, prevail, effects in sas.operators:
-        # listed in the old variables' order, as the translator leaves them
-        text = [f"{len(cond)} " + "".join(f"{new[c]} {x} " for c, x in cond if c in new) + f"{new[v]} {pre} {post}\n"
-                if cond else f"0 {new[v]} {pre} {post}\n" for v, pre, post, cond in sorted(effects) if v in new]
+        # listed in the old variables' order, as the translator leaves them; an effect condition is on the effect's
+        # own variable (see `pruned`), so it stays wherever the effect does
+        text = [f"{len(cond)} " + "".join(f"{new[c]} {x} " for c, x in cond) + f"{new[v]} {pre} {post}\n"
+                for v, pre, post, cond in sorted(effects) if v in new]
         if text:
             conditions = [f"{new[v]} {x}\n" for v, x in sorted(prevail.items()) if v in new]
             operators.append(f"begin_operator\n{name}\n{len(conditions)}\n{''.join(conditions)}{len(text)}\n"
