@@ -11,6 +11,11 @@ are dropped. Then, as the translator's last steps do, the values that no transit
 domain transition graph) go, the variables take the order of FD's causal graph, and those that no goal depends on
 go: the SAS file is the translator's, byte for byte (tests/test_grounder.py), so the search is the same.
 
+FD's invariants depend on a task only through the pairs of action parameters that no ground action has equal (its
+synthesis adds an inequality precondition for each): they are found once per process for each such set
+(`invariants`). The warm engine finds a sub-task's fixpoint and its invariants in its own process before it forks
+the grounding child (`preload`), so the calls of one expansion schedule find them once.
+
 A negative precondition is encoded as the translator does: dropped where a positive one ensures it, the
 other value of a binary variable, and a static one decides whether the action exists. What this grounder does
 not encode gets no SAS task (`encode` returns None) and the translator decides: a negative precondition on a
@@ -20,6 +25,8 @@ predicates, negative goals, action costs.
 
 from __future__ import annotations
 
+import contextlib
+import io
 import os
 from collections import defaultdict
 from dataclasses import dataclass
@@ -143,15 +150,15 @@ class Encoded:
     size: dict
 
 
-def encode(domain_path: str, task, deadline: float | None = None) -> Encoded | None:
+def encode(domain_path: str, task, deadline: float | None = None, explored=None) -> Encoded | None:
     """Return the SAS encoding of a Task, None when it is outside this grounder's fragment or the deadline
-    (time.monotonic) came first."""
+    (time.monotonic) came first; ``explored``: the task's relaxed fixpoint, when the caller has it."""
     from fast_downward.translate import pddl
 
     domain = prepare(domain_path)
     if domain is UNSUPPORTED or task.negative_goal or task.metric is not None:
         return UNSUPPORTED
-    explored = reachability.explore(task, deadline)
+    explored = explored or reachability.explore(task, deadline)
     if explored is None:
         return UNSUPPORTED
     if not explored.reachable:
@@ -166,16 +173,20 @@ def encode(domain_path: str, task, deadline: float | None = None) -> Encoded | N
         return UNSUPPORTED
 
 
+def preload(domain_path: str, task, explored) -> None:
+    """Find in this process what `encode` of the task will look up and can keep (FD's lifted invariants), so that a
+    child forked after this inherits it."""
+    domain = prepare(domain_path)
+    if domain is not UNSUPPORTED and not task.negative_goal and task.metric is None:
+        invariants(domain, explored.actions)
+
+
 def _fact_groups(domain: _Domain, actions, atoms: set) -> tuple:
     """Return (the chosen variables, all mutex groups), each a list of atom tuples, from FD's invariants (its
     greedy cover run on our atom tuples)."""
     from fast_downward.translate import fact_groups, invariant_finder
 
-    by_action = {action.name: action for action in domain.parsed.actions}
-    params = defaultdict(list)
-    for index, args in actions:
-        params[by_action[domain.templates[index].name]].append(args)
-    lifted = invariant_finder.get_groups(domain.parsed, params)
+    lifted = list(invariant_finder.useful_groups(invariants(domain, actions), domain.parsed.init))
     index = defaultdict(list)  # (predicate, position of ?X, the other arguments) -> atoms
     for atom in atoms:
         for pos in range(1, len(atom)):
@@ -195,6 +206,36 @@ def _fact_groups(domain: _Domain, actions, atoms: set) -> tuple:
     mutex_groups = [g for g in instantiated if len(g) > 1]
     chosen = sorted(sorted(g) for g in fact_groups.choose_groups(instantiated, set(atoms), set()))
     return chosen, mutex_groups
+
+
+_INVARIANTS = {}  # (domain, the action parameters never equal) -> FD's lifted invariants
+
+
+def invariants(domain: _Domain, actions) -> list:
+    """Return FD's lifted invariants for these ground actions (schema index, arguments), found once per process
+    for each set of parameter pairs that no action has equal: the only thing of the task they depend on (FD's
+    invariant synthesis adds an inequality precondition for each such pair)."""
+    from fast_downward.translate import invariant_finder
+
+    by_schema = defaultdict(list)
+    for index, args in actions:
+        by_schema[index].append(args)
+    key = [domain.parsed]  # one object per domain and process (`prepare`)
+    for index, template in enumerate(domain.templates):
+        equal = set()
+        for args in by_schema.get(index, ()):
+            if len(set(args)) < len(args):
+                equal.update((i, j) for i in range(len(args)) for j in range(i + 1, len(args)) if args[i] == args[j])
+        key.append(frozenset(equal))
+    key = tuple(key)
+    if key not in _INVARIANTS:
+        by_name = {action.name: action for action in domain.parsed.actions}
+        params = defaultdict(list)
+        for index, found in by_schema.items():
+            params[by_name[domain.templates[index].name]] = found
+        with contextlib.redirect_stdout(io.StringIO()):  # FD prints its progress; a tool's stdout is its artifact
+            _INVARIANTS[key] = list(invariant_finder.find_invariants(domain.parsed, params))
+    return _INVARIANTS[key]
 
 
 def _sas(task, domain: _Domain, init_atoms: set, actions, atoms: set, groups: list, mutex_groups: list) -> Encoded:
@@ -295,9 +336,11 @@ def _compiled_operator(template: _Template, fluent: set):
     they hold."""
     atom = lambda tpl: "(" + ", ".join([repr(tpl[0])] + [f"a[{x}]" if p else repr(x) for p, x in tpl[1]]) + ",)"  # noqa: E731
     lines = ["def encode(a, F, R, I):", "    cond = {}"]
-    for tpl in template.pre:
-        if tpl[0] in fluent:
-            lines += [f"    v, x = F[{atom(tpl)}]", "    if cond.setdefault(v, x) != x: return None"]
+    pre_var = {}  # a fluent precondition's template -> the local name of its variable
+    for k, tpl in enumerate(template.pre):
+        if tpl[0] in fluent and tpl not in pre_var:
+            pre_var[tpl] = f"v{k}"
+            lines += [f"    v{k}, x = F[{atom(tpl)}]", f"    if cond.setdefault(v{k}, x) != x: return None"]
     for tpl in template.neg:  # after the positive ones, which may already ensure them (as the translator does)
         if tpl[0] not in fluent:
             lines.append(f"    if {atom(tpl)} in I: return None")
@@ -314,6 +357,10 @@ def _compiled_operator(template: _Template, fluent: set):
         lines += [f"    v, x = F[{atom(tpl)}]", "    if posts.setdefault(v, x) != x: return None"]
     lines.append("    conditional = []")
     for tpl in template.dels:
+        if tpl in pre_var:  # the precondition holds it: the variable goes to "none of those" unless an add wins
+            v = pre_var[tpl]
+            lines.append(f"    if {v} not in posts: posts[{v}] = R[{v}] - 1")
+            continue
         lines += [f"    f = F.get({atom(tpl)})",
                   "    if f is not None and f[0] not in posts:",  # the add wins
                   "        v, x = f",

@@ -35,12 +35,14 @@ def pruned(sas: SasTask) -> SasTask:
     effect or goal mentions it any more, and `variable_order` leaves it out; the variables keep their numbers
     until then."""
     n = len(sas.names)
-    # An effect condition here is only ever the effect's own variable's value (a delete outside the precondition).
-    transitions = {(var, cond[0][1] if cond else pre, post) for _, _, effects in sas.operators
-                   for var, pre, post, cond in effects}
+    # Operators share most of their effects: each distinct one is looked at once. An effect condition here is only
+    # ever the effect's own variable's value (a delete outside the precondition), and such an effect has no
+    # precondition on its variable.
+    effects_seen = {e for _, _, effects in sas.operators for e in effects}
     arcs = [defaultdict(set) for _ in range(n)]  # var -> pre -> posts
     anywhere = [set() for _ in range(n)]  # posts reached from every value
-    for var, pre, post in transitions:
+    for var, pre, post, cond in effects_seen:
+        pre = cond[0][1] if cond else pre
         (anywhere[var] if pre == -1 else arcs[var][pre]).add(post)
     new_val, touched = [], set()
     for var in range(n):
@@ -72,34 +74,33 @@ def pruned(sas: SasTask) -> SasTask:
                 out.append((var, x))
         return out
 
+    # each distinct effect renumbered: (var, pre or -1, post, cond), or None when it can no longer fire or change
+    # anything
+    renumbered = {}
+    for e in effects_seen:
+        var, pre, post, cond = e
+        if var not in touched:
+            renumbered[e] = e
+            continue
+        x, p, c = new_val[var][post], -1 if pre == -1 else new_val[var][pre], pairs(cond)
+        renumbered[e] = None if x == _TRUE or p == x or c is None else (var, p, x, tuple(c))
     goal = pairs(sorted(sas.goal.items()))
     if goal is None:
         raise Unsolvable("the goal needs a value that no transition reaches")
     operators = []
     for op in sas.operators:
         name, prevail, effects = op
-        if touched.isdisjoint(prevail) and not any(e[0] in touched for e in effects):  # effect conditions: on e[0]
+        new_effects = [renumbered[e] for e in effects]
+        if new_effects == effects and touched.isdisjoint(prevail):
             operators.append(op)
             continue
         conditions = pairs([*prevail.items(), *((v, pre) for v, pre, _, _ in effects if pre != -1)])
         if conditions is None:
             continue
-        conditions = dict(conditions)
-        new_effects = []
-        for var, pre, post, cond in effects:
-            x = new_val[var][post]
-            if x == _TRUE:
-                continue
-            p = -1 if pre == -1 else new_val[var][pre]
-            if p == x:
-                continue
-            c = pairs(cond)
-            if c is None or any(conditions.get(v, w) != w for v, w in c):
-                continue
-            new_effects.append((var, p, x, tuple(c)))
+        new_effects = [e for e in new_effects if e is not None]
         if new_effects:
             changed = {e[0] for e in new_effects}
-            operators.append((name, {v: x for v, x in conditions.items() if v not in changed}, new_effects))
+            operators.append((name, {v: x for v, x in conditions if v not in changed}, new_effects))
     mutexes = []
     for group in sas.mutexes:
         facts = [(v, new_val[v][x]) for v, x in group if new_val[v][x] >= 0]
@@ -117,17 +118,20 @@ def _causal_graph(sas: SasTask):
 
     from fast_downward.translate import variable_order
 
-    n = len(sas.names)
-    edges = Counter(source * n + target  # one generator for the whole count: Counter counts it in C
-                    for _, prevail, effects in sas.operators
-                    for sources in ((*prevail, *(v for v, pre, _, _ in effects if pre != -1)),)
-                    for target, _, _, cond in effects
-                    for source in (*sources, *(v for v, _ in cond)) if source != target)
+    # Many operators have the same condition and effect variables: the edges are counted once per such shape. An
+    # effect condition is on the effect's own variable (see `pruned`), which gives no edge.
+    shapes = Counter((tuple(prevail), tuple(v for v, pre, _, _ in effects if pre != -1), tuple(e[0] for e in effects))
+                     for _, prevail, effects in sas.operators)
+    edges = Counter()
+    for (prevail, pres, targets), count in shapes.items():
+        for target in targets:
+            for source in (*prevail, *pres):
+                if source != target:
+                    edges[source, target] += count
 
     class Graph(variable_order.CausalGraph):
         def weight_graph_from_ops(self, operators):
-            for edge, weight in edges.items():
-                source, target = divmod(edge, n)
+            for (source, target), weight in edges.items():
                 self.weighted_graph[source][target] = weight
                 self.predecessor_graph[target].add(source)
 
@@ -161,14 +165,29 @@ def sas_text(sas: SasTask, order: list) -> tuple:
     out.append("begin_state\n" + "".join(f"{sas.init[var]}\n" for var in order) + "end_state\n")
     goal = sorted((new[v], x) for v, x in sas.goal.items() if v in new)
     out.append(f"begin_goal\n{len(goal)}\n" + "".join(f"{v} {x}\n" for v, x in goal) + "end_goal\n")
+    # Each distinct effect and condition is written once (None: its variable is dropped); an effect condition is on
+    # the effect's own variable (see `pruned`), so it stays wherever the effect does. Effects and conditions are
+    # listed in the old variables' order, as the translator leaves them.
+    effect_text, pair_text = {}, {}
     operators = []
     for name, prevail, effects in sas.operators:
-        # listed in the old variables' order, as the translator leaves them; an effect condition is on the effect's
-        # own variable (see `pruned`), so it stays wherever the effect does
-        text = [f"{len(cond)} " + "".join(f"{new[c]} {x} " for c, x in cond) + f"{new[v]} {pre} {post}\n"
-                for v, pre, post, cond in sorted(effects) if v in new]
+        text = []
+        for effect in sorted(effects):
+            line = effect_text.get(effect, False)
+            if line is False:
+                v, pre, post, cond = effect
+                line = effect_text[effect] = (f"{len(cond)} " + "".join(f"{new[c]} {x} " for c, x in cond)
+                                              + f"{new[v]} {pre} {post}\n") if v in new else None
+            if line is not None:
+                text.append(line)
         if text:
-            conditions = [f"{new[v]} {x}\n" for v, x in sorted(prevail.items()) if v in new]
+            conditions = []
+            for pair in sorted(prevail.items()):
+                line = pair_text.get(pair, False)
+                if line is False:
+                    line = pair_text[pair] = f"{new[pair[0]]} {pair[1]}\n" if pair[0] in new else None
+                if line is not None:
+                    conditions.append(line)
             operators.append(f"begin_operator\n{name}\n{len(conditions)}\n{''.join(conditions)}{len(text)}\n"
                              f"{''.join(text)}1\nend_operator\n")
     out.append(f"{len(operators)}\n")

@@ -8,7 +8,8 @@ group. No Python interpreter starts per call.
 A task given as a `Task` (every sub-task) is first checked for relaxed reachability in this process
 (`reachability`): a goal unreachable without delete effects proves the sub-task unsolvable, with no fork,
 translation or search. When the translator itself finds the task unsolvable (its own relaxed exploration
-or a trivially false goal), the child says so and no search runs either.
+or a trivially false goal), the child says so and no search runs either. With our grounder (`ground`), that check
+is the whole relaxed fixpoint, which the grounding child inherits instead of finding it again.
 """
 
 from __future__ import annotations
@@ -66,7 +67,7 @@ def _lists(form):
 
 
 def _translate_child(domain_path: str, problem, sas_file: str, log_file: str, conn: int, options: tuple,
-                     ground: bool) -> None:
+                     ground: bool, explored) -> None:
     """In the forked child: translate, write the SAS file, send one JSON verdict line, never return."""
     code = 0
     gc.freeze()  # the inherited heap (a whole tool, a test runner) is not the translator's: keep GC off it
@@ -78,7 +79,7 @@ def _translate_child(domain_path: str, problem, sas_file: str, log_file: str, co
         sys.stdout = sys.stderr = open(out, "w", closefd=False)  # even where sys.stdout was not fd 1 (pytest)
         verdict = None
         if ground and not options:
-            verdict = _ground(domain_path, problem, sas_file)
+            verdict = _ground(domain_path, problem, sas_file, explored)
         if verdict is None:
             verdict = _translate(domain_path, problem, sas_file, log_file, options)
     except MemoryError:
@@ -92,7 +93,7 @@ def _translate_child(domain_path: str, problem, sas_file: str, log_file: str, co
     os._exit(code)
 
 
-def _ground(domain_path: str, problem, sas_file: str) -> dict | None:
+def _ground(domain_path: str, problem, sas_file: str, explored=None) -> dict | None:
     """Return the verdict of our own grounder (`grounder`), or None where the translator must decide."""
     start = time.monotonic()
     if isinstance(problem, str):
@@ -102,7 +103,7 @@ def _ground(domain_path: str, problem, sas_file: str) -> dict | None:
             problem = load_task(problem, domain=domain_path)
         except Exception:  # noqa: BLE001 - what our reader refuses, the translator reads or reports
             return None
-    encoded = grounder.encode(domain_path, problem)
+    encoded = grounder.encode(domain_path, problem, explored=explored)
     if encoded is None:
         return None
     if encoded.sas is None:
@@ -179,9 +180,10 @@ def _wait_translation(pid: int, conn: int, deadline: float) -> dict | None:
 
 
 def translate(domain_path: str, problem, sas_file: str, deadline: float, options: tuple = (),
-              ground: bool = False) -> dict | None:
+              ground: bool = False, explored=None) -> dict | None:
     """Return the translation verdict of a problem (path, or Task) written to ``sas_file``; None on timeout.
-    With ``ground``, our own grounder writes the SAS task where it can, FD's translator elsewhere.
+    With ``ground``, our own grounder writes the SAS task where it can, FD's translator elsewhere; ``explored``:
+    the Task's relaxed fixpoint, found in this process (the child inherits it).
 
     A verdict is {"status": "translated" | "unsolvable" | "memout" | "error", "translate_time", "grounder",
     ...}."""
@@ -195,7 +197,7 @@ def translate(domain_path: str, problem, sas_file: str, deadline: float, options
 
     def child():
         os.close(reader)
-        _translate_child(domain_path, problem, sas_file, log, writer, options, ground)
+        _translate_child(domain_path, problem, sas_file, log, writer, options, ground, explored)
 
     pid = processes.fork(child)
     os.close(writer)
@@ -212,20 +214,33 @@ def plan(domain_path, problem, time_limit: float, memory_limit_mb: int | None = 
     deadline = start + time_limit
     domain_path = os.path.abspath(str(domain_path))
     with tempfile.TemporaryDirectory(prefix="iflax-fd-") as tmp:
+        explored = None
         if isinstance(problem, (str, Path)):
             problem = problem_file(str(problem), tmp)
+        elif ground and not config.translate:
+            # The whole relaxed fixpoint here, not only up to the goal: our grounder's child inherits it, and what
+            # it found of FD's invariants (`grounder.preload`).
+            explored = reachability.explore(problem, deadline)
+            if explored is not None and not explored.reachable:
+                return PlanResult(UNSOLVABLE, evaluated=0, wall_time=time.monotonic() - start, proof=REACHABILITY,
+                                  message="the goal is unreachable in the delete relaxation")
+            if explored is not None:
+                grounder.preload(domain_path, problem, explored)
         elif reachability.goal_reachable(problem, deadline) is reachability.UNREACHABLE:
             return PlanResult(UNSOLVABLE, evaluated=0, wall_time=time.monotonic() - start, proof=REACHABILITY,
                               message="the goal is unreachable in the delete relaxation")
         sas_file = os.path.join(tmp, "output.sas")
+        explored_time = time.monotonic() - start if explored is not None else 0.0
         try:
-            verdict = translate(domain_path, problem, sas_file, deadline, config.translate, ground)
+            verdict = translate(domain_path, problem, sas_file, deadline, config.translate, ground, explored)
         except OSError as err:
             return PlanResult(ERROR, wall_time=time.monotonic() - start, message=f"cannot translate: {err}")
         if verdict is None:
             return PlanResult(TIMEOUT, wall_time=time.monotonic() - start,
                               message=f"killed at the {time_limit:g} s deadline (translating)")
         translated = time.monotonic()
+        if verdict.get("grounder") == "iflax" and verdict.get("translate_time") is not None:
+            verdict["translate_time"] = round(verdict["translate_time"] + explored_time, 4)  # its fixpoint came first
         if verdict["status"] != "translated":
             return PlanResult(verdict["status"], evaluated=0 if verdict["status"] == UNSOLVABLE else None,
                               wall_time=translated - start, translate_time=verdict.get("translate_time"),

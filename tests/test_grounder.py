@@ -114,9 +114,15 @@ def test_the_sas_task_is_the_translators_byte_for_byte(split, tmp_path):
     variables gone), operators and mutex groups: the search that follows is the translator's, state for state."""
     for problem in sorted((ROOT / "data" / split).glob("*.pddl"))[:2]:
         task = load_task(problem)
-        for name, ground in (("translator", False), ("ours", True)):
+        # "given": the fixpoint and FD's invariants found in this process before the fork, as `plan` does
+        explored = reachability.explore(task)
+        grounder.preload(task.domain.path, task, explored)
+        for name, ground, given in (("translator", False, None), ("ours", True, None), ("given", True, explored)):
             sas = tmp_path / f"{name}.sas"
-            verdict = warm_engine.translate(task.domain.path, task, str(sas), time.monotonic() + 120, ground=ground)
+            verdict = warm_engine.translate(task.domain.path, task, str(sas), time.monotonic() + 120, ground=ground,
+                                            explored=given)
             assert verdict["status"] == "translated", verdict
             assert verdict["grounder"] == ("iflax" if ground else "translator")
-        assert (tmp_path / "ours.sas").read_text() == (tmp_path / "translator.sas").read_text(), problem.name
+        translator = (tmp_path / "translator.sas").read_text()
+        assert (tmp_path / "ours.sas").read_text() == translator, problem.name
+        assert (tmp_path / "given.sas").read_text() == translator, problem.name

@@ -71,15 +71,16 @@ def test_scores_omitting_a_critical_obstacle_are_recovered_by_a_named_branch(tmp
 def test_the_relaxed_plan_starts_at_the_stuck_or_beside_expansion(tmp_path, early):
     rec = tmp_path / "rec.json"
     plan_based_record(maze(0), hit=1.0, miss=0.0, path=rec, omit=("o42",))
-    proc, info = plan3r(rec, "--budget", "40", "--t1", "0.05", "--engine", "driver",
+    # T1 of half a second: on a loaded machine a forked branch may take tens of milliseconds to make its call
+    proc, info = plan3r(rec, "--budget", "40", "--t1", "0.5", "--engine", "driver",
                         "--early-relax" if early else "--no-early-relax", tmp_path=tmp_path)
     assert_valid(info, proc)
     assert info["early_relax"] is early and info["stage"] in ("repair", "restart", "rollback")
     (relax,) = [c for c in info["calls"] if c["branch"] == "relax"]
     assert relax["status"] == "solved" and relax["translate_time"] > 0 and relax["operators"] > 0
     stuck_at = info["stuck"]["at"]
-    assert stuck_at >= 0.05
-    assert (relax["start"] < 0.05) if early else (relax["start"] >= stuck_at)
+    assert stuck_at >= 0.5
+    assert (relax["start"] < 0.5) if early else (relax["start"] >= stuck_at)
 
 
 def test_t1_share_sets_the_expansion_budget(tmp_path):

@@ -32,3 +32,9 @@ PUB_TEST_SETS := test:30
 PUB_RULES_SET := test
 # The shipped scorers (make train / make offline with these): the published training split; see docs/results.md.
 SHIP_ARGS := TRAIN_SET=train
+# The scorer trained with a binding planner (issue 24's regime; docs/results.md, "SokoMindPlus and LogisticsPlus
+# in the binding regime"): 1 s per training task (where 28 of 30 training tasks reached 3R with the shipped
+# scorer), T1 = B/6, the relaxed plan from t = 0, the last epoch; seed 0. Trained with
+#   make -j2 train TRAIN_SET=train RUN=runs/logisticsplus-bilevel-bind TRAIN_BUDGET=1
+SCORER_bind := data/models/logisticsplus-bind.npz
+METHOD_iflax-bind := bind --method iflax

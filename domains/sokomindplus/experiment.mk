@@ -29,3 +29,9 @@ PUB_TEST_SETS := test_15x15:10 test_18x18:40 test_20x20:60
 PUB_RULES_SET := test_20x20
 # The shipped scorers (make train / make offline with these): the published split, K = 8; see docs/results.md.
 SHIP_ARGS := TRAIN_SET=train INIT_ARGS="--steps 8"
+# The scorer trained with a binding planner (issue 24's regime; docs/results.md, "SokoMindPlus and LogisticsPlus
+# in the binding regime"): 2 s per training task (where 18 of 30 training tasks reached 3R with the shipped
+# scorer), T1 = B/6, the relaxed plan from t = 0, the last epoch; seed 0. Trained with
+#   make -j2 train TRAIN_SET=train INIT_ARGS="--steps 8" RUN=runs/sokomindplus-bilevel-bind TRAIN_BUDGET=2
+SCORER_bind := data/models/sokomindplus-bind.npz
+METHOD_iflax-bind := bind --method iflax
