@@ -14,6 +14,7 @@ is the whole relaxed fixpoint, which the grounding child inherits instead of fin
 
 from __future__ import annotations
 
+import contextlib
 import gc
 import json
 import math
@@ -93,6 +94,19 @@ def _translate_child(domain_path: str, problem, sas_file: str, log_file: str, co
     os._exit(code)
 
 
+@contextlib.contextmanager
+def _collector_off():
+    """The relaxed fixpoint and our grounder make millions of tuples and no reference cycles: Python's collector
+    would only walk them (and the whole heap of the tool around them) again and again."""
+    enabled = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if enabled:
+            gc.enable()
+
+
 def _ground(domain_path: str, problem, sas_file: str, explored=None) -> dict | None:
     """Return the verdict of our own grounder (`grounder`), or None where the translator must decide."""
     start = time.monotonic()
@@ -103,7 +117,8 @@ def _ground(domain_path: str, problem, sas_file: str, explored=None) -> dict | N
             problem = load_task(problem, domain=domain_path)
         except Exception:  # noqa: BLE001 - what our reader refuses, the translator reads or reports
             return None
-    encoded = grounder.encode(domain_path, problem, explored=explored)
+    with _collector_off():
+        encoded = grounder.encode(domain_path, problem, explored=explored)
     if encoded is None:
         return None
     if encoded.sas is None:
@@ -220,12 +235,13 @@ def plan(domain_path, problem, time_limit: float, memory_limit_mb: int | None = 
         elif ground and not config.translate:
             # The whole relaxed fixpoint here, not only up to the goal: our grounder's child inherits it, and what
             # it found of FD's invariants (`grounder.preload`).
-            explored = reachability.explore(problem, deadline)
+            with _collector_off():
+                explored = reachability.explore(problem, deadline)
+                if explored is not None and explored.reachable:
+                    grounder.preload(domain_path, problem, explored)
             if explored is not None and not explored.reachable:
                 return PlanResult(UNSOLVABLE, evaluated=0, wall_time=time.monotonic() - start, proof=REACHABILITY,
                                   message="the goal is unreachable in the delete relaxation")
-            if explored is not None:
-                grounder.preload(domain_path, problem, explored)
         elif reachability.goal_reachable(problem, deadline) is reachability.UNREACHABLE:
             return PlanResult(UNSOLVABLE, evaluated=0, wall_time=time.monotonic() - start, proof=REACHABILITY,
                               message="the goal is unreachable in the delete relaxation")
