@@ -158,7 +158,8 @@ def encode(domain_path: str, task, deadline: float | None = None, explored=None)
     domain = prepare(domain_path)
     if domain is UNSUPPORTED or task.negative_goal or task.metric is not None:
         return UNSUPPORTED
-    explored = explored or reachability.explore(task, deadline)
+    if explored is None:
+        explored = reachability.explore(task, deadline)
     if explored is None:
         return UNSUPPORTED
     if not explored.reachable:
@@ -209,6 +210,7 @@ def _fact_groups(domain: _Domain, actions, atoms: set) -> tuple:
 
 
 _INVARIANTS = {}  # (domain, the action parameters never equal) -> FD's lifted invariants
+_LAST = {}  # "actions": the ground actions last asked about, "invariants": theirs (`preload`'s, in a forked child)
 
 
 def invariants(domain: _Domain, actions) -> list:
@@ -217,11 +219,13 @@ def invariants(domain: _Domain, actions) -> list:
     invariant synthesis adds an inequality precondition for each such pair)."""
     from fast_downward.translate import invariant_finder
 
+    if _LAST.get("actions") is actions:  # the key costs a pass over every ground action: not twice for one task
+        return _LAST["invariants"]
     by_schema = defaultdict(list)
     for index, args in actions:
         by_schema[index].append(args)
     key = [domain.parsed]  # one object per domain and process (`prepare`)
-    for index, template in enumerate(domain.templates):
+    for index in range(len(domain.templates)):
         equal = set()
         for args in by_schema.get(index, ()):
             if len(set(args)) < len(args):
@@ -235,6 +239,7 @@ def invariants(domain: _Domain, actions) -> list:
             params[by_name[domain.templates[index].name]] = found
         with contextlib.redirect_stdout(io.StringIO()):  # FD prints its progress; a tool's stdout is its artifact
             _INVARIANTS[key] = list(invariant_finder.find_invariants(domain.parsed, params))
+    _LAST.update(actions=actions, invariants=_INVARIANTS[key])
     return _INVARIANTS[key]
 
 

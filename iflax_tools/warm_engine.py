@@ -229,7 +229,7 @@ def plan(domain_path, problem, time_limit: float, memory_limit_mb: int | None = 
     deadline = start + time_limit
     domain_path = os.path.abspath(str(domain_path))
     with tempfile.TemporaryDirectory(prefix="iflax-fd-") as tmp:
-        explored = None
+        explored, reachable = None, None
         if isinstance(problem, (str, Path)):
             problem = problem_file(str(problem), tmp)
         elif ground and not config.translate:
@@ -239,10 +239,10 @@ def plan(domain_path, problem, time_limit: float, memory_limit_mb: int | None = 
                 explored = reachability.explore(problem, deadline)
                 if explored is not None and explored.reachable:
                     grounder.preload(domain_path, problem, explored)
-            if explored is not None and not explored.reachable:
-                return PlanResult(UNSOLVABLE, evaluated=0, wall_time=time.monotonic() - start, proof=REACHABILITY,
-                                  message="the goal is unreachable in the delete relaxation")
-        elif reachability.goal_reachable(problem, deadline) is reachability.UNREACHABLE:
+            reachable = None if explored is None else explored.reachable
+        else:
+            reachable = reachability.goal_reachable(problem, deadline)
+        if reachable is reachability.UNREACHABLE:
             return PlanResult(UNSOLVABLE, evaluated=0, wall_time=time.monotonic() - start, proof=REACHABILITY,
                               message="the goal is unreachable in the delete relaxation")
         sas_file = os.path.join(tmp, "output.sas")
