@@ -21,7 +21,7 @@ batch_ok = [ $$rc -eq $(EXIT_OK) ] || [ $$rc -eq $(EXIT_UNSOLVED) ] || [ $$rc -e
 # Keep every intermediate artifact (graphs, scores, reports): they are what a user opens to inspect a run.
 .SECONDARY:
 
-.PHONY: install test test-all bench bench-warm bench-ground bench-cluster demo clean data epoch one-epoch train offline ship \
+.PHONY: install test test-all bench bench-warm bench-ground bench-incremental bench-cluster demo clean data epoch one-epoch train offline ship \
         eval eval-reports eval-rules results curves speed-ratio coverage pick val-fr levers-3r FORCE
 
 install: $(VENV)/.installed
@@ -70,6 +70,12 @@ bench-ground: install
 	mkdir -p bench/results
 	$(PY) bench/bench_ground.py $(GROUND_ARGS) > bench/results/ground.md.tmp && mv bench/results/ground.md.tmp bench/results/ground.md
 	cat bench/results/ground.md
+
+# Issue 25: our grounder on the nested sub-tasks of one problem, the fixpoint continued against found from scratch.
+bench-incremental: install
+	mkdir -p bench/results
+	$(PY) bench/bench_incremental.py $(INCREMENTAL_ARGS) > bench/results/incremental.md.tmp && mv bench/results/incremental.md.tmp bench/results/incremental.md
+	cat bench/results/incremental.md
 
 # The main job on embedded defaults: one 10x10 maze, the shipped model, a validated plan, pictures.
 DEMO ?= runs/demo

@@ -39,14 +39,16 @@ TRANSLATE_OPTIONS = {"default": (), "skip reordering": ("--skip-variable-reorder
                      "keep unimportant variables": ("--keep-unimportant-variables",),
                      "no invariants": ("--invariant-generation-max-candidates", "0")}
 
-from iflax_tools import api, planner  # noqa: E402
+from iflax_tools import api, planner, warm_engine  # noqa: E402
 from iflax_tools.expansion import threshold_schedule  # noqa: E402
 from iflax_tools.fd_output import Configuration  # noqa: E402
 
 
 def call(task, sub, budget: float, engine: str, config=None) -> dict:
-    """Return one planner call's verdict, wall time, time split and grounded size."""
-    result = planner.plan(task.domain.path, sub, budget, engine=engine, config=config)
+    """Return one planner call's verdict, wall time, time split and grounded size: a call from scratch (no fixpoint
+    continued from the previous call's: bench_incremental.py measures that)."""
+    with warm_engine.fresh_fixpoint():
+        result = planner.plan(task.domain.path, sub, budget, engine=engine, config=config)
     return {"status": result.status, "proof": result.proof, "wall": round(result.wall_time, 4),
             "evaluated": result.evaluated, **result.split()}
 

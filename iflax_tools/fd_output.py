@@ -120,7 +120,9 @@ class PlanResult:
     search_time: float | None = None
     fd_exit_code: int | None = None
     message: str = ""
-    proof: str | None = None  # for unsolvable: "reachability" (relaxed exploration), "translator" or None (search)
+    # for unsolvable: "reachability" (relaxed exploration), "translator", "grounder", "unchanged" (the same ground
+    # task as the last call, which had no plan), a refuter's ("blind search") or None (search)
+    proof: str | None = None
     engine: str = ""
     cost: str | None = None  # the plan file's own trailer, e.g. "; cost = 12 (general cost)"
     # The grounded size: the translator's relevant atoms, and the SAS task's variables, facts and operators.

@@ -219,7 +219,9 @@ def invariants(domain: _Domain, actions) -> list:
     invariant synthesis adds an inequality precondition for each such pair)."""
     from fast_downward.translate import invariant_finder
 
-    if _LAST.get("actions") is actions:  # the key costs a pass over every ground action: not twice for one task
+    # The key costs a pass over every ground action: not twice for one task. A continued fixpoint grows its set
+    # in place (`reachability.explore`), so the set's size tells its tasks apart.
+    if _LAST.get("actions") is actions and _LAST.get("size") == len(actions):
         return _LAST["invariants"]
     by_schema = defaultdict(list)
     for index, args in actions:
@@ -239,7 +241,7 @@ def invariants(domain: _Domain, actions) -> list:
             params[by_name[domain.templates[index].name]] = found
         with contextlib.redirect_stdout(io.StringIO()):  # FD prints its progress; a tool's stdout is its artifact
             _INVARIANTS[key] = list(invariant_finder.find_invariants(domain.parsed, params))
-    _LAST.update(actions=actions, invariants=_INVARIANTS[key])
+    _LAST.update(actions=actions, size=len(actions), invariants=_INVARIANTS[key])
     return _INVARIANTS[key]
 
 

@@ -14,7 +14,7 @@ from __future__ import annotations
 import os
 import time
 from collections import defaultdict, deque
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from functools import lru_cache
 
 REACHABLE, UNREACHABLE = True, False
@@ -39,6 +39,7 @@ class RelaxedDomain:
     supertypes: dict
     constants: dict  # name -> type
     triggers: dict  # predicate -> [_Trigger]: the schemas a new fact of that predicate may enable
+    closed: bool  # every parameter of every schema appears in one of its preconditions
 
 
 class _Unsupported(Exception):
@@ -121,7 +122,8 @@ def relaxed_domain(domain_lists: list) -> RelaxedDomain | None:
     for index, schema in enumerate(schemas):
         for trigger in _triggers(schema, index):
             triggers[trigger.first[0]].append(trigger)
-    return RelaxedDomain(tuple(schemas), supertypes, constants, dict(triggers))
+    closed = all({v for v, _ in s.params} <= {t for atom in s.pre for t in atom[1:]} for s in schemas)
+    return RelaxedDomain(tuple(schemas), supertypes, constants, dict(triggers), closed)
 
 
 @lru_cache(maxsize=32)
@@ -165,38 +167,90 @@ class Explored:
     reachable: bool  # the goal is among the facts
     facts: set
     actions: set
+    state: object = field(default=None, repr=False, compare=False)  # _Fixpoint: what a larger task continues from
+    continued: bool = False  # found by continuing a smaller task's fixpoint (`explore`'s ``previous``)
 
 
-def explore(task, deadline: float | None = None) -> Explored | None:
+@dataclass
+class _Fixpoint:
+    """A finished fixpoint's working state: its objects, initial atoms, facts, their indexes and ground actions."""
+
+    domain: RelaxedDomain
+    objects: dict  # name -> type, constants included
+    init: set
+    facts: set = field(default_factory=set)
+    actions: set = field(default_factory=set)
+    by_pred: dict = field(default_factory=lambda: defaultdict(list))
+    by_arg: dict = field(default_factory=lambda: defaultdict(list))
+    by_type: dict = field(default_factory=lambda: defaultdict(list))
+    is_of: dict = field(default_factory=lambda: defaultdict(set))
+
+
+def explore(task, deadline: float | None = None, previous: Explored | None = None) -> Explored | None:
     """Return the full relaxed fixpoint of a task (facts and ground actions), or None when the domain is
-    unsupported or the deadline (time.monotonic) came first."""
+    unsupported or the deadline (time.monotonic) came first.
+
+    ``previous``: the fixpoint of a smaller task (a subset of this one's objects, of the same types, and of its
+    initial atoms: an earlier step of one expansion schedule). Its fixpoint is then continued rather than found
+    again, and its sets grow in place: afterwards ``previous`` describes no task and cannot be continued again."""
     domain = domain_relaxation(task.domain.path)
     if domain is None:
         return None
-    reached, facts, actions = _spread(task, domain, deadline, stop_at_goal=False)
-    return None if reached is None else Explored(reached, facts, actions)
-
-
-def _spread(task, domain: RelaxedDomain, deadline, stop_at_goal: bool) -> tuple:
-    """Return (goal reached: True/False, None at the deadline; the facts; the ground actions found)."""
     low = str.lower
     objects = {low(o): low(t) for o, t in task.objects.items()}
     objects.update({low(c): low(t) for c, t in domain.constants.items()})
-    by_type = defaultdict(list)
+    init = {tuple(map(low, atom)) for atom in task.init}
+    state = previous.state if previous is not None else None
+    continued = state is not None and _continues(state, domain, objects, init)
+    if continued:
+        previous.state = None
+    else:
+        state = _Fixpoint(domain, {}, set())
+    reached = _spread(task, domain, deadline, False, state, objects, init)[0]
+    return None if reached is None else Explored(reached, state.facts, state.actions, state, continued)
+
+
+def _continues(state: _Fixpoint, domain: RelaxedDomain, objects: dict, init: set) -> bool:
+    """Return True when a fixpoint found for ``state``'s task may be continued into one of this task: the
+    same domain, no fewer objects (of the same types) or initial atoms, and every parameter of every schema
+    bound by a precondition (else a new object would bind with old facts only, which the new facts never
+    trigger)."""
+    return (state.domain is domain and domain.closed and state.init <= init
+            and all(objects.get(o) == t for o, t in state.objects.items()))
+
+
+def _spread(task, domain: RelaxedDomain, deadline, stop_at_goal: bool, state: _Fixpoint | None = None,
+            objects: dict | None = None, init: set | None = None) -> tuple:
+    """Return (goal reached: True/False, None at the deadline; the facts; the ground actions found), spreading
+    from ``state`` (a finished fixpoint of a smaller task, or a new one) when given."""
+    low = str.lower
+    if objects is None:
+        objects = {low(o): low(t) for o, t in task.objects.items()}
+        objects.update({low(c): low(t) for c, t in domain.constants.items()})
+        init = {tuple(map(low, atom)) for atom in task.init}
+    fresh = state is None or not state.objects
+    if state is None:
+        state = _Fixpoint(domain, {}, set())
+    facts, by_pred, by_arg, by_type, is_of, actions = (state.facts, state.by_pred, state.by_arg, state.by_type,
+                                                       state.is_of, state.actions)
     for obj, typ in objects.items():
-        for sup in domain.supertypes.get(typ, (typ, "object")):
-            by_type[sup].append(obj)
-    is_of = {typ: {o for o in objs} for typ, objs in by_type.items()}
+        if obj not in state.objects:
+            for sup in domain.supertypes.get(typ, (typ, "object")):
+                by_type[sup].append(obj)
+                is_of[sup].add(obj)
+    state.objects.update(objects)
+    state.init |= init
     goal = {tuple(map(low, atom)) for atom in task.goal}
-    queue = deque(tuple(map(low, atom)) for atom in task.init)
-    actions = set()
-    for index, schema in enumerate(domain.schemas):
-        if not schema.pre:
-            for binding in _complete(schema, {}, by_type):
-                actions.add((index, tuple(binding[v] for v, _ in schema.params)))
-                queue.extend(_ground(schema.adds, binding))
-    facts, by_pred, by_arg = set(), defaultdict(list), defaultdict(list)
-    missing = len(goal)
+    queue = deque(atom for atom in init if atom not in facts)
+    if fresh:
+        for index, schema in enumerate(domain.schemas):
+            if not schema.pre:
+                for binding in _complete(schema, {}, by_type):
+                    actions.add((index, tuple(binding[v] for v, _ in schema.params)))
+                    queue.extend(_ground(schema.adds, binding))
+    missing = len(goal - facts)
+    if missing == 0 and stop_at_goal:
+        return REACHABLE, facts, actions
     count = 0
     while queue:
         fact = queue.popleft()

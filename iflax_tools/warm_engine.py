@@ -25,6 +25,7 @@ import signal
 import sys
 import tempfile
 import time
+from dataclasses import dataclass
 from pathlib import Path
 
 from . import grounder, processes, reachability
@@ -33,6 +34,34 @@ from .fd_output import ALIAS, ERROR, MEMOUT, REFUTER_MEMORY_MB, REFUTERS, TIMEOU
 from .files import package_file, problem_file
 
 REACHABILITY = "reachability"  # PlanResult.proof when relaxed reachability refuted the goal
+UNCHANGED = "unchanged"  # PlanResult.proof: the same SAS task as the previous call, which had no plan
+
+
+@dataclass
+class _Previous:
+    """The last sub-task planned with our grounder in this process: its relaxed fixpoint (which the next, larger
+    sub-task of the same schedule continues), what its SAS task depends on, and whether it had no plan."""
+
+    explored: reachability.Explored
+    signature: tuple
+    n_objects: int
+    unsolvable: bool = False
+
+
+_PREVIOUS: dict = {}  # domain path -> _Previous (the last call's only)
+
+
+@contextlib.contextmanager
+def fresh_fixpoint():
+    """Within this, calls find their relaxed fixpoints from scratch; the last call's is kept for the calls after
+    (benchmarks that time a fresh call beside a continued one)."""
+    saved = dict(_PREVIOUS)
+    _PREVIOUS.clear()
+    try:
+        yield
+    finally:
+        _PREVIOUS.clear()
+        _PREVIOUS.update(saved)
 
 
 def search_binary() -> str:
@@ -234,12 +263,26 @@ def plan(domain_path, problem, time_limit: float, memory_limit_mb: int | None = 
             problem = problem_file(str(problem), tmp)
         elif ground and not config.translate:
             # The whole relaxed fixpoint here, not only up to the goal: our grounder's child inherits it, and what
-            # it found of FD's invariants (`grounder.preload`).
+            # it found of FD's invariants (`grounder.preload`). It continues the last call's where this sub-task
+            # contains that one (the next step of an expansion schedule, of Rollback).
+            previous = _PREVIOUS.pop(domain_path, None)
             with _collector_off():
-                explored = reachability.explore(problem, deadline)
+                explored = reachability.explore(problem, deadline, previous and previous.explored)
                 if explored is not None and explored.reachable:
                     grounder.preload(domain_path, problem, explored)
             reachable = None if explored is None else explored.reachable
+            if explored is not None:
+                this = _Previous(explored, _signature(domain_path, problem, explored), len(problem.objects))
+                _PREVIOUS.clear()
+                _PREVIOUS[domain_path] = this
+                # More objects, but the same ground actions, fluent initial atoms and goal as a sub-task without a
+                # plan: the same state space (a Rollback step that added an object no action reaches).
+                if reachable and explored.continued and previous.unsolvable and this.signature is not None \
+                        and this.signature == previous.signature and this.n_objects > previous.n_objects:
+                    this.unsolvable = True
+                    return PlanResult(UNSOLVABLE, evaluated=0, wall_time=time.monotonic() - start, proof=UNCHANGED,
+                                      translate_time=round(time.monotonic() - start, 4),
+                                      message="the same ground task as the previous call, which had no plan")
         else:
             reachable = reachability.goal_reachable(problem, deadline)
         if reachable is reachability.UNREACHABLE:
@@ -258,6 +301,7 @@ def plan(domain_path, problem, time_limit: float, memory_limit_mb: int | None = 
         if verdict.get("grounder") == "iflax" and verdict.get("translate_time") is not None:
             verdict["translate_time"] = round(verdict["translate_time"] + explored_time, 4)  # its fixpoint came first
         if verdict["status"] != "translated":
+            _had_no_plan(domain_path, explored, verdict["status"])
             return PlanResult(verdict["status"], evaluated=0 if verdict["status"] == UNSOLVABLE else None,
                               wall_time=translated - start, translate_time=verdict.get("translate_time"),
                               fd_exit_code=10 if verdict["status"] == UNSOLVABLE else None,
@@ -265,7 +309,26 @@ def plan(domain_path, problem, time_limit: float, memory_limit_mb: int | None = 
                               grounder=verdict.get("grounder"), **verdict.get("size", {}))
         result = _search(tmp, sas_file, deadline, start, verdict, time_limit, memory_limit_mb, config)
         result.grounder = verdict.get("grounder")
+        _had_no_plan(domain_path, explored, result.status)
         return result
+
+
+def _signature(domain_path: str, task, explored) -> tuple | None:
+    """Return what a sub-task's SAS task from our grounder depends on beyond a fixpoint it continues: the ground
+    actions (a continued fixpoint only grows, so their number), the fluent initial atoms (their number, the same
+    way) and the goal; None where our grounder does not encode the domain."""
+    domain = grounder.prepare(domain_path)
+    if domain is grounder.UNSUPPORTED:
+        return None
+    fluent_init = sum(1 for atom in task.init if atom[0].lower() in domain.fluent)
+    return len(explored.actions), fluent_init, frozenset(tuple(map(str.lower, atom)) for atom in task.goal)
+
+
+def _had_no_plan(domain_path: str, explored, status: str) -> None:
+    """Mark the last call's fixpoint as a sub-task with no plan (its search or our grounder proved it)."""
+    previous = _PREVIOUS.get(domain_path)
+    if explored is not None and previous is not None and previous.explored is explored:
+        previous.unsolvable = status == UNSOLVABLE
 
 
 def _search(tmp, sas_file, deadline, start, verdict, time_limit, memory_limit_mb, config) -> PlanResult:

@@ -8,7 +8,7 @@ import pytest
 
 from conftest import ROOT, TEST_DATA
 from iflax_tools import grounder, planner, reachability, warm_engine
-from iflax_tools.pddl_task import load_task
+from iflax_tools.pddl_task import load_task, natural_key
 from iflax_tools.validator import validate
 
 BUDGET = 20.0
@@ -114,10 +114,15 @@ def test_the_sas_task_is_the_translators_byte_for_byte(split, tmp_path):
     variables gone), operators and mutex groups: the search that follows is the translator's, state for state."""
     for problem in sorted((ROOT / "data" / split).glob("*.pddl"))[:2]:
         task = load_task(problem)
-        # "given": the fixpoint and FD's invariants found in this process before the fork, as `plan` does
+        # "given": the fixpoint and FD's invariants found in this process before the fork, as `plan` does;
+        # "continued": the fixpoint continued from that of a sub-task on half the objects
         explored = reachability.explore(task)
         grounder.preload(task.domain.path, task, explored)
-        for name, ground, given in (("translator", False, None), ("ours", True, None), ("given", True, explored)):
+        half = reachability.explore(task.restrict(sorted(task.objects, key=natural_key)[::2]))
+        continued = reachability.explore(task, previous=half)
+        assert continued.continued
+        for name, ground, given in (("translator", False, None), ("ours", True, None), ("given", True, explored),
+                                    ("continued", True, continued)):
             sas = tmp_path / f"{name}.sas"
             verdict = warm_engine.translate(task.domain.path, task, str(sas), time.monotonic() + 120, ground=ground,
                                             explored=given)
@@ -126,3 +131,78 @@ def test_the_sas_task_is_the_translators_byte_for_byte(split, tmp_path):
         translator = (tmp_path / "translator.sas").read_text()
         assert (tmp_path / "ours.sas").read_text() == translator, problem.name
         assert (tmp_path / "given.sas").read_text() == translator, problem.name
+        assert (tmp_path / "continued.sas").read_text() == translator, problem.name
+
+
+def _nested(task, steps: int) -> list:
+    """Return ``steps`` nested sub-tasks of a task, the last the task itself: its objects in name order."""
+    names = sorted(task.objects, key=natural_key)
+    return [task.restrict(names[: len(names) * (k + 1) // steps]) for k in range(steps)]
+
+
+@pytest.mark.parametrize("split", ["mazenamo/train", "sokomindplus/train", "logisticsplus/train"])
+def test_a_continued_fixpoint_is_the_one_found_from_scratch(split):
+    """Continued from step to step of a schedule of nested sub-tasks, then one object at a time (as Rollback adds
+    them), the fixpoint has every fact and ground action that a fresh one has, and no more."""
+    task = load_task(sorted((ROOT / "data" / split).glob("*.pddl"))[0])
+    chain = _nested(task, 4)[:3]
+    base = sorted(chain[-1].objects, key=natural_key)
+    added = sorted(set(task.objects) - set(base), key=natural_key)[:4]
+    chain += [task.restrict(base + added[: k + 1]) for k in range(len(added))] + [task]
+    previous = None
+    for sub in chain:
+        fresh = reachability.explore(sub)
+        continued = reachability.explore(sub, previous=previous)
+        assert continued.continued is (previous is not None)
+        assert (continued.reachable, continued.facts, continued.actions) == (fresh.reachable, fresh.facts,
+                                                                             fresh.actions)
+        previous = continued
+    assert previous.actions
+
+
+def test_a_fixpoint_is_continued_only_into_a_task_that_contains_its_own():
+    task = load_task(sorted((ROOT / "data" / "mazenamo" / "train").glob("*.pddl"))[0])
+    small, large = _nested(task, 3)[1:]
+    other = sorted(set(large.objects) - set(small.objects), key=natural_key)[0]
+    # a task without one of the previous task's objects, or of its initial atoms: found from scratch
+    for previous, sub in ((large, small), (small, large.replace(init=large.init - {next(iter(small.init))}))):
+        found = reachability.explore(sub, previous=reachability.explore(previous))
+        assert not found.continued and found.facts == reachability.explore(sub).facts
+    # a fixpoint, once continued, describes the larger task: it is not continued again
+    first = reachability.explore(small)
+    reachability.explore(task.restrict(list(small.objects) + [other]), previous=first)
+    assert not reachability.explore(large, previous=first).continued
+
+
+# Two things in a corridor a - b - c cannot pass each other: relaxed reachable, no plan. Every parameter is bound
+# by a precondition, so a sub-task's fixpoint continues into a larger one's.
+CORRIDOR = """(define (domain corridor)
+  (:requirements :strips :typing)
+  (:types thing place)
+  (:predicates (at ?t - thing ?p - place) (free ?p - place) (road ?a ?b - place))
+  (:action go :parameters (?t - thing ?a ?b - place)
+    :precondition (and (at ?t ?a) (road ?a ?b) (free ?b))
+    :effect (and (at ?t ?b) (not (at ?t ?a)) (free ?a) (not (free ?b)))))"""
+SWAP = """(define (problem swap) (:domain corridor)
+  (:objects box ball - thing a b c %s - place)
+  (:init (at box a) (at ball b) (free c) (road a b) (road b a) (road b c) (road c b) %s)
+  (:goal (and (at box c) (at ball a))))"""
+
+
+def test_an_added_object_that_changes_no_ground_action_keeps_the_verdict_of_the_search(tmp_path):
+    """Rollback's step that adds an object no action reaches: the state space is the last call's, so its
+    search's proof stands; where the object opens a way, the search runs again."""
+    task = _task(tmp_path, CORRIDOR, SWAP % ("d", "(road d d)"))
+    small = task.restrict(["box", "ball", "a", "b", "c"])
+    first = planner.plan(task.domain.path, small, BUDGET, engine="ground")
+    assert first.status == "unsolvable" and first.proof is None and first.evaluated > 0  # the search's proof
+    again = planner.plan(task.domain.path, task, BUDGET, engine="ground")
+    assert again.status == "unsolvable" and again.proof == warm_engine.UNCHANGED and again.evaluated == 0
+    with warm_engine.fresh_fixpoint():
+        searched = planner.plan(task.domain.path, task, BUDGET, engine="ground")
+    assert searched.status == "unsolvable" and searched.proof is None
+    # a siding d off b lets the ball step aside: a new ground action, a new search, a plan
+    wider = _task(tmp_path, CORRIDOR, SWAP % ("d", "(free d) (road b d) (road d b)"))
+    planner.plan(wider.domain.path, wider.restrict(["box", "ball", "a", "b", "c"]), BUDGET, engine="ground")
+    solved = planner.plan(wider.domain.path, wider, BUDGET, engine="ground")
+    assert solved.solved and validate(wider.domain.path, wider.to_pddl(), solved.plan).valid
