@@ -48,6 +48,7 @@ class _Domain:
     templates: list
     fluent: frozenset
     encoders: list
+    may_equal: list  # per template: the parameter pairs (i, j) whose types share objects
 
 
 def prepare(domain_path: str) -> _Domain | None:
@@ -78,7 +79,11 @@ def _prepared(path: str, mtime: float) -> _Domain | None:
     if templates is UNSUPPORTED:
         return UNSUPPORTED
     fluent = frozenset(t[0] for tpl in templates for t in tpl.adds + tpl.dels)
-    return _Domain(parsed, templates, fluent, [_compiled_operator(t, fluent) for t in templates])
+    sup = relaxed.supertypes
+    shared = lambda a, b: a in sup.get(b, {b, "object"}) or b in sup.get(a, {a, "object"})  # noqa: E731
+    may_equal = [[(i, j) for i, (_, a) in enumerate(schema.params) for j, (_, b) in enumerate(schema.params)
+                  if i < j and shared(a, b)] for schema in relaxed.schemas]
+    return _Domain(parsed, templates, fluent, [_compiled_operator(t, fluent) for t in templates], may_equal)
 
 
 @dataclass(frozen=True)
@@ -205,7 +210,8 @@ def _fact_groups(domain: _Domain, actions, atoms: set) -> tuple:
         instantiated.append(members)
     instantiated = sorted(sorted(g) for g in instantiated)
     mutex_groups = [g for g in instantiated if len(g) > 1]
-    chosen = sorted(sorted(g) for g in fact_groups.choose_groups(instantiated, set(atoms), set()))
+    with contextlib.redirect_stdout(io.StringIO()):  # it prints how many facts no group covers
+        chosen = sorted(sorted(g) for g in fact_groups.choose_groups(instantiated, set(atoms), set()))
     return chosen, mutex_groups
 
 
@@ -223,18 +229,13 @@ def invariants(domain: _Domain, actions) -> list:
     # in place (`reachability.explore`), so the set's size tells its tasks apart.
     if _LAST.get("actions") is actions and _LAST.get("size") == len(actions):
         return _LAST["invariants"]
-    by_schema = defaultdict(list)
-    for index, args in actions:
-        by_schema[index].append(args)
-    key = [domain.parsed]  # one object per domain and process (`prepare`)
-    for index in range(len(domain.templates)):
-        equal = set()
-        for args in by_schema.get(index, ()):
-            if len(set(args)) < len(args):
-                equal.update((i, j) for i in range(len(args)) for j in range(i + 1, len(args)) if args[i] == args[j])
-        key.append(frozenset(equal))
-    key = tuple(key)
+    may_equal = domain.may_equal
+    equal = {(index, i, j) for index, args in actions for i, j in may_equal[index] if args[i] == args[j]}
+    key = (domain.parsed, frozenset(equal))  # domain.parsed: one object per domain and process (`prepare`)
     if key not in _INVARIANTS:
+        by_schema = defaultdict(list)
+        for index, args in actions:
+            by_schema[index].append(args)
         by_name = {action.name: action for action in domain.parsed.actions}
         params = defaultdict(list)
         for index, found in by_schema.items():

@@ -120,12 +120,13 @@ def _causal_graph(sas: SasTask):
 
     # Many operators have the same condition and effect variables: the edges are counted once per such shape. An
     # effect condition is on the effect's own variable (see `pruned`), which gives no edge.
-    shapes = Counter((tuple(prevail), tuple(v for v, pre, _, _ in effects if pre != -1), tuple(e[0] for e in effects))
-                     for _, prevail, effects in sas.operators)
+    shapes = Counter([(tuple(prevail), tuple([(e[0], e[1] != -1) for e in effects]))
+                      for _, prevail, effects in sas.operators])
     edges = Counter()
-    for (prevail, pres, targets), count in shapes.items():
-        for target in targets:
-            for source in (*prevail, *pres):
+    for (prevail, effects), count in shapes.items():
+        sources = (*prevail, *[v for v, has_pre in effects if has_pre])
+        for target, _ in effects:
+            for source in sources:
                 if source != target:
                     edges[source, target] += count
 
