@@ -56,7 +56,7 @@ def chain_rows(domain_path: str, chain: list) -> list:
         for name in (("fresh", "continued") if k % 2 == 0 else ("continued", "fresh")):
             runs[name] = ground(domain_path, sub, previous if name == "continued" else None)
         explored = runs["continued"][0]
-        signature = warm_engine._signature(domain_path, sub, explored)
+        signature = warm_engine.signature(domain_path, sub, explored)
         unchanged = (last is not None and explored.continued and explored.reachable
                      and signature == last[0] and len(sub.objects) > last[1])
         out.append({"step": k, "n_objects": len(sub.objects), "reachable": explored.reachable,

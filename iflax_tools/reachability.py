@@ -6,7 +6,9 @@ preconditions, disjunctions, quantifiers and conditions of conditional effects. 
 it cannot read (quantified effects, `either` types) gets no verdict (None) and the planner decides.
 
 Facts spread from the initial state: each new fact triggers the action schemas with a precondition on its
-predicate, those are joined against the facts reached so far, and their add effects are queued.
+predicate, those are joined against the facts reached so far, and their add effects are queued. The sub-tasks of
+one expansion schedule (or of Rollback) are nested, and so are their fixpoints: a larger sub-task's fixpoint
+continues the smaller one's (`explore`'s ``previous``), spreading only from what the new objects and atoms add.
 """
 
 from __future__ import annotations
@@ -292,7 +294,7 @@ class _Trigger:
 
 def _triggers(schema: Schema, index: int) -> list:
     """Return one trigger per precondition atom, the others ordered so each shares bound variables."""
-    out = []
+    out, adds = [], _compiled_adds(schema)
     for i, first in enumerate(schema.pre):
         bound = {t for t in first[1:] if t[0] == "?"}
         rest, steps = list(schema.pre[:i] + schema.pre[i + 1:]), []
@@ -301,8 +303,7 @@ def _triggers(schema: Schema, index: int) -> list:
             rest.remove(nxt)
             steps.append(nxt)
             bound |= {t for t in nxt[1:] if t[0] == "?"}
-        out.append(_Trigger(schema, index, first, tuple(steps), _compiled_join(schema, first, steps),
-                            _compiled_adds(schema)))
+        out.append(_Trigger(schema, index, first, tuple(steps), _compiled_join(schema, first, steps), adds))
     return out
 
 

@@ -9,7 +9,10 @@ A task given as a `Task` (every sub-task) is first checked for relaxed reachabil
 (`reachability`): a goal unreachable without delete effects proves the sub-task unsolvable, with no fork,
 translation or search. When the translator itself finds the task unsolvable (its own relaxed exploration
 or a trivially false goal), the child says so and no search runs either. With our grounder (`ground`), that check
-is the whole relaxed fixpoint, which the grounding child inherits instead of finding it again.
+is the whole relaxed fixpoint, which the grounding child inherits instead of finding it again; the process keeps
+the last call's fixpoint, and a call on a sub-task that contains the last one continues it. Where that shows the
+same ground actions, fluent initial atoms and goal on more objects, and the last call had no plan, neither has
+this one (proof "unchanged": no grounding, no search).
 """
 
 from __future__ import annotations
@@ -272,7 +275,7 @@ def plan(domain_path, problem, time_limit: float, memory_limit_mb: int | None = 
                     grounder.preload(domain_path, problem, explored)
             reachable = None if explored is None else explored.reachable
             if explored is not None:
-                this = _Previous(explored, _signature(domain_path, problem, explored), len(problem.objects))
+                this = _Previous(explored, signature(domain_path, problem, explored), len(problem.objects))
                 _PREVIOUS.clear()
                 _PREVIOUS[domain_path] = this
                 # More objects, but the same ground actions, fluent initial atoms and goal as a sub-task without a
@@ -313,7 +316,7 @@ def plan(domain_path, problem, time_limit: float, memory_limit_mb: int | None = 
         return result
 
 
-def _signature(domain_path: str, task, explored) -> tuple | None:
+def signature(domain_path: str, task, explored) -> tuple | None:
     """Return what a sub-task's SAS task from our grounder depends on beyond a fixpoint it continues: the ground
     actions (a continued fixpoint only grows, so their number), the fluent initial atoms (their number, the same
     way) and the goal; None where our grounder does not encode the domain."""
