@@ -105,6 +105,18 @@ def measure_frozen(repeat: int) -> dict:
     return {"set": "frozen", "problem": spec["benchmark_file"], "n_objects": len(sub.objects), "runs": runs}
 
 
+def resumed(path: Path) -> tuple:
+    """Return the rows a benchmark measured so far (a JSONL file, its folder made) and their (set, problem) keys."""
+    rows = [json.loads(ln) for ln in path.read_text().splitlines()] if path.exists() else []
+    path.parent.mkdir(parents=True, exist_ok=True)
+    return rows, {(r["set"], r["problem"]) for r in rows}
+
+
+def first_problems(folder: Path, count: int) -> list:
+    """Return a published set's first ``count`` problem files by number."""
+    return sorted(folder.glob("*.pddl"), key=lambda p: int(p.stem.rsplit("_", 1)[-1]))[:count]
+
+
 def category(pair: dict) -> str:
     warm = pair["warm"]
     if warm["status"] == "solved":
@@ -227,9 +239,7 @@ def main():
     if not RELEASE.is_dir():
         print(f"bench: {RELEASE} is absent: nothing to measure", file=sys.stderr)
         return
-    rows = [json.loads(ln) for ln in args.rows.read_text().splitlines()] if args.rows.exists() else []
-    done = {(r["set"], r["problem"]) for r in rows}
-    args.rows.parent.mkdir(parents=True, exist_ok=True)
+    rows, done = resumed(args.rows)
 
     def keep(row):
         rows.append(row)
@@ -240,9 +250,7 @@ def main():
         keep(measure_frozen(args.repeat))
         print("bench: the frozen sub-task measured", file=sys.stderr)
     for domain, name, budget in SETS:
-        folder = RELEASE / "test" / domain / name
-        files = sorted(folder.glob("*.pddl"), key=lambda p: int(p.stem.rsplit("_", 1)[-1]))[:args.count]
-        for problem in files:
+        for problem in first_problems(RELEASE / "test" / domain / name, args.count):
             if (name, problem.name) in done:
                 continue
             row = measure(problem, domain, budget, args.steps)

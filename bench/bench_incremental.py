@@ -27,7 +27,7 @@ import time
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from bench_ground import DOMAIN_DIR, RELEASE, ROOT, SETS  # noqa: E402
+from bench_ground import DOMAIN_DIR, RELEASE, ROOT, SETS, first_problems, resumed  # noqa: E402
 
 from iflax_tools import api, grounder, reachability, warm_engine  # noqa: E402
 from iflax_tools.expansion import rollback_order, threshold_schedule  # noqa: E402
@@ -135,12 +135,9 @@ def main():
     if not RELEASE.is_dir():
         print(f"bench: {RELEASE} is absent: nothing to measure", file=sys.stderr)
         return
-    rows = [json.loads(ln) for ln in args.rows.read_text().splitlines()] if args.rows.exists() else []
-    done = {(r["set"], r["problem"]) for r in rows}
-    args.rows.parent.mkdir(parents=True, exist_ok=True)
+    rows, done = resumed(args.rows)
     for domain, name, _ in SETS:
-        folder = RELEASE / "test" / domain / name
-        for problem in sorted(folder.glob("*.pddl"), key=lambda p: int(p.stem.rsplit("_", 1)[-1]))[:args.count]:
+        for problem in first_problems(RELEASE / "test" / domain / name, args.count):
             if (name, problem.name) in done:
                 continue
             row = measure(problem, domain, args.rollback)

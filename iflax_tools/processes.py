@@ -180,28 +180,37 @@ def run_killable(cmd: list, timeout: float, cwd: str | None = None, stdin=None, 
         raise
 
 
-def run_first(cmds: list, timeout: float, stdin_paths: list, decisive, cwd: str | None = None, setups=None) -> tuple:
+def run_first(cmds: list, timeout: float, stdin_paths: list, decisive, cwd: str | None = None, setups=None,
+              delays=None) -> tuple:
     """Run the commands side by side, each in its own process group (stdin from its file, the parent-death signal,
-    ``setups[i]`` run before exec); return (index, exit code, stdout, elapsed) of the first to end with an exit
-    code that ``decisive(index, code)`` accepts, killing the others, or (None, None, "", elapsed) at ``timeout``.
-    The others' ends that are not decisive are waited past; command 0 should always be decisive."""
+    ``setups[i]`` run before exec), command i once ``delays[i]`` seconds have passed (all at once unless told);
+    return (index, exit code, stdout, elapsed) of the first to end with an exit code that ``decisive(index, code)``
+    accepts, killing the others, or (None, None, "", elapsed) at ``timeout``. The others' ends that are not
+    decisive are waited past; command 0 should always be decisive and start at once."""
     start = time.monotonic()
     setups = setups or [None] * len(cmds)
-    procs, outs = [], []
+    delay = (lambda i: 0.0) if delays is None else delays.__getitem__  # noqa: E731
+    waiting = sorted(range(len(cmds)), key=delay)
+    procs, outs, live = {}, {}, {}  # index -> Popen, its stdout file; pidfd -> index
+
+    def launch(i):
+        outs[i] = tempfile.TemporaryFile(mode="w+", dir=cwd)
+        with signals_held(), open(stdin_paths[i]) as stdin:
+            procs[i] = subprocess.Popen(cmds[i], cwd=cwd, stdin=stdin, stdout=outs[i], stderr=subprocess.STDOUT,
+                                        text=True, start_new_session=True, preexec_fn=_child_setup(setups[i]))
+        live[os.pidfd_open(procs[i].pid)] = i
+
     try:
-        with signals_held():
-            for cmd, path, setup in zip(cmds, stdin_paths, setups):
-                out = tempfile.TemporaryFile(mode="w+", dir=cwd)
-                with open(path) as stdin:
-                    procs.append(subprocess.Popen(cmd, cwd=cwd, stdin=stdin, stdout=out, stderr=subprocess.STDOUT,
-                                                  text=True, start_new_session=True, preexec_fn=_child_setup(setup)))
-                outs.append(out)
-        live = {os.pidfd_open(proc.pid): i for i, proc in enumerate(procs)}
         try:
-            while live:
-                left = timeout - (time.monotonic() - start)
+            while live or waiting:
+                now = time.monotonic() - start
+                while waiting and delay(waiting[0]) <= now:
+                    launch(waiting.pop(0))
+                left = timeout - now
                 if left <= 0:
                     break
+                if waiting:
+                    left = min(left, delay(waiting[0]) - now)
                 for fd in select.select(list(live), [], [], left)[0]:
                     i = live.pop(fd)
                     os.close(fd)
@@ -214,7 +223,7 @@ def run_first(cmds: list, timeout: float, stdin_paths: list, decisive, cwd: str 
                 os.close(fd)
         return None, None, "", time.monotonic() - start
     finally:  # a win, the timeout, or an interruption: every group goes, whatever it left behind
-        for proc in procs:
+        for proc in procs.values():
             _kill_group(proc)
-        for out in outs:
+        for out in outs.values():
             out.close()

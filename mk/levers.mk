@@ -159,6 +159,7 @@ R3_ARGS_ground := --engine ground
 R3_ARGS_ground-x2 := --engine ground --expansion-jobs 2
 R3_ARGS_ground-blind := --engine ground --refute blind# a blind search beside each call (the cheap refuter)
 R3_ARGS_ground-blind-x2 := --engine ground --refute blind --expansion-jobs 2
+R3_ARGS_ground-blind-late := --engine ground --refute blind-late# the refuter once the search has run as long as the grounding
 $(foreach l,warm ground ground-x2 ground-blind ground-blind-x2,$(eval R3_ARGS_$(l)-1core := $(R3_ARGS_$(l)))$(eval R3_CPUS_$(l)-1core := 0))
 
 r3_model = $(or $(R3_MODEL_$(1)),$(call seeded,$(if $(filter offline,$(R3_SCORER_$(1))),$(SHIPPED_OFFLINE),$(or $(SCORER_$(R3_SCORER_$(1))),$(SHIPPED))),$(2)))

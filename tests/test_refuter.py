@@ -7,7 +7,7 @@ import json
 import pytest
 
 from conftest import ROOT, run_tool
-from iflax_tools import planner, reachability, warm_engine
+from iflax_tools import planner, processes, reachability, warm_engine
 from iflax_tools.expansion import threshold_schedule
 from iflax_tools.pddl_task import load_task
 from iflax_tools.validator import validate
@@ -60,3 +60,23 @@ def test_a_refuter_out_of_memory_leaves_the_call_to_the_main_search(unsolvable_a
     monkeypatch.setattr(warm_engine, "REFUTER_MEMORY_MB", 1)
     result = planner.plan(task.domain.path, sub, 2, config=planner.Configuration(search=SLOW, refute="blind"))
     assert result.status == "timeout" and result.wall_time >= 1.9
+
+
+def test_a_late_refuter_proves_the_sub_task_unsolvable_too(unsolvable_and_solvable):
+    (task, sub), _ = unsolvable_and_solvable
+    result = planner.plan(task.domain.path, sub, 60, config=planner.Configuration(search=SLOW, refute="blind-late"))
+    assert result.status == "unsolvable" and result.proof == "blind-late search"
+
+
+def test_a_late_command_starts_after_its_delay_and_not_at_all_after_a_decisive_end(tmp_path):
+    """`run_first` with delays, as the late refuter uses it: real processes."""
+    empty = tmp_path / "empty"
+    empty.write_text("")
+    index, code, _, elapsed = processes.run_first(
+        [["sleep", "5"], ["true"]], 10, [empty, empty], lambda i, c: i == 1, cwd=str(tmp_path), delays=[0.0, 0.5])
+    assert (index, code) == (1, 0) and 0.5 <= elapsed < 4
+    marker = tmp_path / "started"
+    index, _, _, elapsed = processes.run_first(
+        [["true"], ["touch", str(marker)]], 10, [empty, empty], lambda i, c: True, cwd=str(tmp_path),
+        delays=[0.0, 3.0])
+    assert index == 0 and elapsed < 3 and not marker.exists()

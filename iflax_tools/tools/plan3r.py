@@ -12,7 +12,7 @@ from ..exitcodes import BAD_INPUT, ToolError
 from ..expansion import GAMMA, Q_MAX
 from ..pipeline import METHODS, MODES, Settings, run
 from ..pddl_task import read_text
-from ..fd_output import format_plan
+from ..fd_output import REFUTERS, format_plan
 from ..scored import from_record, from_text, is_record
 
 SENT_FIELDS = ("problem", "domain", "objects", "scores", "goal_objects", "scoring_time", "score_time")
@@ -46,9 +46,10 @@ Methods: {METHOD_HELP}. Budgets: T1 = share x B (iflax 1/6, flax 1/6, ploi 1), T
 @click.option("--expansion-jobs", type=int, default=1, show_default=True,
               help="Threshold steps that expansion plans at once, each in its own process (deploy: the first valid "
                    "plan wins; train: the fewest evaluated states among the steps that ran).")
-@click.option("--refute", type=click.Choice(["none", "blind"]), default="none", show_default=True,
+@click.option("--refute", type=click.Choice(["none", *REFUTERS]), default="none", show_default=True,
               help="Beside each sub-task's search, a blind search that ends the call when it proves the sub-task "
-                   "unsolvable or finds a plan first (a second process per call; ground and warm engines).")
+                   "unsolvable or finds a plan first (a second process per call; ground and warm engines); "
+                   "blind-late starts it once the search has run as long as the call's grounding took.")
 @click.option("--q-max", type=float, default=Q_MAX, show_default=True, help="First score threshold.")
 @click.option("--gamma", type=float, default=GAMMA, show_default=True, help="Threshold decay per step.")
 @click.option("--rule", default=None, help="Relaxation rule for Repair/Restart (default: the domain's default).")
