@@ -48,6 +48,7 @@ bench: install
 	$(PY) bench/bench_plan3r.py $(BENCH_ARGS) | tee bench/results/plan3r.md
 	$(MAKE) bench-warm
 	$(MAKE) bench-ground
+	$(MAKE) bench-incremental
 	$(MAKE) bench-cluster
 
 # One epoch's planning (200 training tasks) through make -j2 and through a local Ray instance, side by side.

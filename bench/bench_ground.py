@@ -47,7 +47,7 @@ from iflax_tools.fd_output import Configuration  # noqa: E402
 def call(task, sub, budget: float, engine: str, config=None) -> dict:
     """Return one planner call's verdict, wall time, time split and grounded size: a call from scratch (no fixpoint
     continued from the previous call's: bench_incremental.py measures that)."""
-    with warm_engine.fresh_fixpoint():
+    with warm_engine.from_scratch():
         result = planner.plan(task.domain.path, sub, budget, engine=engine, config=config)
     return {"status": result.status, "proof": result.proof, "wall": round(result.wall_time, 4),
             "evaluated": result.evaluated, **result.split()}

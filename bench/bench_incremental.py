@@ -10,9 +10,8 @@ sub-tasks, as one process plans them:
 
 Each sub-task is grounded twice in this process, the two alternating first: from scratch (the relaxed fixpoint,
 then our grounder's SAS task), and continuing the fixpoint of the chain's previous sub-task. Both SAS tasks are
-compared, text for text. A sub-task whose continued fixpoint shows the same ground actions, fluent initial atoms
-and goal as its predecessor's is marked ``unchanged``: the ground engine gives such a step its predecessor's
-verdict where that was "no plan", without grounding or search. Rows go to bench/results/incremental.jsonl as they
+compared, text for text. A sub-task whose SAS task is its predecessor's, text for text, is marked ``unchanged``:
+where the predecessor's search ended without a plan, the engine gives it that verdict without a search. Rows go to bench/results/incremental.jsonl as they
 are measured (a rerun skips what is there); the Markdown report goes to stdout.
 
     .venv/bin/python bench/bench_incremental.py [--count 3] [--rollback 10]
@@ -29,7 +28,7 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from bench_ground import DOMAIN_DIR, RELEASE, ROOT, SETS, first_problems, resumed  # noqa: E402
 
-from iflax_tools import api, grounder, reachability, warm_engine  # noqa: E402
+from iflax_tools import api, grounder, reachability  # noqa: E402
 from iflax_tools.expansion import rollback_order, threshold_schedule  # noqa: E402
 
 
@@ -55,16 +54,14 @@ def chain_rows(domain_path: str, chain: list) -> list:
         runs = {}
         for name in (("fresh", "continued") if k % 2 == 0 else ("continued", "fresh")):
             runs[name] = ground(domain_path, sub, previous if name == "continued" else None)
-        explored = runs["continued"][0]
-        signature = warm_engine.signature(domain_path, sub, explored)
-        unchanged = (last is not None and explored.continued and explored.reachable
-                     and signature == last[0] and len(sub.objects) > last[1])
+        explored, text = runs["continued"][0], runs["continued"][2]
         out.append({"step": k, "n_objects": len(sub.objects), "reachable": explored.reachable,
-                    "actions": len(explored.actions), "continued": explored.continued, "unchanged": unchanged,
-                    "same_sas": runs["fresh"][2] == runs["continued"][2],
+                    "actions": len(explored.actions), "continued": explored.continued,
+                    "unchanged": bool(text) and text.startswith("begin_version") and text == last,
+                    "same_sas": runs["fresh"][2] == text,
                     "fixpoint": {n: round(r[1], 4) for n, r in runs.items()},
                     "grounding": {n: round(r[3], 4) for n, r in runs.items()}})
-        previous, last = explored, (signature, len(sub.objects))
+        previous, last = explored, text
     return out
 
 
@@ -98,8 +95,8 @@ def report(rows: list) -> str:
            "Our grounder (relaxed fixpoint, SAS task) on the nested sub-tasks of one problem, in one process, the two "
            "alternating first per sub-task; seconds are medians. *Later*: the sub-tasks after a chain's first, "
            "where the continued fixpoint is not empty (what expansion grounds after a step without a plan). "
-           "*Unchanged*: a sub-task with more objects and the same ground actions, fluent initial atoms and goal "
-           "as its predecessor (the engine reuses a \"no plan\" verdict: no grounding, no search).", "",
+           "*Unchanged*: a sub-task whose SAS task is its predecessor's, text for text (after a search without a "
+           "plan, the engine reuses that verdict: no search).", "",
            "| set | chain | later sub-tasks | fixpoint fresh | continued | ratio | grounding fresh | continued | "
            "ratio | unchanged | same SAS |", "|---|---|---|---|---|---|---|---|---|---|---|"]
     for set_name in dict.fromkeys(r["set"] for r in rows):
@@ -121,7 +118,7 @@ def report(rows: list) -> str:
         unchanged = sum(c["unchanged"] for c in every)
         out += ["", f"All {len(every)} later sub-tasks: the fixpoint continued takes a median {fmt(fixpoint, 2)}× "
                     f"of a fresh one, the grounding {fmt(grounding, 2)}×; {unchanged} are unchanged (their "
-                    f"grounding and search skipped after a \"no plan\"); the SAS task is the same text on "
+                    f"search skipped after a \"no plan\"); the SAS task is the same text on "
                     f"{sum(c['same_sas'] for c in every)} of {len(every)}.", ""]
     return "\n".join(out) + "\n"
 

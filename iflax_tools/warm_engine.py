@@ -10,15 +10,16 @@ A task given as a `Task` (every sub-task) is first checked for relaxed reachabil
 translation or search. When the translator itself finds the task unsolvable (its own relaxed exploration
 or a trivially false goal), the child says so and no search runs either. With our grounder (`ground`), that check
 is the whole relaxed fixpoint, which the grounding child inherits instead of finding it again; the process keeps
-the last call's fixpoint, and a call on a sub-task that contains the last one continues it. Where that shows the
-same ground actions, fluent initial atoms and goal on more objects, and the last call had no plan, neither has
-this one (proof "unchanged": no grounding, no search).
+the last call's fixpoint, and a call on a sub-task that contains the last one continues it. A SAS task that this
+process already searched to the end without a plan (with the same configuration) is not searched again (proof
+"unchanged"): a Restart or Rollback step whose new objects no ground action reaches.
 """
 
 from __future__ import annotations
 
 import contextlib
 import gc
+import hashlib
 import json
 import math
 import os
@@ -28,7 +29,6 @@ import signal
 import sys
 import tempfile
 import time
-from dataclasses import dataclass
 from pathlib import Path
 
 from . import grounder, processes, reachability
@@ -37,34 +37,34 @@ from .fd_output import ALIAS, ERROR, MEMOUT, REFUTER_MEMORY_MB, REFUTERS, TIMEOU
 from .files import package_file, problem_file
 
 REACHABILITY = "reachability"  # PlanResult.proof when relaxed reachability refuted the goal
-UNCHANGED = "unchanged"  # PlanResult.proof: the same SAS task as the previous call, which had no plan
-
-
-@dataclass
-class _Previous:
-    """The last sub-task planned with our grounder in this process: its relaxed fixpoint (which the next, larger
-    sub-task of the same schedule continues), what its SAS task depends on, and whether it had no plan."""
-
-    explored: reachability.Explored
-    signature: tuple
-    n_objects: int
-    unsolvable: bool = False
-
-
-_PREVIOUS: dict = {}  # domain path -> _Previous (the last call's only)
+UNCHANGED = "unchanged"  # PlanResult.proof: a SAS task this process already searched to the end, without a plan
+_FIXPOINT: dict = {}  # domain path -> the last call's relaxed fixpoint (the next, larger sub-task continues it)
+_NO_PLAN: dict = {}  # the digests of the (configuration, SAS task) pairs this process searched without a plan
+_NO_PLAN_KEPT = 256  # the newest ones
 
 
 @contextlib.contextmanager
-def fresh_fixpoint():
-    """Within this, calls find their relaxed fixpoints from scratch; the last call's is kept for the calls after
-    (benchmarks that time a fresh call beside a continued one)."""
-    saved = dict(_PREVIOUS)
-    _PREVIOUS.clear()
+def from_scratch():
+    """Within this, calls continue no earlier call's fixpoint and reuse no earlier call's verdict; what the calls
+    before kept is back after it (benchmarks that time a call from scratch, tests that compare engines)."""
+    saved = dict(_FIXPOINT), dict(_NO_PLAN)
+    _FIXPOINT.clear()
+    _NO_PLAN.clear()
     try:
         yield
     finally:
-        _PREVIOUS.clear()
-        _PREVIOUS.update(saved)
+        for kept, old in zip((_FIXPOINT, _NO_PLAN), saved):
+            kept.clear()
+            kept.update(old)
+
+
+def _digest(config: Configuration, sas_file: str) -> bytes:
+    """Return a digest of the search configuration and the SAS file: equal digests, the same search."""
+    h = hashlib.blake2b(repr((config.search_args(), config.refute)).encode(), digest_size=16)
+    with open(sas_file, "rb") as f:
+        while chunk := f.read(1 << 20):
+            h.update(chunk)
+    return h.digest()
 
 
 def search_binary() -> str:
@@ -268,24 +268,14 @@ def plan(domain_path, problem, time_limit: float, memory_limit_mb: int | None = 
             # The whole relaxed fixpoint here, not only up to the goal: our grounder's child inherits it, and what
             # it found of FD's invariants (`grounder.preload`). It continues the last call's where this sub-task
             # contains that one (the next step of an expansion schedule, of Rollback).
-            previous = _PREVIOUS.pop(domain_path, None)
             with _collector_off():
-                explored = reachability.explore(problem, deadline, previous and previous.explored)
+                explored = reachability.explore(problem, deadline, _FIXPOINT.pop(domain_path, None))
                 if explored is not None and explored.reachable:
                     grounder.preload(domain_path, problem, explored)
             reachable = None if explored is None else explored.reachable
             if explored is not None:
-                this = _Previous(explored, signature(domain_path, problem, explored), len(problem.objects))
-                _PREVIOUS.clear()
-                _PREVIOUS[domain_path] = this
-                # More objects, but the same ground actions, fluent initial atoms and goal as a sub-task without a
-                # plan: the same state space (a Rollback step that added an object no action reaches).
-                if reachable and explored.continued and previous.unsolvable and this.signature is not None \
-                        and this.signature == previous.signature and this.n_objects > previous.n_objects:
-                    this.unsolvable = True
-                    return PlanResult(UNSOLVABLE, evaluated=0, wall_time=time.monotonic() - start, proof=UNCHANGED,
-                                      translate_time=round(time.monotonic() - start, 4),
-                                      message="the same ground task as the previous call, which had no plan")
+                _FIXPOINT.clear()
+                _FIXPOINT[domain_path] = explored
         else:
             reachable = reachability.goal_reachable(problem, deadline)
         if reachable is reachability.UNREACHABLE:
@@ -304,34 +294,24 @@ def plan(domain_path, problem, time_limit: float, memory_limit_mb: int | None = 
         if verdict.get("grounder") == "iflax" and verdict.get("translate_time") is not None:
             verdict["translate_time"] = round(verdict["translate_time"] + explored_time, 4)  # its fixpoint came first
         if verdict["status"] != "translated":
-            _had_no_plan(domain_path, explored, verdict["status"])
             return PlanResult(verdict["status"], evaluated=0 if verdict["status"] == UNSOLVABLE else None,
                               wall_time=translated - start, translate_time=verdict.get("translate_time"),
                               fd_exit_code=10 if verdict["status"] == UNSOLVABLE else None,
                               message=verdict.get("message", ""), proof=verdict.get("proof"),
                               grounder=verdict.get("grounder"), **verdict.get("size", {}))
+        digest = _digest(config, sas_file)
+        if digest in _NO_PLAN:  # e.g. a Restart or Rollback step whose new objects no ground action reaches
+            return PlanResult(UNSOLVABLE, evaluated=0, wall_time=time.monotonic() - start,
+                              translate_time=verdict.get("translate_time"), proof=UNCHANGED,
+                              message="the same SAS task as an earlier call, searched without a plan",
+                              grounder=verdict.get("grounder"), **verdict.get("size", {}))
         result = _search(tmp, sas_file, deadline, start, verdict, time_limit, memory_limit_mb, config)
         result.grounder = verdict.get("grounder")
-        _had_no_plan(domain_path, explored, result.status)
+        if result.status == UNSOLVABLE:
+            _NO_PLAN[digest] = None
+            while len(_NO_PLAN) > _NO_PLAN_KEPT:
+                del _NO_PLAN[next(iter(_NO_PLAN))]
         return result
-
-
-def signature(domain_path: str, task, explored) -> tuple | None:
-    """Return what a sub-task's SAS task from our grounder depends on beyond a fixpoint it continues: the ground
-    actions (a continued fixpoint only grows, so their number), the fluent initial atoms (their number, the same
-    way) and the goal; None where our grounder does not encode the domain."""
-    domain = grounder.prepare(domain_path)
-    if domain is grounder.UNSUPPORTED:
-        return None
-    fluent_init = sum(1 for atom in task.init if atom[0].lower() in domain.fluent)
-    return len(explored.actions), fluent_init, frozenset(tuple(map(str.lower, atom)) for atom in task.goal)
-
-
-def _had_no_plan(domain_path: str, explored, status: str) -> None:
-    """Mark the last call's fixpoint as a sub-task with no plan (its search or our grounder proved it)."""
-    previous = _PREVIOUS.get(domain_path)
-    if explored is not None and previous is not None and previous.explored is explored:
-        previous.unsolvable = status == UNSOLVABLE
 
 
 def _search(tmp, sas_file, deadline, start, verdict, time_limit, memory_limit_mb, config) -> PlanResult:

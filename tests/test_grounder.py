@@ -190,15 +190,15 @@ SWAP = """(define (problem swap) (:domain corridor)
 
 
 def test_an_added_object_that_changes_no_ground_action_keeps_the_verdict_of_the_search(tmp_path):
-    """Rollback's step that adds an object no action reaches: the state space is the last call's, so its
-    search's proof stands; where the object opens a way, the search runs again."""
+    """A Rollback or Restart step that adds an object no action reaches: the SAS task is one this process already
+    searched to the end, so that search's proof stands; where the object opens a way, the search runs again."""
     task = _task(tmp_path, CORRIDOR, SWAP % ("d", "(road d d)"))
     small = task.restrict(["box", "ball", "a", "b", "c"])
     first = planner.plan(task.domain.path, small, BUDGET, engine="ground")
     assert first.status == "unsolvable" and first.proof is None and first.evaluated > 0  # the search's proof
     again = planner.plan(task.domain.path, task, BUDGET, engine="ground")
     assert again.status == "unsolvable" and again.proof == warm_engine.UNCHANGED and again.evaluated == 0
-    with warm_engine.fresh_fixpoint():
+    with warm_engine.from_scratch():
         searched = planner.plan(task.domain.path, task, BUDGET, engine="ground")
     assert searched.status == "unsolvable" and searched.proof is None
     # a siding d off b lets the ball step aside: a new ground action, a new search, a plan

@@ -54,8 +54,11 @@ def corpus(request):
 
 
 def _forked_verdicts(corpus, conn):
-    conn.send([[planner.plan(task.domain.path, sub, BUDGET, engine=engine) for task, sub in corpus]
-               for engine in ("warm", "ground")])
+    out = []
+    for engine in ("warm", "ground"):
+        with warm_engine.from_scratch():  # ground does not reuse what warm proved of the same SAS tasks
+            out.append([planner.plan(task.domain.path, sub, BUDGET, engine=engine) for task, sub in corpus])
+    conn.send(out)
     conn.close()
 
 
