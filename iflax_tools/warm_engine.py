@@ -39,7 +39,7 @@ from .files import package_file, problem_file
 REACHABILITY = "reachability"  # PlanResult.proof when relaxed reachability refuted the goal
 UNCHANGED = "unchanged"  # PlanResult.proof: a SAS task this process already searched to the end, without a plan
 _FIXPOINT: dict = {}  # domain path -> the last call's relaxed fixpoint (the next, larger sub-task continues it)
-_NO_PLAN: dict = {}  # the digests of the (configuration, SAS task) pairs this process searched without a plan
+_NO_PLAN: dict = {}  # digest of a (configuration, SAS task) pair this process searched without a plan -> FD's code
 _NO_PLAN_KEPT = 256  # the newest ones
 
 
@@ -302,13 +302,13 @@ def plan(domain_path, problem, time_limit: float, memory_limit_mb: int | None = 
         digest = _digest(config, sas_file)
         if digest in _NO_PLAN:  # e.g. a Restart or Rollback step whose new objects no ground action reaches
             return PlanResult(UNSOLVABLE, evaluated=0, wall_time=time.monotonic() - start,
-                              translate_time=verdict.get("translate_time"), proof=UNCHANGED,
-                              message="the same SAS task as an earlier call, searched without a plan",
+                              fd_exit_code=_NO_PLAN[digest], translate_time=verdict.get("translate_time"),
+                              proof=UNCHANGED, message="the same SAS task as an earlier call, searched without a plan",
                               grounder=verdict.get("grounder"), **verdict.get("size", {}))
         result = _search(tmp, sas_file, deadline, start, verdict, time_limit, memory_limit_mb, config)
         result.grounder = verdict.get("grounder")
         if result.status == UNSOLVABLE:
-            _NO_PLAN[digest] = None
+            _NO_PLAN[digest] = result.fd_exit_code
             while len(_NO_PLAN) > _NO_PLAN_KEPT:
                 del _NO_PLAN[next(iter(_NO_PLAN))]
         return result

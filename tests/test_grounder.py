@@ -198,6 +198,7 @@ def test_an_added_object_that_changes_no_ground_action_keeps_the_verdict_of_the_
     assert first.status == "unsolvable" and first.proof is None and first.evaluated > 0  # the search's proof
     again = planner.plan(task.domain.path, task, BUDGET, engine="ground")
     assert again.status == "unsolvable" and again.proof == warm_engine.UNCHANGED and again.evaluated == 0
+    assert again.fd_exit_code == first.fd_exit_code
     with warm_engine.from_scratch():
         searched = planner.plan(task.domain.path, task, BUDGET, engine="ground")
     assert searched.status == "unsolvable" and searched.proof is None
