@@ -39,7 +39,7 @@ from pathlib import Path
 from iflax_tools.exitcodes import BAD_INPUT, PLANNER_ERROR, UNSOLVED, ToolError
 from iflax_tools.files import atomic_write
 from iflax_tools.planner import plan
-from iflax_tools.processes import child_begins, exit_on_sigterm, fork_pool
+from iflax_tools.processes import child_begins, exit_on_sigterm, fork_pool, stop_pool
 
 LEVELS = ("easy", "medium", "hard", "expert")
 ANY = "any"
@@ -334,8 +334,7 @@ def _attempts(job: dict, jobs: int, max_attempts: int, cluster=None):
                 nxt += 1
             yield inst
     finally:
-        pool.terminate()  # the consumer may stop early: attempts still running are not needed
-        pool.join()
+        stop_pool(pool)  # the consumer may stop early: attempts still running are not needed
 
 
 def _cluster_attempts(job: dict, cluster, max_attempts: int):

@@ -20,6 +20,7 @@ import signal
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 from multiprocessing.connection import wait  # noqa: F401 - the children's pipes and sentinels, waited on here
 
@@ -99,6 +100,23 @@ def stop(processes) -> None:
         if p.is_alive():
             p.kill()
             p.join()
+
+
+def stop_pool(pool, grace: float = JOIN_TIMEOUT_S) -> None:
+    """Terminate a fork `Pool` and join it; a worker still alive ``grace`` seconds into Pool.terminate's own joins
+    is SIGKILLed (its planners die with it: the parent-death signal). Pool.terminate holds the task queue's lock
+    and waits for each worker with no timeout, and a worker that let its SIGTERM by (seen, rarely, in the
+    generators' pools) would keep it waiting for ever."""
+    workers = [p for p in multiprocessing.active_children() if p.name.startswith("ForkPoolWorker")]
+    stopper = threading.Thread(target=pool.terminate, name="stop-pool", daemon=True)
+    stopper.start()
+    stopper.join(grace)
+    if stopper.is_alive():
+        for worker in workers:
+            if worker.exitcode is None:
+                worker.kill()
+        stopper.join()
+    pool.join()
 
 
 def fork_pool(jobs: int, initializer, initargs: tuple):

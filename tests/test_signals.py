@@ -12,6 +12,7 @@ from pathlib import Path
 import pytest
 
 from conftest import BIN, ROOT, TEST_DATA
+from iflax_tools import processes
 from lower_records import uniform_record
 
 HARD = ROOT / "data" / "mazenamo" / "test" / "10x10-expert" / "mazenamo_problem_2.pddl"  # ~29 s of search
@@ -146,3 +147,19 @@ def test_plan3r_in_translation_leaves_no_planner_behind(tmp_path):
     proc, mark, out = start("plan3r", SLOW_TRANSLATION, "--budget", "60", tmp_path=tmp_path)
     wait_for(translating, mark)
     interrupt_and_check(proc, mark, out, signal.SIGINT)
+
+
+def _deaf_to_sigterm():
+    signal.signal(signal.SIGTERM, signal.SIG_IGN)
+    processes.release_signals()
+
+
+def test_a_pool_worker_that_lets_sigterm_by_does_not_hang_the_stop():
+    """Pool.terminate holds the task queue's lock, SIGTERMs the workers and waits for each: a worker that outlives
+    its SIGTERM finishes its task and waits for that lock for ever. `stop_pool` SIGKILLs it after the grace."""
+    pool = processes.fork_pool(1, _deaf_to_sigterm, ())
+    pool.apply_async(time.sleep, (3,))
+    time.sleep(0.5)  # the task is running
+    start = time.monotonic()
+    processes.stop_pool(pool, grace=1.0)
+    assert time.monotonic() - start < 2.5
