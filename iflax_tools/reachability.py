@@ -158,7 +158,7 @@ def goal_reachable(task, deadline: float | None = None) -> bool | None:
     domain = domain_relaxation(task.domain.path)
     if domain is None:
         return None
-    return _spread(task, domain, deadline, stop_at_goal=True)[0]
+    return _spread(task, domain, deadline, True, _Fixpoint(domain, {}, set()), *_lowered(task, domain))[0]
 
 
 @dataclass
@@ -198,10 +198,7 @@ def explore(task, deadline: float | None = None, previous: Explored | None = Non
     domain = domain_relaxation(task.domain.path)
     if domain is None:
         return None
-    low = str.lower
-    objects = {low(o): low(t) for o, t in task.objects.items()}
-    objects.update({low(c): low(t) for c, t in domain.constants.items()})
-    init = {tuple(map(low, atom)) for atom in task.init}
+    objects, init = _lowered(task, domain)
     state = previous.state if previous is not None else None
     continued = state is not None and _continues(state, domain, objects, init)
     if continued:
@@ -221,18 +218,19 @@ def _continues(state: _Fixpoint, domain: RelaxedDomain, objects: dict, init: set
             and all(objects.get(o) == t for o, t in state.objects.items()))
 
 
-def _spread(task, domain: RelaxedDomain, deadline, stop_at_goal: bool, state: _Fixpoint | None = None,
-            objects: dict | None = None, init: set | None = None) -> tuple:
-    """Return (goal reached: True/False, None at the deadline; the facts; the ground actions found), spreading
-    from ``state`` (a finished fixpoint of a smaller task, or a new one) when given."""
+def _lowered(task, domain: RelaxedDomain) -> tuple:
+    """Return a task's objects with the domain's constants ({name: type}) and its initial atoms, lower-cased."""
     low = str.lower
-    if objects is None:
-        objects = {low(o): low(t) for o, t in task.objects.items()}
-        objects.update({low(c): low(t) for c, t in domain.constants.items()})
-        init = {tuple(map(low, atom)) for atom in task.init}
-    fresh = state is None or not state.objects
-    if state is None:
-        state = _Fixpoint(domain, {}, set())
+    objects = {low(o): low(t) for o, t in task.objects.items()}
+    objects.update({low(c): low(t) for c, t in domain.constants.items()})
+    return objects, {tuple(map(low, atom)) for atom in task.init}
+
+
+def _spread(task, domain: RelaxedDomain, deadline, stop_at_goal: bool, state: _Fixpoint, objects: dict,
+            init: set) -> tuple:
+    """Return (goal reached: True/False, None at the deadline; the facts; the ground actions found), spreading
+    from ``state``: a finished fixpoint of a smaller task, or a new one."""
+    fresh = not state.objects
     facts, by_pred, by_arg, by_type, is_of, actions = (state.facts, state.by_pred, state.by_arg, state.by_type,
                                                        state.is_of, state.actions)
     for obj, typ in objects.items():
@@ -242,7 +240,7 @@ def _spread(task, domain: RelaxedDomain, deadline, stop_at_goal: bool, state: _F
                 is_of[sup].add(obj)
     state.objects.update(objects)
     state.init |= init
-    goal = {tuple(map(low, atom)) for atom in task.goal}
+    goal = {tuple(map(str.lower, atom)) for atom in task.goal}
     queue = deque(atom for atom in init if atom not in facts)
     if fresh:
         for index, schema in enumerate(domain.schemas):

@@ -38,7 +38,7 @@ from .files import package_file, problem_file
 
 REACHABILITY = "reachability"  # PlanResult.proof when relaxed reachability refuted the goal
 UNCHANGED = "unchanged"  # PlanResult.proof: a SAS task this process already searched to the end, without a plan
-_FIXPOINT: dict = {}  # domain path -> the last call's relaxed fixpoint (the next, larger sub-task continues it)
+_FIXPOINT: dict = {}  # "last": the last call's relaxed fixpoint (a next, larger sub-task continues it)
 _NO_PLAN: dict = {}  # digest of a (configuration, SAS task) pair this process searched without a plan -> FD's code
 _NO_PLAN_KEPT = 256  # the newest ones
 
@@ -269,13 +269,12 @@ def plan(domain_path, problem, time_limit: float, memory_limit_mb: int | None = 
             # it found of FD's invariants (`grounder.preload`). It continues the last call's where this sub-task
             # contains that one (the next step of an expansion schedule, of Rollback).
             with _collector_off():
-                explored = reachability.explore(problem, deadline, _FIXPOINT.pop(domain_path, None))
+                explored = reachability.explore(problem, deadline, _FIXPOINT.pop("last", None))
                 if explored is not None and explored.reachable:
                     grounder.preload(domain_path, problem, explored)
             reachable = None if explored is None else explored.reachable
             if explored is not None:
-                _FIXPOINT.clear()
-                _FIXPOINT[domain_path] = explored
+                _FIXPOINT["last"] = explored  # `explore` checks that a later task may continue it
         else:
             reachable = reachability.goal_reachable(problem, deadline)
         if reachable is reachability.UNREACHABLE:
