@@ -72,11 +72,12 @@ def test_a_late_command_starts_after_its_delay_and_not_at_all_after_a_decisive_e
     """`run_first` with delays, as the late refuter uses it: real processes."""
     empty = tmp_path / "empty"
     empty.write_text("")
+    # bounds far from the sleeps, so that a loaded machine cannot fail them: only what ended first matters
     index, code, _, elapsed = processes.run_first(
-        [["sleep", "5"], ["true"]], 10, [empty, empty], lambda i, c: i == 1, cwd=str(tmp_path), delays=[0.0, 0.5])
-    assert (index, code) == (1, 0) and 0.5 <= elapsed < 4
+        [["sleep", "60"], ["true"]], 90, [empty, empty], lambda i, c: i == 1, cwd=str(tmp_path), delays=[0.0, 0.5])
+    assert (index, code) == (1, 0) and 0.5 <= elapsed < 30
     marker = tmp_path / "started"
     index, _, _, elapsed = processes.run_first(
-        [["true"], ["touch", str(marker)]], 10, [empty, empty], lambda i, c: True, cwd=str(tmp_path),
-        delays=[0.0, 3.0])
-    assert index == 0 and elapsed < 3 and not marker.exists()
+        [["true"], ["touch", str(marker)]], 90, [empty, empty], lambda i, c: True, cwd=str(tmp_path),
+        delays=[0.0, 60.0])
+    assert index == 0 and elapsed < 30 and not marker.exists()

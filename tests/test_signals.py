@@ -158,8 +158,8 @@ def test_a_pool_worker_that_lets_sigterm_by_does_not_hang_the_stop():
     """Pool.terminate holds the task queue's lock, SIGTERMs the workers and waits for each: a worker that outlives
     its SIGTERM finishes its task and waits for that lock for ever. `stop_pool` SIGKILLs it after the grace."""
     pool = processes.fork_pool(1, _deaf_to_sigterm, ())
-    pool.apply_async(time.sleep, (3,))
+    pool.apply_async(time.sleep, (60,))
     time.sleep(0.5)  # the task is running
     start = time.monotonic()
     processes.stop_pool(pool, grace=1.0)
-    assert time.monotonic() - start < 2.5
+    assert time.monotonic() - start < 30  # Pool.terminate alone would wait for ever (the task, then the lock)
