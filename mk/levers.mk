@@ -162,7 +162,23 @@ R3_ARGS_ground-blind-x2 := --engine ground --refute blind --expansion-jobs 2
 R3_ARGS_ground-blind-late := --engine ground --refute blind-late# the refuter once the search has run as long as the grounding
 $(foreach l,warm ground ground-x2 ground-blind ground-blind-x2,$(eval R3_ARGS_$(l)-1core := $(R3_ARGS_$(l)))$(eval R3_CPUS_$(l)-1core := 0))
 
-r3_model = $(or $(R3_MODEL_$(1)),$(call seeded,$(if $(filter offline,$(R3_SCORER_$(1))),$(SHIPPED_OFFLINE),$(or $(SCORER_$(R3_SCORER_$(1))),$(SHIPPED))),$(2)))
+# --- training levers (issue 24, item 2), each measured with `make levers-3r R3_LEVERS=<lever>`: TL_EPOCHS bilevel
+# rounds from the shipped offline scorer of the same seed (the Flax3R scorer, so a lever's gain over
+# `flax3r-default` is the bilevel rounds' own), at the binding budget TL_BUDGET; each TL_ARGS_<lever> changes one
+# setting of `ft`. `make train-levers` trains every TL_LEVERS x TL_SEEDS run (each a resumable `make train`).
+TL_DIR ?= $(RUNS)/$(DOMAIN)-train-levers
+TL_EPOCHS ?= 5
+TL_BUDGET ?= $(TRAIN_BUDGET)
+TL_SEEDS ?= 0 1 2
+TL_LEVERS ?= ft ft-pw1 ft-need
+TL_ARGS_ft := TRAIN_BUDGET=$(TL_BUDGET)
+TL_ARGS_ft-pw1 := $(TL_ARGS_ft) TRAIN_ARGS="--pos-weight 1 --lr 1e-3 --batch 16"# the paper's plain BCE
+TL_ARGS_ft-need := $(TL_ARGS_ft) LABEL_ARGS=--needed# only the objects the returned plan cannot do without
+TL_ARGS_ft-g3 := $(TL_ARGS_ft) STEP_EPOCHS=3# 3 gradient epochs a round instead of 15
+tl_run = $(TL_DIR)/$(1)-s$(2)
+tl_model = $(call tl_run,$(1),$(2))/epoch-$(shell printf %02d $(TL_EPOCHS))/model.npz
+
+r3_model = $(or $(R3_MODEL_$(1)),$(if $(TL_ARGS_$(1)),$(call tl_model,$(1),$(2))),$(call seeded,$(if $(filter offline,$(R3_SCORER_$(1))),$(SHIPPED_OFFLINE),$(or $(SCORER_$(R3_SCORER_$(1))),$(SHIPPED))),$(2)))
 r3_dir = $(R3_DIR)/reports/$(1)/$(2)$(if $(filter 0,$(3)),,@s$(3))
 
 define r3_set_rule
@@ -187,3 +203,6 @@ levers-3r: $(foreach n,$(R3_SEEDS),$(foreach l,$(R3_LEVERS),$(foreach s,$(R3_SET
 	collect-results $(R3_DIR)/reports --sets "$(R3_SETS)" --methods "$(R3_LEVERS)" --keep $(R3_RESULT).jsonl -o $(R3_RESULT).jsonl
 	tables $(R3_RESULT).jsonl -o $(R3_RESULT).md
 	cat $(R3_RESULT).md
+train-levers: $(OFFLINE)/labels.jsonl
+	@$(foreach l,$(TL_LEVERS),$(foreach n,$(TL_SEEDS),$(MAKE) --no-print-directory train RUN=$(call tl_run,$(l),$(n)) \
+	  SEED=$(n) EPOCHS=$(TL_EPOCHS) INIT_MODEL=$(call seeded,$(SHIPPED_OFFLINE),$(n)) OFFLINE=$(OFFLINE) $(TL_ARGS_$(l)) &&)) true
