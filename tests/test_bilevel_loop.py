@@ -97,3 +97,22 @@ def test_training_options_reach_the_loops_tools(loop):
     labels = [json.loads(x) for x in (run / "epoch-01" / "labels.jsonl").read_text().splitlines()]
     assert labels and all(lab["source"].endswith("+needed") for lab in labels)
     assert len(labels) == sum(r["status"] == "solved" for r in reports)
+
+
+def test_train_levers_start_from_the_offline_scorer_and_feed_levers_3r(loop):
+    """`make train-levers` trains each lever's run from the offline scorer of its seed with the lever's setting, and
+    `make levers-3r` plans with that run's last model."""
+    tmp, runs, _, _ = loop
+    offline = runs / "mazenamo-offline" / "model.npz"
+    args = [f"DATA={tmp / 'data'}", f"RUNS={runs}", f"SHIPPED_OFFLINE={offline}", "TL_LEVERS=ft-need",
+            "TL_SEEDS=0", "TL_EPOCHS=1", "STEP_EPOCHS=1"]
+    make("train-levers", *args)
+    run = runs / "mazenamo-train-levers" / "ft-need-s0"
+    assert (run / "init.npz").read_bytes() == offline.read_bytes()
+    reports = [json.loads(p.read_text()) for p in sorted((run / "epoch-01" / "reports").glob("*.json"))]
+    assert len(reports) == 8 and {r["budget"] for r in reports} == {1.0}  # TL_BUDGET, MazeNamo's binding budget
+    labels = [json.loads(x) for x in (run / "epoch-01" / "labels.jsonl").read_text().splitlines()]
+    assert labels and all(lab["source"].endswith("+needed") for lab in labels)
+    dry = subprocess.run(["make", "-n", "levers-3r", *args, "R3_LEVERS=ft-need", "R3_SEEDS=0", f"R3_DIR={tmp / 'r3'}"],
+                         cwd=ROOT, capture_output=True, text=True, check=True).stdout
+    assert f"score -m {run}/epoch-01/model.npz" in dry
