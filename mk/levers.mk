@@ -176,7 +176,9 @@ TL_ARGS_ft-pw1 := $(TL_ARGS_ft) TRAIN_ARGS="--pos-weight 1 --lr 1e-3 --batch 16"
 TL_ARGS_ft-need := $(TL_ARGS_ft) LABEL_ARGS=--needed# only the objects the returned plan cannot do without
 TL_ARGS_ft-g3 := $(TL_ARGS_ft) STEP_EPOCHS=3# 3 gradient epochs a round instead of 15
 tl_run = $(TL_DIR)/$(1)-s$(2)
-tl_model = $(call tl_run,$(1),$(2))/epoch-$(shell printf %02d $(TL_EPOCHS))/model.npz
+# A lever's model: its run's last epoch, else the committed copy (TL_MODELS/<domain>-<lever>[-sN].npz).
+TL_MODELS ?= data/models/train-levers
+tl_model = $(or $(wildcard $(call tl_run,$(1),$(2))/epoch-$(shell printf %02d $(TL_EPOCHS))/model.npz),$(call seeded,$(TL_MODELS)/$(DOMAIN)-$(1).npz,$(2)))
 
 r3_model = $(or $(R3_MODEL_$(1)),$(if $(TL_ARGS_$(1)),$(call tl_model,$(1),$(2))),$(call seeded,$(if $(filter offline,$(R3_SCORER_$(1))),$(SHIPPED_OFFLINE),$(or $(SCORER_$(R3_SCORER_$(1))),$(SHIPPED))),$(2)))
 r3_dir = $(R3_DIR)/reports/$(1)/$(2)$(if $(filter 0,$(3)),,@s$(3))
