@@ -4,7 +4,7 @@
 Per problem: the full problem planned by lama-first (our grounder, up to --full-limit seconds); then the sub-task of
 that plan's objects (and the goal's), and of the objects the plan needs (`label --needed`'s shrinking); and, for each
 scorer, the rank of the worst-ranked needed object in the scorer's order (the objects expansion must admit before
-that sub-task is one of its steps). One JSON line per problem on stdout.
+that sub-task is one of its steps), and its four lowest-ranked needed objects. One JSON line per problem on stdout.
 
     .venv/bin/python bench/oracle_failures.py data/mazenamo/val12/mazenamo_problem_19.pddl \\
         --scorer offline=data/models/mazenamo-offline.npz --scorer bind=data/models/mazenamo-bind.npz
@@ -49,7 +49,9 @@ def main():
             for name, model in (s.split("=", 1) for s in args.scorer):
                 scores = api.score(task, model)
                 order = sorted(task.objects, key=lambda o: -scores.get(o, 0.0))
-                out[f"rank_of_last_needed_{name}"] = max(order.index(o) for o in needed) + 1
+                ranked = sorted(((order.index(o) + 1, o, task.objects[o], round(scores[o], 3)) for o in needed), reverse=True)
+                out[f"rank_of_last_needed_{name}"] = ranked[0][0]
+                out[f"lowest_needed_{name}"] = ranked[:4]  # [rank, object, type, score]
         print(json.dumps(out), flush=True)
 
 
