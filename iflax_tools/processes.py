@@ -107,7 +107,7 @@ def stop_pool(pool, grace: float = JOIN_TIMEOUT_S) -> None:
     is SIGKILLed (its planners die with it: the parent-death signal). Pool.terminate holds the task queue's lock
     and waits for each worker with no timeout, and a worker that let its SIGTERM by (seen, rarely, in the
     generators' pools) would keep it waiting for ever."""
-    workers = [p for p in multiprocessing.active_children() if p.name.startswith("ForkPoolWorker")]
+    workers = list(pool._pool)  # this pool's own worker processes (Pool has no public accessor; others' are not ours)
     stopper = threading.Thread(target=pool.terminate, name="stop-pool", daemon=True)
     stopper.start()
     stopper.join(grace)
