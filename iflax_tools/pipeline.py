@@ -68,6 +68,7 @@ class Settings:
     call_cap: float | None = None  # seconds an expansion step may take before expansion moves on; None: no cap
     expansion_jobs: int = 1  # threshold steps planned at once, each in its own process (1: one after another)
     refute: str | None = None  # a refuter beside every sub-task call (planner.REFUTERS: blind), or None
+    sketch_margin: int = 0  # Repair/Restart: the relaxed plan's objects widened by this many neighbour steps
 
     def relax_early(self) -> bool:
         """Return whether 3R's relaxed plan starts at t = 0 (this run's choice, else the method's)."""
@@ -248,9 +249,10 @@ def parallel_expansion(ctx: Context, base, deadline: float, settings: Settings) 
                    trace=trace)
 
 
-def relaxed_plan_objects(ctx: Context, rule: str | None, deadline: float, branch: str = "relax") -> list | None:
-    """Return the objects of a plan for the relaxed full problem (sorted), or None when none was found."""
-    relaxed = rules_mod.relax(ctx.task, ctx.rules, rule)
+def relaxed_plan_objects(ctx: Context, settings: Settings, deadline: float, branch: str = "relax") -> list | None:
+    """Return the objects of a plan for the relaxed full problem (sorted), widened by ``settings.sketch_margin``
+    neighbour steps (with the goal's objects and their complementary closure), or None when none was found."""
+    relaxed = rules_mod.relax(ctx.task, ctx.rules, settings.rule)
     t0 = time.monotonic()
     result = planner.plan(ctx.task.domain.path, relaxed, deadline - t0, engine=ctx.engine)
     if ctx.on_call:
@@ -259,14 +261,18 @@ def relaxed_plan_objects(ctx: Context, rule: str | None, deadline: float, branch
                             start=round(t0 - ctx.t0, 3), split=result.split()))
     if not result.solved:
         return None
-    return sorted(plan_objects(ctx.task, result.plan), key=natural_key)
+    sketch = plan_objects(ctx.task, result.plan)
+    if settings.sketch_margin:
+        core = rules_mod.comp(ctx.task, sketch | ctx.task.goal_objects(), ctx.rules)
+        sketch = rules_mod.comp(ctx.task, rules_mod.widen(ctx.task, core, ctx.rules, settings.sketch_margin), ctx.rules)
+    return sorted(sketch, key=natural_key)
 
 
 def _flax_repair(ctx: Context, stuck: Outcome, settings: Settings, end: float, stuck_info: dict) -> Result:
     """Flax's recovery, in this process: one relaxed plan, Comp(O_n ∪ Õ), then expansion from that set."""
     if ctx.rules is None:
         return Result(stuck=stuck_info)
-    sketch = relaxed_plan_objects(ctx, settings.rule, end)
+    sketch = relaxed_plan_objects(ctx, settings, end)
     if sketch is None:
         return Result(branches={"repair": {"status": "no relaxed plan"}}, stuck=stuck_info)
     base = rules_mod.comp(ctx.task, set(stuck.current) | set(sketch), ctx.rules)
@@ -299,7 +305,7 @@ def _rollback(ctx: Context, stuck: Outcome, sketch, settings: Settings, deadline
 
 
 def _relax_step(ctx: Context, stuck: Outcome, sketch, settings: Settings, deadline: float) -> dict:
-    return {"sketch": relaxed_plan_objects(ctx, settings.rule, deadline)}
+    return {"sketch": relaxed_plan_objects(ctx, settings, deadline)}
 
 
 BRANCH_FUNCTIONS = {"repair": _repair, "restart": _restart, "rollback": _rollback, "relax": _relax_step, "step": _step}
@@ -463,7 +469,7 @@ def _report(task: Task, ctx: Context, method: str, settings: Settings, result: R
         "rule": (ctx.rules.relaxation(settings.rule)[0] if ctx.rules and ctx.rules.relaxations else None),
         "rules": ctx.rules.path if ctx.rules else None,
         "fallback_full": settings.fallback_full, "call_cap": settings.call_cap,
-        "expansion_jobs": settings.expansion_jobs, "refute": settings.refute,
+        "expansion_jobs": settings.expansion_jobs, "refute": settings.refute, "sketch_margin": settings.sketch_margin,
         "early_relax": METHODS[method].recovery == "3r" and settings.relax_early(),
         "notes": notes,
     }

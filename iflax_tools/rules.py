@@ -14,7 +14,8 @@ The rules file
         "RR1": {"description": "remove all light obstacles", "steps": [STEP, ...]},
         ...
       },
-      "complementary": [COMP_RULE, ...]
+      "complementary": [COMP_RULE, ...],
+      "neighbours": ["upTo", "leftTo"]
     }
 
 A relaxation is a list of steps applied in order to the problem's objects and init atoms; the goal is never
@@ -60,6 +61,10 @@ COMP_RULE, the complementary rules that `comp` closes object sets under:
 ``{"keep": SELECTOR}``
     Objects matching the selector are always in the closure (e.g. locked hubs and key packages).
 
+``neighbours`` names the predicates whose init atoms join two neighbouring objects (grid cells): `widen` adds
+the objects within N such steps of a set, either way. 3R's ``--sketch-margin N`` widens the relaxed plan's objects
+so, because a relaxed path through a removed obstacle's cell says nothing of where that obstacle can go.
+
 Predicate names are matched case-insensitively (PDDL is); added atoms take the domain's spelling.
 """
 
@@ -87,6 +92,7 @@ class Rules:
     relaxations: dict  # name -> {"description": str, "steps": [step, ...]}, in file order
     default_relaxation: str | None
     complementary: tuple = field(default_factory=tuple)
+    neighbours: tuple = ()  # predicates whose init atoms join neighbouring objects (`widen`)
 
     def relaxation(self, name: str | None) -> tuple:
         """Return (name, spec) of a relaxation, the default one for None; a ToolError for an unknown name."""
@@ -129,7 +135,7 @@ def load_rules(path) -> Rules:
     relaxations = dict(data.get("relaxations", {}))
     default = data.get("default_relaxation") or (next(iter(relaxations)) if relaxations else None)
     return Rules(str(data.get("domain", path.parent.name)), str(path), relaxations, default,
-                 tuple(data.get("complementary", [])))
+                 tuple(data.get("complementary", [])), tuple(data.get("neighbours", [])))
 
 
 def require_rules(task: Task) -> Rules:
@@ -182,6 +188,9 @@ def _problem_in(data) -> str:
                 return problem
         else:
             return f'complementary rule needs "pair" or "keep": {rule}'
+    neighbours = data.get("neighbours", [])
+    if not (isinstance(neighbours, list) and all(isinstance(n, str) for n in neighbours)):
+        return f'"neighbours" must be a list of predicate names: {neighbours}'
     return ""
 
 
@@ -381,6 +390,25 @@ def comp(task: Task, objects, rules: Rules | None) -> set:
                 closed.add(nxt)
                 frontier.append(nxt)
     return closed
+
+
+def widen(task: Task, objects, rules: Rules | None, hops: int) -> set:
+    """Return ``objects`` with every object within ``hops`` steps of them along the rules' neighbour predicates."""
+    out = {task.canonical(o) for o in objects}
+    if rules is None or not rules.neighbours or hops <= 0:
+        return out
+    index = _Index(task.init)
+    near: dict = {}
+    for pred in rules.neighbours:
+        for atom in index.atoms(pred):
+            if len(atom) == 3:
+                near.setdefault(atom[1], set()).add(atom[2])
+                near.setdefault(atom[2], set()).add(atom[1])
+    ring = set(out)
+    for _ in range(hops):
+        ring = {n for o in ring for n in near.get(o, ()) if n in task.objects} - out
+        out |= ring
+    return out
 
 
 def sorted_names(names) -> list:

@@ -144,6 +144,11 @@ R3_SCORER_flax3r := offline# plans with the offline scorer (Flax3R) instead of t
 R3_ARGS_default :=
 R3_ARGS_flax3r-default :=
 R3_SCORER_flax3r-default := offline
+# margin1: the relaxed plan's objects widened by one neighbour step before Repair and Restart use them
+# (--sketch-margin 1: the cells beside a relaxed path, where an obstacle in the way can be put).
+R3_ARGS_margin1 := --sketch-margin 1
+R3_ARGS_flax3r-margin1 := --sketch-margin 1
+R3_SCORER_flax3r-margin1 := offline
 # A lever with R3_MODEL_<lever> = FILE plans with that scorer (one model: run it with R3_SEEDS=0), e.g. the scorer
 # of a training lever: b1 is runs/mazenamo-bilevel-b1/epoch-20/model.npz, committed as data/models/mazenamo-bind.npz.
 R3_MODEL_b1 ?= data/models/$(DOMAIN)-bind.npz

@@ -53,6 +53,9 @@ Methods: {METHOD_HELP}. Budgets: T1 = share x B (iflax 1/6, flax 1/6, ploi 1), T
 @click.option("--q-max", type=float, default=Q_MAX, show_default=True, help="First score threshold.")
 @click.option("--gamma", type=float, default=GAMMA, show_default=True, help="Threshold decay per step.")
 @click.option("--rule", default=None, help="Relaxation rule for Repair/Restart (default: the domain's default).")
+@click.option("--sketch-margin", type=click.IntRange(min=0), default=0, show_default=True,
+              help="Repair/Restart: widen the relaxed plan's objects by N neighbour steps (the rules file's "
+                   "\"neighbours\", e.g. the cells beside a relaxed path) before the complementary closure.")
 @click.option("--mode", type=click.Choice(MODES), default="deploy", show_default=True,
               help="deploy: first valid plan wins; train: all branches finish, fewest evaluated states wins.")
 @click.option("--fallback-full", is_flag=True, help="When every stage fails, plan the full problem in the time left.")
@@ -67,7 +70,7 @@ Methods: {METHOD_HELP}. Budgets: T1 = share x B (iflax 1/6, flax 1/6, ploi 1), T
 @version_option
 @tool
 def main(records, domain, method, budget, t1, t2, t1_share, early_relax, call_cap, expansion_jobs, refute, q_max, gamma,
-         rule, mode, fallback_full, ssp, report, clock_start, out_dir, plan_dir, jobs, cluster, quiet, engine, output):
+         rule, sketch_margin, mode, fallback_full, ssp, report, clock_start, out_dir, plan_dir, jobs, cluster, quiet, engine, output):
     check_schedule(budget, q_max, gamma, t1, t2)
     if t1_share is not None and not 0 < t1_share <= 1:
         raise ToolError(f"--t1-share must be in (0, 1], got {t1_share:g}", BAD_INPUT)
@@ -79,7 +82,8 @@ def main(records, domain, method, budget, t1, t2, t1_share, early_relax, call_ca
     settings = Settings(method=method, budget=budget, t1=t1, t2=t2, q_max=q_max, gamma=gamma, rule=rule, mode=mode,
                         fallback_full=fallback_full, ssp=ssp, engine=engine, t1_share=t1_share,
                         early_relax=early_relax, call_cap=cap_seconds(call_cap, budget),
-                        expansion_jobs=expansion_jobs, refute=None if refute == "none" else refute)
+                        expansion_jobs=expansion_jobs, refute=None if refute == "none" else refute,
+                        sketch_margin=sketch_margin)
     log = lambda msg: click.echo(f"plan3r: {msg}", err=True)  # noqa: E731
     if out_dir is None:
         if plan_dir:
