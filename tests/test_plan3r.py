@@ -7,8 +7,10 @@ import pytest
 from click.testing import CliRunner
 
 from iflax_tools import exitcodes
+from iflax_tools.pddl_task import load_task
 from iflax_tools.pipeline import METHODS
 from iflax_tools.planner import parse_plan
+from iflax_tools.rules import comp, require_rules, widen
 from iflax_tools.tools.plan3r import main
 from iflax_tools.validator import validate
 
@@ -81,6 +83,24 @@ def test_the_relaxed_plan_starts_at_the_stuck_or_beside_expansion(tmp_path, earl
     stuck_at = info["stuck"]["at"]
     assert stuck_at >= 0.5
     assert (relax["start"] < 0.5) if early else (relax["start"] >= stuck_at)
+
+
+@requires_shared
+def test_a_sketch_margin_widens_the_relaxed_plans_objects_by_their_neighbours(tmp_path):
+    rec = tmp_path / "rec.json"
+    plan_based_record(maze(0), hit=1.0, miss=0.0, path=rec, omit=("o42",))
+    sketches = {}
+    for margin in (0, 1):
+        proc, info = plan3r(rec, "--budget", "40", "--t1", "0.05", "--engine", "driver", "--sketch-margin", str(margin),
+                            tmp_path=tmp_path)
+        assert_valid(info, proc)
+        assert info["sketch_margin"] == margin and info["branches"]["relax"]["status"] == "solved"
+        sketches[margin] = set(info["branches"]["relax"]["objects"])
+    task = load_task(maze(0))
+    rules = require_rules(task)
+    core = comp(task, sketches[0] | task.goal_objects(), rules)
+    assert sketches[1] == comp(task, widen(task, core, rules, 1), rules)  # the same relaxed plan, widened
+    assert len(sketches[1]) > len(core)
 
 
 def test_t1_share_sets_the_expansion_budget(tmp_path):
@@ -179,6 +199,7 @@ def test_unsolved_within_budget_exits_12_with_a_report(tmp_path):
     (["--t2", "0"], "--t2 must be > 0"),
     (["--gamma", "1"], "--gamma must be in (0, 1)"),
     (["--rule", "RR9"], "unknown relaxation rule 'RR9'"),
+    (["--sketch-margin", "-1"], "--sketch-margin must be at least 0"),
 ])
 def test_bad_options_are_one_line_errors(tmp_path, args, message):
     rec = tmp_path / "rec.json"

@@ -6,7 +6,7 @@ import pytest
 
 from iflax_tools.exitcodes import BAD_INPUT, NO_RULES, ToolError
 from iflax_tools.pddl_task import DOMAINS_DIR, load_task
-from iflax_tools.rules import comp, find_rules, load_rules, relax, require_rules, select
+from iflax_tools.rules import comp, find_rules, load_rules, relax, require_rules, select, widen
 
 from conftest import TEST_DATA
 
@@ -123,6 +123,14 @@ def test_comp_forward_pairs_and_always_keep(task, tmp_path):
     assert comp(task, {"o1"}, r) == {"o1", "p1", "o3", "p3"}
 
 
+def test_widen_adds_the_cells_within_n_neighbour_steps(task, rules):
+    # the 3x3 grid: p0 p1 p2 / p3 p4 p5 / p6 p7 p8
+    assert widen(task, {"p0"}, rules, 1) == {"p0", "p1", "p3"}
+    assert widen(task, {"p0"}, rules, 2) == {"p0", "p1", "p3", "p2", "p4", "p6"}
+    assert widen(task, {"p4", "r"}, rules, 1) == {"r", "p4", "p1", "p3", "p5", "p7"}  # r is no cell: it pulls none
+    assert widen(task, {"p0"}, rules, 0) == widen(task, {"p0"}, None, 3) == {"p0"}
+
+
 def test_a_domain_without_rules_file_has_no_rules():
     tiny = load_task(TINY)
     assert find_rules(tiny) is None
@@ -138,6 +146,7 @@ def test_a_domain_without_rules_file_has_no_rules():
      "unknown selector keys"),
     ({"format": "iflax-rules", "complementary": [{"pair": "oAt", "args": [0, 1]}]}, "positions"),
     ({"format": "iflax-rules", "relaxations": {}, "default_relaxation": "RR9"}, "default_relaxation"),
+    ({"format": "iflax-rules", "neighbours": "upTo"}, "neighbours"),
 ])
 def test_malformed_rules_files_are_bad_input(tmp_path, data, message):
     path = tmp_path / "rules.json"

@@ -53,7 +53,7 @@ Methods: {METHOD_HELP}. Budgets: T1 = share x B (iflax 1/6, flax 1/6, ploi 1), T
 @click.option("--q-max", type=float, default=Q_MAX, show_default=True, help="First score threshold.")
 @click.option("--gamma", type=float, default=GAMMA, show_default=True, help="Threshold decay per step.")
 @click.option("--rule", default=None, help="Relaxation rule for Repair/Restart (default: the domain's default).")
-@click.option("--sketch-margin", type=click.IntRange(min=0), default=0, show_default=True,
+@click.option("--sketch-margin", type=int, default=0, show_default=True,
               help="Repair/Restart: widen the relaxed plan's objects by N neighbour steps (the rules file's "
                    "\"neighbours\", e.g. the cells beside a relaxed path) before the complementary closure.")
 @click.option("--mode", type=click.Choice(MODES), default="deploy", show_default=True,
@@ -77,6 +77,8 @@ def main(records, domain, method, budget, t1, t2, t1_share, early_relax, call_ca
     check_jobs(jobs)
     if expansion_jobs < 1:
         raise ToolError(f"--expansion-jobs must be at least 1, got {expansion_jobs}", BAD_INPUT)
+    if sketch_margin < 0:
+        raise ToolError(f"--sketch-margin must be at least 0, got {sketch_margin}", BAD_INPUT)
     text = read_input(records)
     started = time.monotonic()  # after the input arrived: in a pipe, waiting for `score` is scoring time
     settings = Settings(method=method, budget=budget, t1=t1, t2=t2, q_max=q_max, gamma=gamma, rule=rule, mode=mode,
