@@ -149,6 +149,9 @@ R3_SCORER_flax3r-default := offline
 R3_ARGS_margin1 := --sketch-margin 1
 R3_ARGS_flax3r-margin1 := --sketch-margin 1
 R3_SCORER_flax3r-margin1 := offline
+R3_ARGS_margin2 := --sketch-margin 2
+R3_ARGS_flax3r-margin2 := --sketch-margin 2
+R3_SCORER_flax3r-margin2 := offline
 # A lever with R3_MODEL_<lever> = FILE plans with that scorer (one model: run it with R3_SEEDS=0), e.g. the scorer
 # of a training lever: b1 is runs/mazenamo-bilevel-b1/epoch-20/model.npz, committed as data/models/mazenamo-bind.npz.
 R3_MODEL_b1 ?= data/models/$(DOMAIN)-bind.npz
