@@ -68,7 +68,8 @@ class Settings:
     call_cap: float | None = None  # seconds an expansion step may take before expansion moves on; None: no cap
     expansion_jobs: int = 1  # threshold steps planned at once, each in its own process (1: one after another)
     refute: str | None = None  # a refuter beside every sub-task call (planner.REFUTERS: blind), or None
-    sketch_margin: int = 0  # Repair/Restart: the relaxed plan's objects widened by this many neighbour steps
+    sketch_margin: int = 0  # the relaxed plan's objects widened by this many neighbour steps (`sketch_set`) ...
+    margin_for: str = "both"  # ... in Repair and Restart ("both") or in Repair only ("repair")
 
     def relax_early(self) -> bool:
         """Return whether 3R's relaxed plan starts at t = 0 (this run's choice, else the method's)."""
@@ -250,8 +251,7 @@ def parallel_expansion(ctx: Context, base, deadline: float, settings: Settings) 
 
 
 def relaxed_plan_objects(ctx: Context, settings: Settings, deadline: float, branch: str = "relax") -> list | None:
-    """Return the objects of a plan for the relaxed full problem (sorted), widened by ``settings.sketch_margin``
-    neighbour steps (with the goal's objects and their complementary closure), or None when none was found."""
+    """Return the objects of a plan for the relaxed full problem (sorted), or None when none was found."""
     relaxed = rules_mod.relax(ctx.task, ctx.rules, settings.rule)
     t0 = time.monotonic()
     result = planner.plan(ctx.task.domain.path, relaxed, deadline - t0, engine=ctx.engine)
@@ -261,11 +261,19 @@ def relaxed_plan_objects(ctx: Context, settings: Settings, deadline: float, bran
                             start=round(t0 - ctx.t0, 3), split=result.split()))
     if not result.solved:
         return None
-    sketch = plan_objects(ctx.task, result.plan)
-    if settings.sketch_margin:
-        core = rules_mod.comp(ctx.task, sketch | ctx.task.goal_objects(), ctx.rules)
-        sketch = rules_mod.comp(ctx.task, rules_mod.widen(ctx.task, core, ctx.rules, settings.sketch_margin), ctx.rules)
-    return sorted(sketch, key=natural_key)
+    return sorted(plan_objects(ctx.task, result.plan), key=natural_key)
+
+
+def sketch_set(task: Task, rules, sketch, margin: int = 0) -> set:
+    """Return Comp(goal ∪ sketch), widened by ``margin`` neighbour steps and closed again when margin > 0:
+    Restart's base, and Repair's patch."""
+    core = rules_mod.comp(task, task.goal_objects() | set(sketch), rules)
+    return rules_mod.comp(task, rules_mod.widen(task, core, rules, margin), rules) if margin else core
+
+
+def _margin(settings: Settings, branch: str) -> int:
+    """Return the neighbour steps by which this branch widens the relaxed plan's objects."""
+    return settings.sketch_margin if settings.margin_for in ("both", branch) else 0
 
 
 def _flax_repair(ctx: Context, stuck: Outcome, settings: Settings, end: float, stuck_info: dict) -> Result:
@@ -275,7 +283,8 @@ def _flax_repair(ctx: Context, stuck: Outcome, settings: Settings, end: float, s
     sketch = relaxed_plan_objects(ctx, settings, end)
     if sketch is None:
         return Result(branches={"repair": {"status": "no relaxed plan"}}, stuck=stuck_info)
-    base = rules_mod.comp(ctx.task, set(stuck.current) | set(sketch), ctx.rules)
+    patch = sketch_set(ctx.task, ctx.rules, sketch, _margin(settings, "repair"))
+    base = rules_mod.comp(ctx.task, set(stuck.current) | patch, ctx.rules)
     o = iterative_expansion(ctx, base, end, settings.q_max, settings.gamma, branch="repair")
     return Result.of(o, "repair", {"repair": _summary(o.to_json())}, stuck_info)
 
@@ -284,14 +293,15 @@ def _flax_repair(ctx: Context, stuck: Outcome, settings: Settings, end: float, s
 
 
 def _repair(ctx: Context, stuck: Outcome, sketch: list, settings: Settings, deadline: float) -> Outcome:
-    objs = rules_mod.comp(ctx.task, set(stuck.current) | set(sketch), ctx.rules)
+    patch = sketch_set(ctx.task, ctx.rules, sketch, _margin(settings, "repair"))
+    objs = rules_mod.comp(ctx.task, set(stuck.current) | patch, ctx.rules)
     a = ctx.attempt(objs, deadline, "repair")
     status = "solved" if a.solved else ("stuck" if a.status in ("timeout", "memout") else a.status)
     return Outcome(status, "repair", a.plan, a.objects, a.evaluated, cost=a.cost)
 
 
 def _restart(ctx: Context, stuck: Outcome, sketch: list, settings: Settings, deadline: float) -> Outcome:
-    base = rules_mod.comp(ctx.task, ctx.task.goal_objects() | set(sketch), ctx.rules)
+    base = sketch_set(ctx.task, ctx.rules, sketch, _margin(settings, "restart"))
     return iterative_expansion(ctx, base, deadline, settings.q_max, settings.gamma, branch="restart")
 
 
@@ -470,6 +480,7 @@ def _report(task: Task, ctx: Context, method: str, settings: Settings, result: R
         "rules": ctx.rules.path if ctx.rules else None,
         "fallback_full": settings.fallback_full, "call_cap": settings.call_cap,
         "expansion_jobs": settings.expansion_jobs, "refute": settings.refute, "sketch_margin": settings.sketch_margin,
+        "margin_for": settings.margin_for,
         "early_relax": METHODS[method].recovery == "3r" and settings.relax_early(),
         "notes": notes,
     }

@@ -8,9 +8,9 @@ from click.testing import CliRunner
 
 from iflax_tools import exitcodes
 from iflax_tools.pddl_task import load_task
-from iflax_tools.pipeline import METHODS
+from iflax_tools.pipeline import METHODS, sketch_set
 from iflax_tools.planner import parse_plan
-from iflax_tools.rules import comp, require_rules, widen
+from iflax_tools.rules import require_rules
 from iflax_tools.tools.plan3r import main
 from iflax_tools.validator import validate
 
@@ -85,22 +85,25 @@ def test_the_relaxed_plan_starts_at_the_stuck_or_beside_expansion(tmp_path, earl
     assert (relax["start"] < 0.5) if early else (relax["start"] >= stuck_at)
 
 
+def test_a_sketch_margin_widens_restarts_base_by_the_neighbouring_cells():
+    task = load_task(MAZE)
+    rules = require_rules(task)
+    # a relaxed path p0 -> p1 -> p2 through light o1: Comp adds o1's cell's pair, the margin the cells below
+    assert sketch_set(task, rules, ["p0", "p1", "p2"]) == {"r", "p0", "p1", "p2", "o1"}
+    widened = sketch_set(task, rules, ["p0", "p1", "p2"], margin=1)
+    assert widened == {"r", "p0", "p1", "p2", "o1", "p3", "p4", "p5", "o2", "o3", "o4"}  # p3's o2 and o3 with it
+
+
 @requires_shared
-def test_a_sketch_margin_widens_the_relaxed_plans_objects_by_their_neighbours(tmp_path):
+@pytest.mark.parametrize("margin_for", ["both", "repair"])
+def test_a_sketch_margin_plans_valid_plans_and_the_report_says_so(tmp_path, margin_for):
     rec = tmp_path / "rec.json"
     plan_based_record(maze(0), hit=1.0, miss=0.0, path=rec, omit=("o42",))
-    sketches = {}
-    for margin in (0, 1):
-        proc, info = plan3r(rec, "--budget", "40", "--t1", "0.05", "--engine", "driver", "--sketch-margin", str(margin),
-                            tmp_path=tmp_path)
-        assert_valid(info, proc)
-        assert info["sketch_margin"] == margin and info["branches"]["relax"]["status"] == "solved"
-        sketches[margin] = set(info["branches"]["relax"]["objects"])
-    task = load_task(maze(0))
-    rules = require_rules(task)
-    core = comp(task, sketches[0] | task.goal_objects(), rules)
-    assert sketches[1] == comp(task, widen(task, core, rules, 1), rules)  # the same relaxed plan, widened
-    assert len(sketches[1]) > len(core)
+    proc, info = plan3r(rec, "--budget", "40", "--t1", "0.05", "--engine", "driver", "--sketch-margin", "1",
+                        "--margin-for", margin_for, tmp_path=tmp_path)
+    assert_valid(info, proc)
+    assert (info["sketch_margin"], info["margin_for"]) == (1, margin_for)
+    assert info["stage"] in ("repair", "restart", "rollback") and info["branches"]["relax"]["status"] == "solved"
 
 
 def test_t1_share_sets_the_expansion_budget(tmp_path):
