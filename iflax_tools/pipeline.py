@@ -32,6 +32,7 @@ class Method:
     recovery: str  # none / flax (one sequential repair) / 3r (parallel Repair, Restart, Rollback)
     t1_share: float  # T1 = t1_share * budget unless --t1 is given
     early_relax: bool = False  # 3r: the relaxed plan from t = 0, beside expansion, unless told otherwise
+    sketch_margin: int = 0  # neighbour steps that widen the relaxed plan's objects in Repair's patch
 
 
 METHODS = {
@@ -39,9 +40,10 @@ METHODS = {
     "ploi": Method("ploi", "score-guided expansion until the budget runs out, no recovery", True, "none", 1.0),
     "flax": Method("flax", "expansion for B/6, then one relaxation repair (+ complementary rules), "
                            "then expansion from the repaired set for the rest of the budget", True, "flax", 1 / 6),
-    # T1 = B/6 with the relaxed plan from t = 0: chosen on validation (docs/results.md, "Recovery that recovers").
+    # T1 = B/6 with the relaxed plan from t = 0, and Repair's patch widened by one neighbour step: chosen on
+    # validation (docs/results.md, "Recovery that recovers" and "Room beside the relaxed path").
     "iflax": Method("iflax", "expansion for T1 = B/6 while the relaxed plan is made beside it, then parallel "
-                             "Repair/Restart/Rollback for T2", True, "3r", 1 / 6, early_relax=True),
+                             "Repair/Restart/Rollback for T2", True, "3r", 1 / 6, early_relax=True, sketch_margin=1),
 }
 MODES = ("deploy", "train")
 BRANCHES = ("repair", "restart", "rollback")  # also the tie-break order in train mode
@@ -68,12 +70,16 @@ class Settings:
     call_cap: float | None = None  # seconds an expansion step may take before expansion moves on; None: no cap
     expansion_jobs: int = 1  # threshold steps planned at once, each in its own process (1: one after another)
     refute: str | None = None  # a refuter beside every sub-task call (planner.REFUTERS: blind), or None
-    sketch_margin: int = 0  # the relaxed plan's objects widened by this many neighbour steps (`sketch_set`) ...
-    margin_for: str = "both"  # ... in Repair and Restart ("both") or in Repair only ("repair")
+    sketch_margin: int | None = None  # Repair's patch: the relaxed plan's objects widened by this many neighbour
+    # steps (`sketch_set`); None: the method's
 
     def relax_early(self) -> bool:
         """Return whether 3R's relaxed plan starts at t = 0 (this run's choice, else the method's)."""
         return METHODS[self.method].early_relax if self.early_relax is None else self.early_relax
+
+    def margin(self) -> int:
+        """Return the neighbour steps that widen Repair's patch (this run's choice, else the method's)."""
+        return METHODS[self.method].sketch_margin if self.sketch_margin is None else self.sketch_margin
 
     def budgets(self) -> tuple:
         """Return (T1, T2): T1 = share·B (this run's share, else the method's) unless given; T2 = B - T1 unless
@@ -266,14 +272,9 @@ def relaxed_plan_objects(ctx: Context, settings: Settings, deadline: float, bran
 
 def sketch_set(task: Task, rules, sketch, margin: int = 0) -> set:
     """Return Comp(goal ∪ sketch), widened by ``margin`` neighbour steps and closed again when margin > 0:
-    Restart's base, and Repair's patch."""
+    Restart's base (no margin) and Repair's patch."""
     core = rules_mod.comp(task, task.goal_objects() | set(sketch), rules)
     return rules_mod.comp(task, rules_mod.widen(task, core, rules, margin), rules) if margin else core
-
-
-def _margin(settings: Settings, branch: str) -> int:
-    """Return the neighbour steps by which this branch widens the relaxed plan's objects."""
-    return settings.sketch_margin if settings.margin_for in ("both", branch) else 0
 
 
 def _flax_repair(ctx: Context, stuck: Outcome, settings: Settings, end: float, stuck_info: dict) -> Result:
@@ -283,7 +284,7 @@ def _flax_repair(ctx: Context, stuck: Outcome, settings: Settings, end: float, s
     sketch = relaxed_plan_objects(ctx, settings, end)
     if sketch is None:
         return Result(branches={"repair": {"status": "no relaxed plan"}}, stuck=stuck_info)
-    patch = sketch_set(ctx.task, ctx.rules, sketch, _margin(settings, "repair"))
+    patch = sketch_set(ctx.task, ctx.rules, sketch, settings.margin())
     base = rules_mod.comp(ctx.task, set(stuck.current) | patch, ctx.rules)
     o = iterative_expansion(ctx, base, end, settings.q_max, settings.gamma, branch="repair")
     return Result.of(o, "repair", {"repair": _summary(o.to_json())}, stuck_info)
@@ -293,7 +294,7 @@ def _flax_repair(ctx: Context, stuck: Outcome, settings: Settings, end: float, s
 
 
 def _repair(ctx: Context, stuck: Outcome, sketch: list, settings: Settings, deadline: float) -> Outcome:
-    patch = sketch_set(ctx.task, ctx.rules, sketch, _margin(settings, "repair"))
+    patch = sketch_set(ctx.task, ctx.rules, sketch, settings.margin())
     objs = rules_mod.comp(ctx.task, set(stuck.current) | patch, ctx.rules)
     a = ctx.attempt(objs, deadline, "repair")
     status = "solved" if a.solved else ("stuck" if a.status in ("timeout", "memout") else a.status)
@@ -301,7 +302,7 @@ def _repair(ctx: Context, stuck: Outcome, sketch: list, settings: Settings, dead
 
 
 def _restart(ctx: Context, stuck: Outcome, sketch: list, settings: Settings, deadline: float) -> Outcome:
-    base = sketch_set(ctx.task, ctx.rules, sketch, _margin(settings, "restart"))
+    base = sketch_set(ctx.task, ctx.rules, sketch)
     return iterative_expansion(ctx, base, deadline, settings.q_max, settings.gamma, branch="restart")
 
 
@@ -479,8 +480,7 @@ def _report(task: Task, ctx: Context, method: str, settings: Settings, result: R
         "rule": (ctx.rules.relaxation(settings.rule)[0] if ctx.rules and ctx.rules.relaxations else None),
         "rules": ctx.rules.path if ctx.rules else None,
         "fallback_full": settings.fallback_full, "call_cap": settings.call_cap,
-        "expansion_jobs": settings.expansion_jobs, "refute": settings.refute, "sketch_margin": settings.sketch_margin,
-        "margin_for": settings.margin_for,
+        "expansion_jobs": settings.expansion_jobs, "refute": settings.refute, "sketch_margin": settings.margin(),
         "early_relax": METHODS[method].recovery == "3r" and settings.relax_early(),
         "notes": notes,
     }

@@ -144,17 +144,16 @@ R3_SCORER_flax3r := offline# plans with the offline scorer (Flax3R) instead of t
 R3_ARGS_default :=
 R3_ARGS_flax3r-default :=
 R3_SCORER_flax3r-default := offline
-# margin1: the relaxed plan's objects widened by one neighbour step before Repair and Restart use them
-# (--sketch-margin 1: the cells beside a relaxed path, where an obstacle in the way can be put).
-R3_ARGS_margin1 := --sketch-margin 1
-R3_ARGS_flax3r-margin1 := --sketch-margin 1
-R3_SCORER_flax3r-margin1 := offline
-R3_ARGS_repair-margin1 := --sketch-margin 1 --margin-for repair# Repair's patch widened, Restart's base not
-R3_ARGS_flax3r-repair-margin1 := --sketch-margin 1 --margin-for repair
+# The relaxed plan's objects widened by N neighbour steps (--sketch-margin N; iflax's default is now 1, in Repair's
+# patch only): repair-margin1 is that default, margin0 the setting before it. (margin1 and margin2, which widened
+# Restart's base too, were measured at commits aa805d7 and e68444e, where --sketch-margin did that; repair-margin1
+# at 33c564c as --margin-for repair, since folded into --sketch-margin; docs/results.md.)
+R3_ARGS_repair-margin1 := --sketch-margin 1
+R3_ARGS_flax3r-repair-margin1 := --sketch-margin 1
 R3_SCORER_flax3r-repair-margin1 := offline
-R3_ARGS_margin2 := --sketch-margin 2
-R3_ARGS_flax3r-margin2 := --sketch-margin 2
-R3_SCORER_flax3r-margin2 := offline
+R3_ARGS_margin0 := --sketch-margin 0
+R3_ARGS_flax3r-margin0 := --sketch-margin 0
+R3_SCORER_flax3r-margin0 := offline
 # A lever with R3_MODEL_<lever> = FILE plans with that scorer (one model: run it with R3_SEEDS=0), e.g. the scorer
 # of a training lever: b1 is runs/mazenamo-bilevel-b1/epoch-20/model.npz, committed as data/models/mazenamo-bind.npz.
 R3_MODEL_b1 ?= data/models/$(DOMAIN)-bind.npz

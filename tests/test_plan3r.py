@@ -85,7 +85,7 @@ def test_the_relaxed_plan_starts_at_the_stuck_or_beside_expansion(tmp_path, earl
     assert (relax["start"] < 0.5) if early else (relax["start"] >= stuck_at)
 
 
-def test_a_sketch_margin_widens_restarts_base_by_the_neighbouring_cells():
+def test_a_sketch_margin_widens_repairs_patch_by_the_neighbouring_cells():
     task = load_task(MAZE)
     rules = require_rules(task)
     # a relaxed path p0 -> p1 -> p2 through light o1: Comp adds o1's cell's pair, the margin the cells below
@@ -95,14 +95,14 @@ def test_a_sketch_margin_widens_restarts_base_by_the_neighbouring_cells():
 
 
 @requires_shared
-@pytest.mark.parametrize("margin_for", ["both", "repair"])
-def test_a_sketch_margin_plans_valid_plans_and_the_report_says_so(tmp_path, margin_for):
+@pytest.mark.parametrize("margin", [None, "0", "2"])
+def test_a_sketch_margin_plans_valid_plans_and_the_report_says_so(tmp_path, margin):
     rec = tmp_path / "rec.json"
     plan_based_record(maze(0), hit=1.0, miss=0.0, path=rec, omit=("o42",))
-    proc, info = plan3r(rec, "--budget", "40", "--t1", "0.05", "--engine", "driver", "--sketch-margin", "1",
-                        "--margin-for", margin_for, tmp_path=tmp_path)
+    proc, info = plan3r(rec, "--budget", "40", "--t1", "0.05", "--engine", "driver",
+                        *(["--sketch-margin", margin] if margin else []), tmp_path=tmp_path)
     assert_valid(info, proc)
-    assert (info["sketch_margin"], info["margin_for"]) == (1, margin_for)
+    assert info["sketch_margin"] == (int(margin) if margin else 1)  # iflax's default: one step
     assert info["stage"] in ("repair", "restart", "rollback") and info["branches"]["relax"]["status"] == "solved"
 
 

@@ -53,11 +53,10 @@ Methods: {METHOD_HELP}. Budgets: T1 = share x B (iflax 1/6, flax 1/6, ploi 1), T
 @click.option("--q-max", type=float, default=Q_MAX, show_default=True, help="First score threshold.")
 @click.option("--gamma", type=float, default=GAMMA, show_default=True, help="Threshold decay per step.")
 @click.option("--rule", default=None, help="Relaxation rule for Repair/Restart (default: the domain's default).")
-@click.option("--sketch-margin", type=int, default=0, show_default=True,
-              help="Repair/Restart: widen the relaxed plan's objects by N neighbour steps (the rules file's "
-                   "\"neighbours\", e.g. the cells beside a relaxed path) before the complementary closure.")
-@click.option("--margin-for", type=click.Choice(["both", "repair"]), default="both", show_default=True,
-              help="The branches whose sets --sketch-margin widens: Repair and Restart, or Repair only.")
+@click.option("--sketch-margin", type=int, default=None,
+              help="Widen Repair's patch, the relaxed plan's objects, by the objects within N neighbour steps (the "
+                   "rules file's \"neighbours\": the cells beside a relaxed path) before the complementary "
+                   "closure (default: the method's; iflax 1, flax 0).")
 @click.option("--mode", type=click.Choice(MODES), default="deploy", show_default=True,
               help="deploy: first valid plan wins; train: all branches finish, fewest evaluated states wins.")
 @click.option("--fallback-full", is_flag=True, help="When every stage fails, plan the full problem in the time left.")
@@ -72,14 +71,14 @@ Methods: {METHOD_HELP}. Budgets: T1 = share x B (iflax 1/6, flax 1/6, ploi 1), T
 @version_option
 @tool
 def main(records, domain, method, budget, t1, t2, t1_share, early_relax, call_cap, expansion_jobs, refute, q_max, gamma,
-         rule, sketch_margin, margin_for, mode, fallback_full, ssp, report, clock_start, out_dir, plan_dir, jobs, cluster, quiet, engine, output):
+         rule, sketch_margin, mode, fallback_full, ssp, report, clock_start, out_dir, plan_dir, jobs, cluster, quiet, engine, output):
     check_schedule(budget, q_max, gamma, t1, t2)
     if t1_share is not None and not 0 < t1_share <= 1:
         raise ToolError(f"--t1-share must be in (0, 1], got {t1_share:g}", BAD_INPUT)
     check_jobs(jobs)
     if expansion_jobs < 1:
         raise ToolError(f"--expansion-jobs must be at least 1, got {expansion_jobs}", BAD_INPUT)
-    if sketch_margin < 0:
+    if sketch_margin is not None and sketch_margin < 0:
         raise ToolError(f"--sketch-margin must be at least 0, got {sketch_margin}", BAD_INPUT)
     text = read_input(records)
     started = time.monotonic()  # after the input arrived: in a pipe, waiting for `score` is scoring time
@@ -87,7 +86,7 @@ def main(records, domain, method, budget, t1, t2, t1_share, early_relax, call_ca
                         fallback_full=fallback_full, ssp=ssp, engine=engine, t1_share=t1_share,
                         early_relax=early_relax, call_cap=cap_seconds(call_cap, budget),
                         expansion_jobs=expansion_jobs, refute=None if refute == "none" else refute,
-                        sketch_margin=sketch_margin, margin_for=margin_for)
+                        sketch_margin=sketch_margin)
     log = lambda msg: click.echo(f"plan3r: {msg}", err=True)  # noqa: E731
     if out_dir is None:
         if plan_dir:
