@@ -256,9 +256,9 @@ def parallel_expansion(ctx: Context, base, deadline: float, settings: Settings) 
                    trace=trace)
 
 
-def relaxed_plan_objects(ctx: Context, settings: Settings, deadline: float, branch: str = "relax") -> list | None:
+def relaxed_plan_objects(ctx: Context, rule: str | None, deadline: float, branch: str = "relax") -> list | None:
     """Return the objects of a plan for the relaxed full problem (sorted), or None when none was found."""
-    relaxed = rules_mod.relax(ctx.task, ctx.rules, settings.rule)
+    relaxed = rules_mod.relax(ctx.task, ctx.rules, rule)
     t0 = time.monotonic()
     result = planner.plan(ctx.task.domain.path, relaxed, deadline - t0, engine=ctx.engine)
     if ctx.on_call:
@@ -281,7 +281,7 @@ def _flax_repair(ctx: Context, stuck: Outcome, settings: Settings, end: float, s
     """Flax's recovery, in this process: one relaxed plan, Comp(O_n ∪ Õ), then expansion from that set."""
     if ctx.rules is None:
         return Result(stuck=stuck_info)
-    sketch = relaxed_plan_objects(ctx, settings, end)
+    sketch = relaxed_plan_objects(ctx, settings.rule, end)
     if sketch is None:
         return Result(branches={"repair": {"status": "no relaxed plan"}}, stuck=stuck_info)
     patch = sketch_set(ctx.task, ctx.rules, sketch, settings.margin())
@@ -316,7 +316,7 @@ def _rollback(ctx: Context, stuck: Outcome, sketch, settings: Settings, deadline
 
 
 def _relax_step(ctx: Context, stuck: Outcome, sketch, settings: Settings, deadline: float) -> dict:
-    return {"sketch": relaxed_plan_objects(ctx, settings, deadline)}
+    return {"sketch": relaxed_plan_objects(ctx, settings.rule, deadline)}
 
 
 BRANCH_FUNCTIONS = {"repair": _repair, "restart": _restart, "rollback": _rollback, "relax": _relax_step, "step": _step}

@@ -62,8 +62,8 @@ COMP_RULE, the complementary rules that `comp` closes object sets under:
     Objects matching the selector are always in the closure (e.g. locked hubs and key packages).
 
 ``neighbours`` names the predicates whose init atoms join two neighbouring objects (grid cells): `widen` adds
-the objects within N such steps of a set, either way. 3R's ``--sketch-margin N`` widens the relaxed plan's objects
-so, because a relaxed path through a removed obstacle's cell says nothing of where that obstacle can go.
+the objects within N such steps of a set, either way. 3R's ``--sketch-margin N`` widens Repair's patch (the
+relaxed plan's objects) so: a relaxed path through a removed obstacle's cell says nothing of where it can go.
 
 Predicate names are matched case-insensitively (PDDL is); added atoms take the domain's spelling.
 """
