@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Whether Restart's start set holds a plan, widened or not (a diagnostic, not a test; issue 24, item 3).
+"""Whether Restart's start set holds a plan, widened or not (a MazeNamo diagnostic, not a test; issue 24, item 3).
 
 Per problem: a full-problem lama-first plan and the objects it needs (`label --needed`'s shrinking); the relaxed
 plan's objects Õ (the domain's default relaxation, RR1 for MazeNamo); and three start sets, each planned alone:
@@ -23,7 +23,8 @@ ROOT = Path(__file__).resolve().parents[1]
 
 
 def call(domain: Path, task, objects, limit: float) -> tuple:
-    """Return (status, wall seconds) of lama-first on the task (restricted to ``objects`` unless None)."""
+    """Return (the planner's result, (status, wall seconds)) of lama-first on the task (restricted to ``objects``
+    unless None)."""
     with warm_engine.from_scratch():
         result = planner.plan(domain, task if objects is None else task.restrict(objects), limit, engine="ground")
     return result, (result.status, round(result.wall_time, 3))

@@ -277,6 +277,12 @@ def sketch_set(task: Task, rules, sketch, margin: int = 0) -> set:
     return rules_mod.comp(task, rules_mod.widen(task, core, rules, margin), rules) if margin else core
 
 
+def _repair_set(ctx: Context, stuck: Outcome, sketch, settings: Settings) -> set:
+    """Return Repair's set: Comp(O_n ∪ the patch), the patch being the relaxed plan's objects (`sketch_set`)."""
+    patch = sketch_set(ctx.task, ctx.rules, sketch, settings.margin())
+    return rules_mod.comp(ctx.task, set(stuck.current) | patch, ctx.rules)
+
+
 def _flax_repair(ctx: Context, stuck: Outcome, settings: Settings, end: float, stuck_info: dict) -> Result:
     """Flax's recovery, in this process: one relaxed plan, Comp(O_n ∪ Õ), then expansion from that set."""
     if ctx.rules is None:
@@ -284,8 +290,7 @@ def _flax_repair(ctx: Context, stuck: Outcome, settings: Settings, end: float, s
     sketch = relaxed_plan_objects(ctx, settings.rule, end)
     if sketch is None:
         return Result(branches={"repair": {"status": "no relaxed plan"}}, stuck=stuck_info)
-    patch = sketch_set(ctx.task, ctx.rules, sketch, settings.margin())
-    base = rules_mod.comp(ctx.task, set(stuck.current) | patch, ctx.rules)
+    base = _repair_set(ctx, stuck, sketch, settings)
     o = iterative_expansion(ctx, base, end, settings.q_max, settings.gamma, branch="repair")
     return Result.of(o, "repair", {"repair": _summary(o.to_json())}, stuck_info)
 
@@ -294,8 +299,7 @@ def _flax_repair(ctx: Context, stuck: Outcome, settings: Settings, end: float, s
 
 
 def _repair(ctx: Context, stuck: Outcome, sketch: list, settings: Settings, deadline: float) -> Outcome:
-    patch = sketch_set(ctx.task, ctx.rules, sketch, settings.margin())
-    objs = rules_mod.comp(ctx.task, set(stuck.current) | patch, ctx.rules)
+    objs = _repair_set(ctx, stuck, sketch, settings)
     a = ctx.attempt(objs, deadline, "repair")
     status = "solved" if a.solved else ("stuck" if a.status in ("timeout", "memout") else a.status)
     return Outcome(status, "repair", a.plan, a.objects, a.evaluated, cost=a.cost)
