@@ -181,7 +181,8 @@ TL_EPOCHS ?= 5
 TL_BUDGET ?= $(TRAIN_BUDGET)
 TL_SEEDS ?= 0 1 2
 TL_LEVERS ?= ft ft-pw1 ft-need
-TL_ARGS_ft := TRAIN_BUDGET=$(TL_BUDGET)
+# ft's training planner is iflax as it was when ft was measured (Repair's patch not widened: --sketch-margin 0).
+TL_ARGS_ft := TRAIN_BUDGET=$(TL_BUDGET) TRAIN_PLAN_ARGS=--sketch-margin=0
 TL_ARGS_ft-pw1 := $(TL_ARGS_ft) TRAIN_ARGS="--pos-weight 1 --lr 1e-3 --batch 16"# the paper's plain BCE
 TL_ARGS_ft-need := $(TL_ARGS_ft) LABEL_ARGS=--needed# only the objects the returned plan cannot do without
 TL_ARGS_ft-g3 := $(TL_ARGS_ft) STEP_EPOCHS=3# 3 gradient epochs a round instead of 15

@@ -85,7 +85,7 @@ PUB_SPEED_SETS := 10x10_easy 12x12_easy
 SCORER_bind := data/models/mazenamo-bind.npz
 # Training levers (make train-levers, mk/levers.mk) at that binding budget; ft-b2 doubles it.
 TL_BUDGET := 1
-TL_ARGS_ft-b2 := TRAIN_BUDGET=2
+TL_ARGS_ft-b2 = $(TL_ARGS_ft) TRAIN_BUDGET=2
 METHOD_iflax-bind := bind --method iflax
 # The same regime with the Flax planner in the loop (bilevel without 3R; one seed), for the pair "Flax vs iFlax w/o
 # 3R" that differs only in the scorer: make -j2 train RUN=runs/mazenamo-bilevel-b1-flax EPOCHS=20 TRAIN_BUDGET=1
