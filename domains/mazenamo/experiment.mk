@@ -86,6 +86,10 @@ SCORER_bind := data/models/mazenamo-bind.npz
 # Training levers (make train-levers, mk/levers.mk) at that binding budget; ft-b2 doubles it.
 TL_BUDGET := 1
 TL_ARGS_ft-b2 = $(TL_ARGS_ft) TRAIN_BUDGET=2
+# Harder training tasks: the published 10x10 training split (150 problems; the validation ones left out), against
+# the lama-first labels of the same tasks (make $(RUNS)/mazenamo-offline-pub10/labels.jsonl TRAIN_SET=10x10_train
+# OFFLINE=$(RUNS)/mazenamo-offline-pub10 first).
+TL_ARGS_ft-pub10 = $(TL_ARGS_ft) TRAIN_SET=10x10_train OFFLINE=$(RUNS)/mazenamo-offline-pub10
 METHOD_iflax-bind := bind --method iflax
 # The same regime with the Flax planner in the loop (bilevel without 3R; one seed), for the pair "Flax vs iFlax w/o
 # 3R" that differs only in the scorer: make -j2 train RUN=runs/mazenamo-bilevel-b1-flax EPOCHS=20 TRAIN_BUDGET=1
