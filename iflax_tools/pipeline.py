@@ -72,6 +72,8 @@ class Settings:
     refute: str | None = None  # a refuter beside every sub-task call (planner.REFUTERS: blind), or None
     sketch_margin: int | None = None  # Repair's patch: the relaxed plan's objects widened by this many neighbour
     # steps (`sketch_set`); None: the method's
+    restart_rules: tuple = ()  # 3R: relaxations whose relaxed plans Restart adds to its base, one at a time, while
+    # the base alone holds no plan (each planned in Restart's own process)
 
     def relax_early(self) -> bool:
         """Return whether 3R's relaxed plan starts at t = 0 (this run's choice, else the method's)."""
@@ -306,7 +308,19 @@ def _repair(ctx: Context, stuck: Outcome, sketch: list, settings: Settings, dead
 
 
 def _restart(ctx: Context, stuck: Outcome, sketch: list, settings: Settings, deadline: float) -> Outcome:
-    base = sketch_set(ctx.task, ctx.rules, sketch)
+    base, patch = sketch_set(ctx.task, ctx.rules, sketch), set(sketch)
+    # A base proved to hold no plan may lack what the relaxation removed (a heavy obstacle to push where the light
+    # ones were taken away): another relaxation's path may use it.
+    for rule in settings.restart_rules:
+        a = ctx.attempt(base, deadline, "restart")
+        if a.solved:
+            return Outcome("solved", "restart", a.plan, a.objects, a.evaluated, cost=a.cost)
+        if a.status != "unsolvable":
+            break
+        more = relaxed_plan_objects(ctx, rule, deadline, branch="restart")
+        if more is not None:
+            patch |= set(more)
+            base = sketch_set(ctx.task, ctx.rules, patch)
     return iterative_expansion(ctx, base, deadline, settings.q_max, settings.gamma, branch="restart")
 
 
@@ -485,6 +499,7 @@ def _report(task: Task, ctx: Context, method: str, settings: Settings, result: R
         "rules": ctx.rules.path if ctx.rules else None,
         "fallback_full": settings.fallback_full, "call_cap": settings.call_cap,
         "expansion_jobs": settings.expansion_jobs, "refute": settings.refute, "sketch_margin": settings.margin(),
+        "restart_rules": list(settings.restart_rules),
         "early_relax": METHODS[method].recovery == "3r" and settings.relax_early(),
         "notes": notes,
     }

@@ -154,6 +154,11 @@ R3_SCORER_flax3r-repair-margin1 := offline
 R3_ARGS_margin0 := --sketch-margin 0
 R3_ARGS_flax3r-margin0 := --sketch-margin 0
 R3_SCORER_flax3r-margin0 := offline
+# Restart's base proved to hold no plan: RR3's relaxed plan (heavy obstacles removed) joins it (--restart-rules RR3).
+R3_ARGS_restart-rr3 := --restart-rules RR3
+R3_SCORER_restart-rr3 := bind
+R3_ARGS_flax3r-restart-rr3 := --restart-rules RR3
+R3_SCORER_flax3r-restart-rr3 := offline
 # A lever with R3_MODEL_<lever> = FILE plans with that scorer (one model: run it with R3_SEEDS=0), e.g. the scorer
 # of a training lever: b1 is runs/mazenamo-bilevel-b1/epoch-20/model.npz, committed as data/models/mazenamo-bind.npz.
 R3_MODEL_b1 ?= data/models/$(DOMAIN)-bind.npz

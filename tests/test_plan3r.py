@@ -2,13 +2,15 @@
 
 import json
 import subprocess
+import time
 
 import pytest
 from click.testing import CliRunner
 
-from iflax_tools import exitcodes
+from iflax_tools import api, exitcodes
+from iflax_tools.expansion import Context, plan_objects
 from iflax_tools.pddl_task import load_task
-from iflax_tools.pipeline import METHODS, sketch_set
+from iflax_tools.pipeline import METHODS, Settings, _restart, relaxed_plan_objects, sketch_set
 from iflax_tools.planner import parse_plan
 from iflax_tools.rules import require_rules
 from iflax_tools.tools.plan3r import main
@@ -104,6 +106,23 @@ def test_a_sketch_margin_plans_valid_plans_and_the_report_says_so(tmp_path, marg
     assert_valid(info, proc)
     assert info["sketch_margin"] == (int(margin) if margin else 1)  # iflax's default: one step
     assert info["stage"] in ("repair", "restart", "rollback") and info["branches"]["relax"]["status"] == "solved"
+
+
+def test_restart_adds_another_relaxations_path_when_its_base_holds_no_plan():
+    """Generated 12x12 maze 4 of our validation set: RR1 (light obstacles removed) gives a path whose closed set
+    holds no plan; RR3's path (heavy ones removed) joins it, and Restart plans a valid plan from the larger base."""
+    task = api.load(ROOT / "data" / "mazenamo" / "val12" / "mazenamo_problem_4.pddl")
+    rules = require_rules(task)
+    calls = []
+    ctx = Context(task, api.score(task, ROOT / "data" / "models" / "mazenamo-bind.npz"), rules, on_call=calls.append)
+    sketch = relaxed_plan_objects(ctx, None, time.monotonic() + 60)
+    base = sketch_set(task, rules, sketch)
+    out = _restart(ctx, None, sketch, Settings(restart_rules=("RR3",)), time.monotonic() + 120)
+    assert out.status == "solved" and validate(task.domain.path, task.path, out.plan).valid
+    first, relaxed = calls[1], calls[2]  # calls[0]: the RR1 relaxed plan above
+    assert (first.branch, first.n_objects, first.status) == ("restart", len(base), "unsolvable")
+    assert relaxed.branch == "restart" and relaxed.status == "solved" and relaxed.n_objects > len(base)
+    assert set(out.objects) >= base and plan_objects(task, out.plan) <= set(out.objects)
 
 
 def test_t1_share_sets_the_expansion_budget(tmp_path):
@@ -203,6 +222,7 @@ def test_unsolved_within_budget_exits_12_with_a_report(tmp_path):
     (["--gamma", "1"], "--gamma must be in (0, 1)"),
     (["--rule", "RR9"], "unknown relaxation rule 'RR9'"),
     (["--sketch-margin", "-1"], "--sketch-margin must be at least 0"),
+    (["--restart-rules", "RR3,RR9"], "unknown relaxation rule 'RR9'"),
 ])
 def test_bad_options_are_one_line_errors(tmp_path, args, message):
     rec = tmp_path / "rec.json"

@@ -57,6 +57,10 @@ Methods: {METHOD_HELP}. Budgets: T1 = share x B (iflax 1/6, flax 1/6, ploi 1), T
               help="Widen Repair's patch, the relaxed plan's objects, by the objects within N neighbour steps (the "
                    "rules file's \"neighbours\": the cells beside a relaxed path) before the complementary "
                    "closure (default: the method's; iflax 1, flax 0).")
+@click.option("--restart-rules", default="", metavar="RR,RR",
+              help="3R: relaxations that Restart adds, in this order, while its base (the goal's and the relaxed "
+                   "plan's objects, closed) is proved to hold no plan: each one's relaxed plan joins the base "
+                   "before expansion from it (default: none).")
 @click.option("--mode", type=click.Choice(MODES), default="deploy", show_default=True,
               help="deploy: first valid plan wins; train: all branches finish, fewest evaluated states wins.")
 @click.option("--fallback-full", is_flag=True, help="When every stage fails, plan the full problem in the time left.")
@@ -71,7 +75,7 @@ Methods: {METHOD_HELP}. Budgets: T1 = share x B (iflax 1/6, flax 1/6, ploi 1), T
 @version_option
 @tool
 def main(records, domain, method, budget, t1, t2, t1_share, early_relax, call_cap, expansion_jobs, refute, q_max, gamma,
-         rule, sketch_margin, mode, fallback_full, ssp, report, clock_start, out_dir, plan_dir, jobs, cluster, quiet,
+         rule, sketch_margin, restart_rules, mode, fallback_full, ssp, report, clock_start, out_dir, plan_dir, jobs, cluster, quiet,
          engine, output):
     check_schedule(budget, q_max, gamma, t1, t2)
     if t1_share is not None and not 0 < t1_share <= 1:
@@ -87,7 +91,8 @@ def main(records, domain, method, budget, t1, t2, t1_share, early_relax, call_ca
                         fallback_full=fallback_full, ssp=ssp, engine=engine, t1_share=t1_share,
                         early_relax=early_relax, call_cap=cap_seconds(call_cap, budget),
                         expansion_jobs=expansion_jobs, refute=None if refute == "none" else refute,
-                        sketch_margin=sketch_margin)
+                        sketch_margin=sketch_margin,
+                        restart_rules=tuple(r for r in restart_rules.split(",") if r))
     log = lambda msg: click.echo(f"plan3r: {msg}", err=True)  # noqa: E731
     if out_dir is None:
         if plan_dir:
@@ -123,10 +128,10 @@ def main(records, domain, method, budget, t1, t2, t1_share, early_relax, call_ca
 
 def plan_one(scored, settings: Settings, started: float, log) -> tuple:
     """Return (report, exit code, problem path) of planning one scored task under ``settings``."""
-    if settings.rule is not None:
+    for name in filter(None, (settings.rule, *settings.restart_rules)):
         from ..rules import require_rules
 
-        require_rules(scored.task).relaxation(settings.rule)  # an unknown rule is bad input before any planning
+        require_rules(scored.task).relaxation(name)  # an unknown rule is bad input before any planning
     info = run(scored.task, scored.scores, settings, log)
     info["scoring_time"] = scored.scoring_time
     info["host"] = cluster_mod.host()
