@@ -111,8 +111,20 @@ def test_train_levers_start_from_the_offline_scorer_and_feed_levers_3r(loop):
     assert (run / "init.npz").read_bytes() == offline.read_bytes()
     reports = [json.loads(p.read_text()) for p in sorted((run / "epoch-01" / "reports").glob("*.json"))]
     assert len(reports) == 8 and {r["budget"] for r in reports} == {1.0}  # TL_BUDGET, MazeNamo's binding budget
+    assert {r["sketch_margin"] for r in reports} == {0}  # ft's training planner as it was measured
     labels = [json.loads(x) for x in (run / "epoch-01" / "labels.jsonl").read_text().splitlines()]
     assert labels and all(lab["source"].endswith("+needed") for lab in labels)
     dry = subprocess.run(["make", "-n", "levers-3r", *args, "R3_LEVERS=ft-need", "R3_SEEDS=0", f"R3_DIR={tmp / 'r3'}"],
                          cwd=ROOT, capture_output=True, text=True, check=True).stdout
     assert f"score -m {run}/epoch-01/model.npz" in dry
+
+
+@pytest.mark.parametrize("lever, setting", [("ft-b2", "TRAIN_BUDGET=2"),
+                                            ("ft-pub10", "TRAIN_SET=10x10_train OFFLINE=runs/mazenamo-offline-pub10")])
+def test_each_training_lever_changes_one_setting_of_ft(lever, setting):
+    """A training lever's run is `ft`'s (its budget and training planner) with its one setting last, so it rules."""
+    dry = subprocess.run(["make", "-n", "train-levers", f"TL_LEVERS={lever}", "TL_SEEDS=1"], cwd=ROOT,
+                         capture_output=True, text=True).stdout
+    (call,) = [line for line in dry.splitlines() if line.startswith("make ") and f"{lever}-s1" in line]
+    assert "INIT_MODEL=data/models/mazenamo-offline-s1.npz" in call
+    assert call.endswith(f"TRAIN_BUDGET=1 TRAIN_PLAN_ARGS=--sketch-margin=0 {setting} && true")
