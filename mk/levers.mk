@@ -175,6 +175,11 @@ R3_ARGS_ground-x2 := --engine ground --expansion-jobs 2
 R3_ARGS_ground-blind := --engine ground --refute blind# a blind search beside each call (the cheap refuter)
 R3_ARGS_ground-blind-x2 := --engine ground --refute blind --expansion-jobs 2
 R3_ARGS_ground-blind-late := --engine ground --refute blind-late# the refuter once the search has run as long as the grounding
+# the refuter once the search has run half a second (never on a call shorter than that), with each scorer
+R3_ARGS_blind-05 := --refute blind-0.5s
+R3_SCORER_blind-05 := bind
+R3_ARGS_flax3r-blind-05 := --refute blind-0.5s
+R3_SCORER_flax3r-blind-05 := offline
 $(foreach l,warm ground ground-x2 ground-blind ground-blind-x2,$(eval R3_ARGS_$(l)-1core := $(R3_ARGS_$(l)))$(eval R3_CPUS_$(l)-1core := 0))
 
 # --- training levers (issue 24, item 2), each measured with `make levers-3r R3_LEVERS=<lever>`: TL_EPOCHS bilevel

@@ -68,6 +68,14 @@ def test_a_late_refuter_proves_the_sub_task_unsolvable_too(unsolvable_and_solvab
     assert result.status == "unsolvable" and result.proof == "blind-late search"
 
 
+def test_a_refuter_waits_its_floor_and_leaves_a_shorter_call_to_the_main_search(unsolvable_and_solvable, monkeypatch):
+    """The immediate refuter decides this call (above); one whose floor is longer than the call never starts."""
+    (task, sub), _ = unsolvable_and_solvable
+    monkeypatch.setitem(warm_engine.REFUTERS, "blind-0.5s", ("astar(blind())", 0.0, 300.0))
+    result = planner.plan(task.domain.path, sub, 60, config=planner.Configuration(search=SLOW, refute="blind-0.5s"))
+    assert result.status == "unsolvable" and result.proof is None and result.wall_time < 60
+
+
 def test_a_late_command_starts_after_its_delay_and_not_at_all_after_a_decisive_end(tmp_path):
     """`run_first` with delays, as the late refuter uses it: real processes."""
     empty = tmp_path / "empty"
