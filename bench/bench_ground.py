@@ -11,11 +11,11 @@ times, and on it the translator's options (judged by the search time that follow
 
 Per call: verdict, wall time, translate (grounding) time, search time, grounded size. Rows go to
 bench/results/ground.jsonl as they are measured; a rerun skips what is there (delete it to measure afresh).
---refuter adds a pass over the corpus's searched sub-tasks: the ground engine with the blind refuter beside its
-search (`--refute blind`), alternating with the ground engine alone again (except where that one ran out of the
-budget in the first pass: it cannot end sooner). The Markdown report goes to stdout.
+--refuter NAME adds a pass over the corpus's searched sub-tasks (--refuter-on: which kinds): the ground engine
+with that refuter beside its search (`--refute NAME`), alternating with the ground engine alone again (except where
+that one ran out of the budget in the first pass: it cannot end sooner). The Markdown report goes to stdout.
 
-    .venv/bin/python bench/bench_ground.py [--count 3] [--steps 12] [--repeat 3] [--refuter]
+    .venv/bin/python bench/bench_ground.py [--count 3] [--steps 12] [--repeat 3] [--refuter blind]
 """
 
 import argparse
@@ -41,7 +41,7 @@ TRANSLATE_OPTIONS = {"default": (), "skip reordering": ("--skip-variable-reorder
 
 from iflax_tools import api, planner, warm_engine  # noqa: E402
 from iflax_tools.expansion import threshold_schedule  # noqa: E402
-from iflax_tools.fd_output import Configuration  # noqa: E402
+from iflax_tools.fd_output import REFUTERS, Configuration  # noqa: E402
 
 
 def call(task, sub, budget: float, engine: str, config=None) -> dict:
@@ -69,23 +69,24 @@ def measure(problem: Path, domain: str, budget: float, steps: int) -> dict:
     return {"set": problem.parent.name, "domain": domain, "problem": problem.name, "budget": budget, "calls": calls}
 
 
-def refuter_pass(row: dict) -> None:
-    """Add "blind" (ground + the blind refuter) and "ground2" (ground again) to a row's searched sub-tasks."""
+def refuter_pass(row: dict, refuter: str, kinds) -> None:
+    """Add ``refuter`` (ground + that refuter) and "ground2" (ground again) to a row's searched sub-tasks of the
+    given kinds (category names)."""
     domain = row["domain"]
     task = api.load(RELEASE / "test" / domain / row["set"] / row["problem"],
                     ROOT / "domains" / DOMAIN_DIR[domain] / "domain.pddl")
     steps = threshold_schedule(api.score(task), task.goal_objects(), task.objects)
     for pair in row["calls"]:
-        if category(pair) == "refuted by reachability" or "blind" in pair:
+        if category(pair) not in kinds or refuter in pair:
             continue
         sub = task.restrict(steps[pair["step"]][1])
-        order = ("blind", "ground2") if pair["step"] % 2 == 0 else ("ground2", "blind")
+        order = (refuter, "ground2") if pair["step"] % 2 == 0 else ("ground2", refuter)
         for name in order:
-            if name == "blind":
-                pair[name] = call(task, sub, row["budget"], "ground", Configuration(refute="blind"))
+            if name == refuter:
+                pair[name] = call(task, sub, row["budget"], "ground", Configuration(refute=refuter))
             elif pair["ground"]["status"] != "timeout":
                 pair[name] = call(task, sub, row["budget"], "ground")
-    row["refuter"] = True
+    row.setdefault("refuters", []).append(refuter)
 
 
 def measure_frozen(repeat: int) -> dict:
@@ -139,6 +140,36 @@ def ratio(a, b):
     return None if a is None or not b else a / b
 
 
+def refuter_report(refuter: str, pairs: list, subs: list) -> list:
+    """Return the report's lines on one refuter's pass (none when it was not run): per set and kind of call, the
+    median wall time of the ground engine alone and with the refuter beside it, and the refuter's verdicts."""
+    with_refuter = [c for c in pairs if refuter in c]
+    if not with_refuter:
+        return []
+    out = [f"## The refuter `--refute {refuter}` beside the search, on the searched sub-tasks (median wall s)", "",
+           "Ground again (`ground2`) alternating with ground + refuter in a second pass; where the ground engine "
+           "had run out of the budget in the first pass it is not run again (it cannot end sooner): its wall "
+           "is the budget.", "",
+           "| set | warm verdict | calls | ground | ground + refuter | ratio | refuter's verdicts |",
+           "|---|---|---|---|---|---|---|"]
+    for domain, name, _ in SETS:
+        cs = [c for r in subs if r["set"] == name and r["domain"] == domain for c in r["calls"] if refuter in c]
+        for cat in ("search-refuted", "solved", "timeout"):
+            group = [c for c in cs if category(c) == cat]
+            if not group:
+                continue
+            g = median([c.get("ground2", c["ground"])["wall"] for c in group])
+            b = median([c[refuter]["wall"] for c in group])
+            verdicts = ", ".join(f"{v} {sum(c[refuter]['status'] == v for c in group)}"
+                                 for v in ("solved", "unsolvable", "timeout")
+                                 if any(c[refuter]["status"] == v for c in group))
+            out.append(f"| {domain} {name} | {cat} | {len(group)} | {fmt(g)} | {fmt(b)} | {fmt(ratio(b, g), 2)} | "
+                       f"{verdicts} |")
+    wrong = [c for c in with_refuter if {c[refuter]["status"], c["warm"]["status"]} == {"solved", "unsolvable"}]
+    return out + ["", f"Verdicts against the warm engine's: {len(wrong)} contradict (solved vs unsolvable) of "
+                      f"{len(with_refuter)}.", ""]
+
+
 def report(rows: list) -> str:
     out = ["# Our own grounder vs FD's translator (the ground and warm engines)", "",
            "Measured side by side in one run on this machine (2 cores), the engines alternating per sub-task. "
@@ -188,29 +219,8 @@ def report(rows: list) -> str:
                 f"{fmt(median([ratio(c['ground']['search_time'], c['warm']['search_time']) for c in searched]), 2)}; "
                 f"evaluated states equal on {sum(c['ground']['evaluated'] == c['warm']['evaluated'] for c in searched)}.",
                 ""]
-    with_refuter = [c for c in pairs if "blind" in c]
-    if with_refuter:
-        out += ["## The blind refuter beside the search (`--refute blind`), on the searched sub-tasks (median wall s)", "",
-                "Ground again (`ground2`) alternating with ground + refuter in a second pass; where the ground engine "
-                "had run out of the budget in the first pass it is not run again (it cannot end sooner): its wall "
-                "is the budget.", "",
-                "| set | warm verdict | calls | ground | ground + refuter | ratio | refuter's verdicts |",
-                "|---|---|---|---|---|---|---|"]
-        for domain, name, budget in SETS:
-            cs = [c for r in subs if r["set"] == name and r["domain"] == domain for c in r["calls"] if "blind" in c]
-            for cat in ("search-refuted", "solved", "timeout"):
-                group = [c for c in cs if category(c) == cat]
-                if not group:
-                    continue
-                g = median([c.get("ground2", c["ground"])["wall"] for c in group])
-                b = median([c["blind"]["wall"] for c in group])
-                verdicts = ", ".join(f"{v} {sum(c['blind']['status'] == v for c in group)}"
-                                     for v in ("solved", "unsolvable", "timeout") if any(c["blind"]["status"] == v for c in group))
-                out.append(f"| {domain} {name} | {cat} | {len(group)} | {fmt(g)} | {fmt(b)} | {fmt(ratio(b, g), 2)} | "
-                           f"{verdicts} |")
-        wrong = [c for c in with_refuter if {c["blind"]["status"], c["warm"]["status"]} == {"solved", "unsolvable"}]
-        out += ["", f"Verdicts against the warm engine's: {len(wrong)} contradict (solved vs unsolvable) of "
-                    f"{len(with_refuter)}.", ""]
+    for refuter in REFUTERS:
+        out += refuter_report(refuter, pairs, subs)
     for r in rows:
         if r["set"] != "frozen":
             continue
@@ -234,7 +244,10 @@ def main():
     ap.add_argument("--steps", type=int, default=12, help="threshold-schedule steps per problem, at most")
     ap.add_argument("--repeat", type=int, default=3, help="runs of the frozen sub-task")
     ap.add_argument("--rows", type=Path, default=ROOT / "bench" / "results" / "ground.jsonl")
-    ap.add_argument("--refuter", action="store_true", help="the refuter pass over the measured rows")
+    ap.add_argument("--refuter", choices=list(REFUTERS), default=None,
+                    help="a pass over the measured rows with this refuter beside the ground engine's search")
+    ap.add_argument("--refuter-on", nargs="+", default=["search-refuted", "solved", "timeout"],
+                    choices=["search-refuted", "solved", "timeout"], help="the kinds of call the refuter pass plans")
     args = ap.parse_args()
     if not RELEASE.is_dir():
         print(f"bench: {RELEASE} is absent: nothing to measure", file=sys.stderr)
@@ -258,8 +271,8 @@ def main():
             print(f"bench: {domain}/{name}/{problem.name}: {len(row['calls'])} sub-tasks", file=sys.stderr)
     if args.refuter:
         for row in rows:
-            if row["set"] != "frozen" and not row.get("refuter"):
-                refuter_pass(row)
+            if row["set"] != "frozen" and args.refuter not in row.get("refuters", ()):
+                refuter_pass(row, args.refuter, args.refuter_on)
                 args.rows.write_text("".join(json.dumps(r) + "\n" for r in rows))  # rewritten whole, row by row
                 print(f"bench: refuter pass {row['domain']}/{row['set']}/{row['problem']}", file=sys.stderr)
     sys.stdout.write(report(rows))
