@@ -140,6 +140,9 @@ def ratio(a, b):
     return None if a is None or not b else a / b
 
 
+SEARCHED = ("search-refuted", "solved", "timeout")  # the kinds of searched call (`category`)
+
+
 def refuter_report(refuter: str, pairs: list, subs: list) -> list:
     """Return the report's lines on one refuter's pass (none when it was not run): per set and kind of call, the
     median wall time of the ground engine alone and with the refuter beside it, and the refuter's verdicts."""
@@ -154,7 +157,7 @@ def refuter_report(refuter: str, pairs: list, subs: list) -> list:
            "|---|---|---|---|---|---|---|"]
     for domain, name, _ in SETS:
         cs = [c for r in subs if r["set"] == name and r["domain"] == domain for c in r["calls"] if refuter in c]
-        for cat in ("search-refuted", "solved", "timeout"):
+        for cat in SEARCHED:
             group = [c for c in cs if category(c) == cat]
             if not group:
                 continue
@@ -246,8 +249,8 @@ def main():
     ap.add_argument("--rows", type=Path, default=ROOT / "bench" / "results" / "ground.jsonl")
     ap.add_argument("--refuter", choices=list(REFUTERS), default=None,
                     help="a pass over the measured rows with this refuter beside the ground engine's search")
-    ap.add_argument("--refuter-on", nargs="+", default=["search-refuted", "solved", "timeout"],
-                    choices=["search-refuted", "solved", "timeout"], help="the kinds of call the refuter pass plans")
+    ap.add_argument("--refuter-on", nargs="+", default=list(SEARCHED), choices=SEARCHED,
+                    help="the kinds of call the refuter pass plans")
     args = ap.parse_args()
     if not RELEASE.is_dir():
         print(f"bench: {RELEASE} is absent: nothing to measure", file=sys.stderr)

@@ -310,17 +310,20 @@ def _repair(ctx: Context, stuck: Outcome, sketch: list, settings: Settings, dead
 def _restart(ctx: Context, stuck: Outcome, sketch: list, settings: Settings, deadline: float) -> Outcome:
     base, patch = sketch_set(ctx.task, ctx.rules, sketch), set(sketch)
     # A base proved to hold no plan may lack what the relaxation removed (a heavy obstacle to push where the light
-    # ones were taken away): another relaxation's path may use it.
-    for rule in settings.restart_rules:
+    # ones were taken away): another relaxation's path may use it. Each base is planned once.
+    rules = list(settings.restart_rules)
+    while rules:
         a = ctx.attempt(base, deadline, "restart")
         if a.solved:
             return Outcome("solved", "restart", a.plan, a.objects, a.evaluated, cost=a.cost)
         if a.status != "unsolvable":
             break
-        more = relaxed_plan_objects(ctx, rule, deadline, branch="restart")
-        if more is not None:
-            patch |= set(more)
-            base = sketch_set(ctx.task, ctx.rules, patch)
+        while rules:
+            more = relaxed_plan_objects(ctx, rules.pop(0), deadline, branch="restart")
+            if more is not None and not set(more) <= patch:
+                patch |= set(more)
+                base = sketch_set(ctx.task, ctx.rules, patch)
+                break
     return iterative_expansion(ctx, base, deadline, settings.q_max, settings.gamma, branch="restart")
 
 

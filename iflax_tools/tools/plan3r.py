@@ -129,10 +129,13 @@ def main(records, domain, method, budget, t1, t2, t1_share, early_relax, call_ca
 
 def plan_one(scored, settings: Settings, started: float, log) -> tuple:
     """Return (report, exit code, problem path) of planning one scored task under ``settings``."""
-    for name in filter(None, (settings.rule, *settings.restart_rules)):
+    names = [name for name in (settings.rule, *settings.restart_rules) if name is not None]
+    if names:
         from ..rules import require_rules
 
-        require_rules(scored.task).relaxation(name)  # an unknown rule is bad input before any planning
+        rules = require_rules(scored.task)
+        for name in names:
+            rules.relaxation(name)  # an unknown rule is bad input before any planning
     info = run(scored.task, scored.scores, settings, log)
     info["scoring_time"] = scored.scoring_time
     info["host"] = cluster_mod.host()
