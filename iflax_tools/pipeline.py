@@ -33,6 +33,7 @@ class Method:
     t1_share: float  # T1 = t1_share * budget unless --t1 is given
     early_relax: bool = False  # 3r: the relaxed plan from t = 0, beside expansion, unless told otherwise
     sketch_margin: int = 0  # neighbour steps that widen the relaxed plan's objects in Repair's patch
+    refute: str | None = None  # a refuter beside every sub-task call (fd_output.REFUTERS), or None
 
 
 METHODS = {
@@ -40,10 +41,12 @@ METHODS = {
     "ploi": Method("ploi", "score-guided expansion until the budget runs out, no recovery", True, "none", 1.0),
     "flax": Method("flax", "expansion for B/6, then one relaxation repair (+ complementary rules), "
                            "then expansion from the repaired set for the rest of the budget", True, "flax", 1 / 6),
-    # T1 = B/6 with the relaxed plan from t = 0, and Repair's patch widened by one neighbour step: chosen on
-    # validation (docs/results.md, "Recovery that recovers" and "Room beside the relaxed path").
+    # T1 = B/6 with the relaxed plan from t = 0, Repair's patch widened by one neighbour step, and the blind
+    # refuter once a call has searched half a second: chosen on validation (docs/results.md, "Recovery that
+    # recovers", "Room beside the relaxed path" and "A refuter that waits half a second").
     "iflax": Method("iflax", "expansion for T1 = B/6 while the relaxed plan is made beside it, then parallel "
-                             "Repair/Restart/Rollback for T2", True, "3r", 1 / 6, early_relax=True, sketch_margin=1),
+                             "Repair/Restart/Rollback for T2", True, "3r", 1 / 6, early_relax=True, sketch_margin=1,
+                    refute="blind-0.5s"),
 }
 MODES = ("deploy", "train")
 BRANCHES = ("repair", "restart", "rollback")  # also the tie-break order in train mode
@@ -69,7 +72,8 @@ class Settings:
     early_relax: bool | None = None  # 3R: the relaxed plan from t = 0, beside expansion; None: the method's
     call_cap: float | None = None  # seconds an expansion step may take before expansion moves on; None: no cap
     expansion_jobs: int = 1  # threshold steps planned at once, each in its own process (1: one after another)
-    refute: str | None = None  # a refuter beside every sub-task call (planner.REFUTERS: blind), or None
+    refute: str | None = None  # a refuter beside every sub-task call (fd_output.REFUTERS) or "none"; None: the
+    # method's
     sketch_margin: int | None = None  # Repair's patch: the relaxed plan's objects widened by this many neighbour
     # steps (`sketch_set`); None: the method's
     restart_rules: tuple = ()  # 3R: relaxations whose relaxed plans Restart adds to its base, one at a time, while
@@ -78,6 +82,11 @@ class Settings:
     def relax_early(self) -> bool:
         """Return whether 3R's relaxed plan starts at t = 0 (this run's choice, else the method's)."""
         return METHODS[self.method].early_relax if self.early_relax is None else self.early_relax
+
+    def refuter(self) -> str | None:
+        """Return the refuter beside every sub-task call (this run's choice, else the method's), or None."""
+        chosen = METHODS[self.method].refute if self.refute is None else self.refute
+        return None if chosen == "none" else chosen
 
     def margin(self) -> int:
         """Return the neighbour steps that widen Repair's patch (this run's choice, else the method's)."""
@@ -130,7 +139,7 @@ def run(task: Task, scores: dict | None, settings: Settings, log=None) -> dict:
     end = start + settings.budget
     calls = []
     ctx = Context(task, scores or {}, rules, on_call=calls.append, engine=settings.engine, t0=start,
-                  call_cap=settings.call_cap, refute=settings.refute)
+                  call_cap=settings.call_cap, refute=settings.refuter())
     notes = []
     if METHODS[method].recovery != "none" and rules is None:
         notes.append(f"domain '{task.domain.name}' has no rules: recovery is Rollback only")
@@ -501,7 +510,7 @@ def _report(task: Task, ctx: Context, method: str, settings: Settings, result: R
         "rule": (ctx.rules.relaxation(settings.rule)[0] if ctx.rules and ctx.rules.relaxations else None),
         "rules": ctx.rules.path if ctx.rules else None,
         "fallback_full": settings.fallback_full, "call_cap": settings.call_cap,
-        "expansion_jobs": settings.expansion_jobs, "refute": settings.refute, "sketch_margin": settings.margin(),
+        "expansion_jobs": settings.expansion_jobs, "refute": settings.refuter(), "sketch_margin": settings.margin(),
         "restart_rules": list(settings.restart_rules),
         "early_relax": METHODS[method].recovery == "3r" and settings.relax_early(),
         "notes": notes,

@@ -91,6 +91,8 @@ TL_ARGS_ft-b2 = $(TL_ARGS_ft) TRAIN_BUDGET=2
 # OFFLINE=$(RUNS)/mazenamo-offline-pub10 first).
 TL_ARGS_ft-pub10 = $(TL_ARGS_ft) TRAIN_SET=10x10_train OFFLINE=$(RUNS)/mazenamo-offline-pub10
 METHOD_iflax-bind := bind --method iflax
+# The same with FD's translator and no refuter: iFlax's sub-task engine as issue 25 found it, side by side.
+METHOD_iflax-bind-warm := bind --method iflax --engine warm --refute none
 # The same regime with the Flax planner in the loop (bilevel without 3R; one seed), for the pair "Flax vs iFlax w/o
 # 3R" that differs only in the scorer: make -j2 train RUN=runs/mazenamo-bilevel-b1-flax EPOCHS=20 TRAIN_BUDGET=1
 #   INIT_ARGS="--steps 16" TRAIN_PLAN_ARGS="--method flax"   (from runs/mazenamo-bilevel-b1's init.npz; epoch 20)

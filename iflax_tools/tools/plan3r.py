@@ -46,11 +46,12 @@ Methods: {METHOD_HELP}. Budgets: T1 = share x B (iflax 1/6, flax 1/6, ploi 1), T
 @click.option("--expansion-jobs", type=int, default=1, show_default=True,
               help="Threshold steps that expansion plans at once, each in its own process (deploy: the first valid "
                    "plan wins; train: the fewest evaluated states among the steps that ran).")
-@click.option("--refute", type=click.Choice(["none", *REFUTERS]), default="none", show_default=True,
+@click.option("--refute", type=click.Choice(["none", *REFUTERS]), default=None,
               help="Beside each sub-task's search, a blind search that ends the call when it proves the sub-task "
                    "unsolvable or finds a plan first (a second process per call; ground and warm engines); "
                    "blind-late starts it once the search has run as long as the call's grounding took, "
-                   "blind-0.5s once it has run half a second.")
+                   "blind-0.5s once it has run half a second (default: the method's; iflax blind-0.5s, the "
+                   "others none).")
 @click.option("--q-max", type=float, default=Q_MAX, show_default=True, help="First score threshold.")
 @click.option("--gamma", type=float, default=GAMMA, show_default=True, help="Threshold decay per step.")
 @click.option("--rule", default=None, help="Relaxation rule for Repair/Restart (default: the domain's default).")
@@ -91,7 +92,7 @@ def main(records, domain, method, budget, t1, t2, t1_share, early_relax, call_ca
     settings = Settings(method=method, budget=budget, t1=t1, t2=t2, q_max=q_max, gamma=gamma, rule=rule, mode=mode,
                         fallback_full=fallback_full, ssp=ssp, engine=engine, t1_share=t1_share,
                         early_relax=early_relax, call_cap=cap_seconds(call_cap, budget),
-                        expansion_jobs=expansion_jobs, refute=None if refute == "none" else refute,
+                        expansion_jobs=expansion_jobs, refute=refute,
                         sketch_margin=sketch_margin,
                         restart_rules=tuple(r for r in restart_rules.split(",") if r))
     log = lambda msg: click.echo(f"plan3r: {msg}", err=True)  # noqa: E731
