@@ -38,8 +38,9 @@ METHOD_flax := offline --method flax
 METHOD_flax3r := offline --method iflax
 METHOD_iflax-no3r := bilevel --method ploi
 METHOD_iflax := bilevel --method iflax
-METHOD_iflax-warm := bilevel --method iflax --engine warm# FD's translator in place of our grounder (issue 25)
-METHOD_flax3r-warm := offline --method iflax --engine warm
+METHOD_iflax-warm := bilevel --method iflax --engine warm --refute none# FD's translator in place of our grounder and
+# no refuter: iflax's sub-task engine as issue 25 found it
+METHOD_flax3r-warm := offline --method iflax --engine warm --refute none
 METHOD_iflax-blind := bilevel --method iflax --refute blind# the blind refuter beside each sub-task's search
 $(foreach r,$(RULES),$(eval METHOD_iflax-$(r) := bilevel --method iflax --rule $(r)))
 METHODS ?= lama ploi flax flax3r iflax-no3r iflax

@@ -125,7 +125,8 @@ R3_RESULT ?= $(RESULTS)/$(DOMAIN)-levers-3r
 R3_LEVERS ?= base early t1-6 t1-4 t1-3 jobs2
 # Every lever spells out T1 and the relaxed plan's start, so that it means the same whatever iflax's defaults are
 # (before these levers: T1 = B/2, the relaxed plan after the stuck; now `default` = T1 = B/6 and the relaxed plan
-# from t = 0).
+# from t = 0). The refuter is not spelled out: every lever row measured before commit 6e297ce (iflax's default
+# refuter none, since then blind-0.5s) reproduces with --refute none added to its R3_ARGS.
 OLD := --t1-share 0.5 --no-early-relax
 R3_ARGS_base := $(OLD)
 R3_ARGS_early := --early-relax --t1-share 0.5
@@ -175,7 +176,8 @@ R3_ARGS_ground-x2 := --engine ground --expansion-jobs 2
 R3_ARGS_ground-blind := --engine ground --refute blind# a blind search beside each call (the cheap refuter)
 R3_ARGS_ground-blind-x2 := --engine ground --refute blind --expansion-jobs 2
 R3_ARGS_ground-blind-late := --engine ground --refute blind-late# the refuter once the search has run as long as the grounding
-# the refuter once the search has run half a second (never on a call shorter than that), with each scorer
+# the refuter once the search has run half a second (never on a call shorter than that), with each scorer; iflax's
+# default since commit 6e297ce, so at HEAD the same as bind and flax3r-default
 R3_ARGS_blind-05 := --refute blind-0.5s
 R3_SCORER_blind-05 := bind
 R3_ARGS_flax3r-blind-05 := --refute blind-0.5s
