@@ -83,9 +83,10 @@ class Settings:
         """Return whether 3R's relaxed plan starts at t = 0 (this run's choice, else the method's)."""
         return METHODS[self.method].early_relax if self.early_relax is None else self.early_relax
 
-    def refuter(self) -> str | None:
-        """Return the refuter beside every sub-task call (this run's choice, else the method's), or None."""
-        chosen = METHODS[self.method].refute if self.refute is None else self.refute
+    def refuter(self, method: str | None = None) -> str | None:
+        """Return the refuter beside every sub-task call (this run's choice, else the method's: ``method``, the one
+        that runs, where that is not the one asked for), or None."""
+        chosen = METHODS[method or self.method].refute if self.refute is None else self.refute
         return None if chosen == "none" else chosen
 
     def margin(self) -> int:
@@ -139,7 +140,7 @@ def run(task: Task, scores: dict | None, settings: Settings, log=None) -> dict:
     end = start + settings.budget
     calls = []
     ctx = Context(task, scores or {}, rules, on_call=calls.append, engine=settings.engine, t0=start,
-                  call_cap=settings.call_cap, refute=settings.refuter())
+                  call_cap=settings.call_cap, refute=settings.refuter(method))
     notes = []
     if METHODS[method].recovery != "none" and rules is None:
         notes.append(f"domain '{task.domain.name}' has no rules: recovery is Rollback only")
@@ -510,7 +511,7 @@ def _report(task: Task, ctx: Context, method: str, settings: Settings, result: R
         "rule": (ctx.rules.relaxation(settings.rule)[0] if ctx.rules and ctx.rules.relaxations else None),
         "rules": ctx.rules.path if ctx.rules else None,
         "fallback_full": settings.fallback_full, "call_cap": settings.call_cap,
-        "expansion_jobs": settings.expansion_jobs, "refute": settings.refuter(), "sketch_margin": settings.margin(),
+        "expansion_jobs": settings.expansion_jobs, "refute": ctx.refute, "sketch_margin": settings.margin(),
         "restart_rules": list(settings.restart_rules),
         "early_relax": METHODS[method].recovery == "3r" and settings.relax_early(),
         "notes": notes,

@@ -113,6 +113,7 @@ def test_the_refuter_is_the_methods_unless_the_run_names_one():
     assert Settings(method="iflax").refuter() == "blind-0.5s"
     assert Settings(method="flax").refuter() is None and Settings(method="ploi").refuter() is None
     assert Settings(method="iflax", refute="none").refuter() is None  # plan3r --refute none
+    assert Settings(method="iflax").refuter("lama") is None  # no scores: the full problem, lama's way
     assert Settings(method="flax", refute="blind").refuter() == "blind"
 
 

@@ -14,6 +14,8 @@ METHOD_NAMES = {
     "iflax-bind": "iFlax (binding-trained scorer)", **{f"iflax-RR{i}": f"iFlax (RR{i})" for i in range(1, 6)},
     "iflax-zeroshot": "iFlax (MazeNamo model, zero-shot)", "iflax-untrained": "iFlax (untrained model)",
     "iflax-trained": "iFlax (containers model, bilevel)",
+    "iflax-warm": "iFlax, FD's translator, no refuter",
+    "iflax-bind-warm": "iFlax (binding-trained), FD's translator, no refuter",
 }
 
 
