@@ -7,7 +7,7 @@ scorer, the rank of the worst-ranked needed object in the scorer's order (the ob
 that sub-task is one of its steps), and its four lowest-ranked needed objects. One JSON line per problem on stdout.
 
     .venv/bin/python bench/oracle_failures.py data/mazenamo/val12/mazenamo_problem_19.pddl \\
-        --scorer offline=data/models/mazenamo-offline.npz --scorer bind=data/models/mazenamo-bind.npz
+        --scorer offline=data/models/mazenamo-offline.npz --scorer bind=data/models/mazenamo.npz
 """
 
 import argparse

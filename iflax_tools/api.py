@@ -17,10 +17,9 @@ from pathlib import Path
 
 from . import model_file
 from .exitcodes import MODEL_ERROR, ToolError
-from .files import shipped_dir
 from .graph import task_to_graph
 from .inference import score_records
-from .pddl_task import Task, domains_dir_for, load_task
+from .pddl_task import Task, load_task
 from .pipeline import METHODS, Settings, run
 
 __all__ = ["load", "graph", "score", "plan", "METHODS", "Task", "ToolError"]
@@ -38,7 +37,7 @@ def graph(task: Task) -> dict:
 
 def default_model(task: Task) -> Path:
     """Return the shipped model file of the task's domain (it may not exist for a domain without one)."""
-    return shipped_dir("models") / f"{domains_dir_for(task.domain.name).name}.npz"
+    return model_file.default_path(task.domain.name)
 
 
 def score(task: Task, model=None) -> dict:

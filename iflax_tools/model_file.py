@@ -20,13 +20,20 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .exitcodes import MODEL_ERROR, ToolError
-from .files import atomic_write_with
+from .files import atomic_write_with, shipped_dir
 from .inference import weight_shapes
+from .pddl_task import domains_dir_for
 from .transfer import for_model
 
 FORMAT = "iflax-model"
 VERSION = 2
 LEGACY_VERSION = 1  # the torch.save files
+
+
+def default_path(domain_name: str):
+    """Return the shipped model file of a domain, data/models/<domain folder name>.npz (it may not exist): the one
+    model that `score`, the API and the UP engine use when given none."""
+    return shipped_dir("models") / f"{domains_dir_for(domain_name).name}.npz"
 
 
 @dataclass

@@ -78,6 +78,7 @@ class Settings:
     # steps (`sketch_set`); None: the method's
     restart_rules: tuple = ()  # 3R: relaxations whose relaxed plans Restart adds to its base, one at a time, while
     # the base alone holds no plan (each planned in Restart's own process)
+    rules_file: str | None = None  # the rules file to plan with; None: the domain's (`rules_for`)
 
     def relax_early(self) -> bool:
         """Return whether 3R's relaxed plan starts at t = 0 (this run's choice, else the method's)."""
@@ -135,7 +136,7 @@ def run(task: Task, scores: dict | None, settings: Settings, log=None) -> dict:
     method = settings.method if scores is not None else "lama"
     if scores is None and settings.method != "lama":
         log("no scores in the input: planning the full problem with lama")
-    rules = rules_mod.find_rules(task)
+    rules = rules_for(task, settings)
     start = time.monotonic()
     end = start + settings.budget
     calls = []
@@ -164,6 +165,12 @@ def run(task: Task, scores: dict | None, settings: Settings, log=None) -> dict:
         report["ssp_time"] = round(time.monotonic() - ssp_start, 3)  # measured, never charged to the run
         report["calls"].append(a.record())
     return report
+
+
+def rules_for(task: Task, settings: Settings):
+    """Return the rules a run plans with: the file ``settings.rules_file`` names, else the domain's rules file,
+    else None."""
+    return rules_mod.load_rules(settings.rules_file) if settings.rules_file else rules_mod.find_rules(task)
 
 
 def _run_scored(ctx: Context, method: str, settings: Settings, start: float, end: float, log, notes) -> Result:
@@ -269,9 +276,21 @@ def parallel_expansion(ctx: Context, base, deadline: float, settings: Settings) 
 
 
 def relaxed_plan_objects(ctx: Context, rule: str | None, deadline: float, branch: str = "relax") -> list | None:
-    """Return the objects of a plan for the relaxed full problem (sorted), or None when none was found."""
+    """Return the objects of a plan for the relaxed full problem (sorted), or None when none was found: planned by
+    lama-first, or, for a relaxation whose ``plan`` is "delete-relaxed", read off the relaxed task's delete
+    relaxation (`reachability.relaxed_plan`; the planner only where that gives no verdict)."""
     relaxed = rules_mod.relax(ctx.task, ctx.rules, rule)
     t0 = time.monotonic()
+    if ctx.rules.relaxation(rule)[1].get("plan") == rules_mod.DELETE_RELAXED:
+        verdict, actions = reachability.relaxed_plan(relaxed, deadline)
+        if verdict is not None:
+            status = "solved" if verdict is reachability.REACHABLE else "unsolvable"
+            if ctx.on_call:
+                ctx.on_call(Attempt(branch, len(relaxed.objects), status, round(time.monotonic() - t0, 3),
+                                    message=f"{rules_mod.DELETE_RELAXED}: {len(actions)} actions",
+                                    start=round(t0 - ctx.t0, 3)))
+            steps = [f"({' '.join((name,) + args)})" for name, args in actions]
+            return sorted(plan_objects(ctx.task, steps), key=natural_key) if status == "solved" else None
     result = planner.plan(ctx.task.domain.path, relaxed, deadline - t0, engine=ctx.engine)
     if ctx.on_call:
         ctx.on_call(Attempt(branch, len(relaxed.objects), result.status, round(time.monotonic() - t0, 3),

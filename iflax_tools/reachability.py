@@ -161,6 +161,37 @@ def goal_reachable(task, deadline: float | None = None) -> bool | None:
     return _spread(task, domain, deadline, True, _Fixpoint(domain, {}, set()), *_lowered(task, domain))[0]
 
 
+def relaxed_plan(task, deadline: float | None = None) -> tuple:
+    """Return (verdict, actions): a plan of the delete relaxation as ground actions ``(schema name, arguments)``
+    (lower-case), found by spreading facts until the goal holds and chaining back from the goal through each fact's
+    first achiever; verdict is REACHABLE with the plan, UNREACHABLE with none, or None (no plan) when the domain is
+    unsupported or the deadline (time.monotonic) came first. No grounding, no search: milliseconds where a planner
+    call on the same task grounds it whole."""
+    domain = domain_relaxation(task.domain.path)
+    if domain is None:
+        return None, []
+    objects, init = _lowered(task, domain)
+    supports: dict = {}
+    verdict = _spread(task, domain, deadline, True, _Fixpoint(domain, {}, set()), objects, init, supports)[0]
+    if verdict is not REACHABLE:
+        return verdict, []
+    chosen, seen = {}, set()
+    needed = [tuple(map(str.lower, atom)) for atom in task.goal]
+    while needed:
+        fact = needed.pop()
+        if fact in seen or fact in init:
+            continue
+        seen.add(fact)
+        index, args = supports[fact]
+        if (index, args) in chosen:
+            continue
+        schema = domain.schemas[index]
+        binding = {v: a for (v, _), a in zip(schema.params, args)}
+        chosen[(index, args)] = (schema.name.lower(), args)
+        needed += _ground(schema.pre, binding)
+    return REACHABLE, list(chosen.values())
+
+
 @dataclass
 class Explored:
     """The whole relaxed fixpoint of a task: every reachable fact, and every ground action whose
@@ -227,9 +258,10 @@ def _lowered(task, domain: RelaxedDomain) -> tuple:
 
 
 def _spread(task, domain: RelaxedDomain, deadline, stop_at_goal: bool, state: _Fixpoint, objects: dict,
-            init: set) -> tuple:
+            init: set, supports: dict | None = None) -> tuple:
     """Return (goal reached: True/False, None at the deadline; the facts; the ground actions found), spreading
-    from ``state``: a finished fixpoint of a smaller task, or a new one."""
+    from ``state``: a finished fixpoint of a smaller task, or a new one. ``supports``, when given, gets each
+    reached fact's first achiever, (schema index, arguments)."""
     fresh = not state.objects
     facts, by_pred, by_arg, by_type, is_of, actions = (state.facts, state.by_pred, state.by_arg, state.by_type,
                                                        state.is_of, state.actions)
@@ -246,8 +278,12 @@ def _spread(task, domain: RelaxedDomain, deadline, stop_at_goal: bool, state: _F
         for index, schema in enumerate(domain.schemas):
             if not schema.pre:
                 for binding in _complete(schema, {}, by_type):
-                    actions.add((index, tuple(binding[v] for v, _ in schema.params)))
-                    queue.extend(_ground(schema.adds, binding))
+                    args = tuple(binding[v] for v, _ in schema.params)
+                    actions.add((index, args))
+                    for added in _ground(schema.adds, binding):
+                        queue.append(added)
+                        if supports is not None:
+                            supports.setdefault(added, (index, args))
     missing = len(goal - facts)
     if missing == 0 and stop_at_goal:
         return REACHABLE, facts, actions
@@ -275,6 +311,8 @@ def _spread(task, domain: RelaxedDomain, deadline, stop_at_goal: bool, state: _F
                 for added in trigger.adds(args):
                     if added not in facts:
                         queue.append(added)
+                        if supports is not None and added not in supports:
+                            supports[added] = (trigger.index, args)
     return (REACHABLE if missing == 0 else UNREACHABLE), facts, actions
 
 

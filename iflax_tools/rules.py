@@ -79,6 +79,8 @@ from .pddl_task import Task, domains_dir_for, natural_key
 
 RULES_FILE = "rules.json"
 STEP_OPS = ("remove", "rewrite")
+DELETE_RELAXED = "delete-relaxed"  # a relaxation's "plan": its relaxed plan read off the delete relaxation
+RELAXED_PLANS = ("planner", DELETE_RELAXED)
 SELECTOR_KEYS = ("type", "has", "lacks", "names", "goal", "via")
 DIRECTIONS = ("both", "forward", "backward")
 
@@ -159,6 +161,8 @@ def _problem_in(data) -> str:
     for name, spec in relax.items():
         if not isinstance(spec, dict) or not isinstance(spec.get("steps"), list):
             return f'relaxation {name} needs a "steps" list'
+        if spec.get("plan", "planner") not in RELAXED_PLANS:
+            return f'relaxation {name}: "plan" must be one of {", ".join(RELAXED_PLANS)}'
         for step in spec["steps"]:
             if not isinstance(step, dict) or step.get("op") not in STEP_OPS:
                 return f"relaxation {name}: step op must be one of {', '.join(STEP_OPS)}: {step}"

@@ -29,7 +29,7 @@ from unified_planning.engines.pddl_planner import PDDLPlanner
 from unified_planning.model import ProblemKind
 
 from .exitcodes import TIMEOUT, UNSOLVABLE, UNSOLVED
-from .files import shipped_dir
+from . import model_file
 
 NAME = "iflax"
 
@@ -52,7 +52,7 @@ class IflaxEngine(PDDLPlanner):
                  budget: float = 60.0):
         PDDLPlanner.__init__(self, needs_requirements=True)
         self._domain, self._method, self._budget = domain, method, float(budget)
-        default = shipped_dir("models") / f"{domain}.npz" if domain else None
+        default = model_file.default_path(domain) if domain else None
         self._model = model or (str(default) if default is not None and default.is_file() else None)
 
     @property

@@ -161,7 +161,7 @@ R3_SCORER_restart-rr3 := bind
 R3_ARGS_flax3r-restart-rr3 := --restart-rules RR3
 R3_SCORER_flax3r-restart-rr3 := offline
 # A lever with R3_MODEL_<lever> = FILE plans with that scorer (one model: run it with R3_SEEDS=0), e.g. the scorer
-# of a training lever: b1 is runs/mazenamo-bilevel-b1/epoch-20/model.npz, committed as data/models/mazenamo-bind.npz.
+# of a training lever: b1 is runs/mazenamo-bilevel-b1/epoch-20/model.npz, committed as data/models/mazenamo.npz.
 R3_MODEL_b1 ?= data/models/$(DOMAIN)-bind.npz
 # bind: the binding-trained scorers (SCORER_bind in experiment.mk, seed N its -sN file) with iflax's defaults.
 R3_ARGS_bind :=

@@ -123,7 +123,7 @@ def test_restart_adds_another_relaxations_path_when_its_base_holds_no_plan():
     task = api.load(ROOT / "data" / "mazenamo" / "val12" / "mazenamo_problem_4.pddl")
     rules = require_rules(task)
     calls = []
-    ctx = Context(task, api.score(task, ROOT / "data" / "models" / "mazenamo-bind.npz"), rules, on_call=calls.append)
+    ctx = Context(task, api.score(task, ROOT / "data" / "models" / "mazenamo.npz"), rules, on_call=calls.append)
     sketch = relaxed_plan_objects(ctx, None, time.monotonic() + 60)
     base = sketch_set(task, rules, sketch)
     out = _restart(ctx, None, sketch, Settings(restart_rules=("RR3",)), time.monotonic() + 120)

@@ -38,3 +38,11 @@ SHIP_ARGS := TRAIN_SET=train
 #   make -j2 train TRAIN_SET=train RUN=runs/logisticsplus-bilevel-bind TRAIN_BUDGET=1
 SCORER_bind := data/models/logisticsplus-bind.npz
 METHOD_iflax-bind := bind --method iflax
+# Recovery levers on validation (make levers-3r): 16 test-preset problems of another seed than the test sets'
+# (gen-logistics --preset test --level any --count 16 --seed 300 --no-check), at the test budget.
+R3_SETS := valtest
+R3_FILES_valtest = $(sort $(wildcard $(DATA)/valtest/*.pddl))
+R3_BUDGET_valtest := 30
+R3_ARGS_dr := --rule DR
+R3_ARGS_flax3r-dr := --rule DR
+R3_SCORER_flax3r-dr := offline

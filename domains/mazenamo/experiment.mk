@@ -80,9 +80,15 @@ PUB_TEST_SETS := $(foreach lv,easy medium hard expert,10x10_$(lv):5) $(foreach l
 PUB_RULES_SET := 15x15_expert
 # make speed-ratio: the easy sets on which the paper's LAMA solves everything (its WPT is then its mean time).
 PUB_SPEED_SETS := 10x10_easy 12x12_easy
-# The scorer trained with a binding planner (docs/results.md, "A training regime in which the planner binds"): 1 s
-# per task, T1 = B/6, the relaxed plan from t = 0, epoch 20 (seed N: -sN). `make eval METHODS=iflax-bind`.
-SCORER_bind := data/models/mazenamo-bind.npz
+# The shipped scorer data/models/mazenamo.npz (seed N: -sN) is the one trained with a binding planner
+# (docs/results.md, "A training regime in which the planner binds"): 1 s per task, T1 = B/6, the relaxed plan from
+# t = 0, epoch 20, trained with  make -j2 train RUN=runs/mazenamo-bilevel-b1 EPOCHS=20 TRAIN_BUDGET=1
+# INIT_ARGS="--steps 16". `bind` names it for the levers (mk/levers.mk).
+SCORER_bind := data/models/mazenamo.npz
+R3_MODEL_b1 := data/models/mazenamo.npz
+# The scorer shipped before it: 10 s per training task, epoch 17 of make train INIT_ARGS="--steps 16" EPOCHS=20.
+SCORER_10s := data/models/mazenamo-10s.npz
+METHOD_iflax-10s := 10s --method iflax
 # Training levers (make train-levers, mk/levers.mk) at that binding budget; ft-b2 doubles it.
 TL_BUDGET := 1
 TL_ARGS_ft-b2 = $(TL_ARGS_ft) TRAIN_BUDGET=2
@@ -90,9 +96,6 @@ TL_ARGS_ft-b2 = $(TL_ARGS_ft) TRAIN_BUDGET=2
 # the lama-first labels of the same tasks (make $(RUNS)/mazenamo-offline-pub10/labels.jsonl TRAIN_SET=10x10_train
 # OFFLINE=$(RUNS)/mazenamo-offline-pub10 first).
 TL_ARGS_ft-pub10 = $(TL_ARGS_ft) TRAIN_SET=10x10_train OFFLINE=$(RUNS)/mazenamo-offline-pub10
-METHOD_iflax-bind := bind --method iflax
-# The same with FD's translator and no refuter: iFlax's sub-task engine as issue 25 found it, side by side.
-METHOD_iflax-bind-warm := bind --method iflax --engine warm --refute none
 # The same regime with the Flax planner in the loop (bilevel without 3R; one seed), for the pair "Flax vs iFlax w/o
 # 3R" that differs only in the scorer: make -j2 train RUN=runs/mazenamo-bilevel-b1-flax EPOCHS=20 TRAIN_BUDGET=1
 #   INIT_ARGS="--steps 16" TRAIN_PLAN_ARGS="--method flax"   (from runs/mazenamo-bilevel-b1's init.npz; epoch 20)
@@ -100,6 +103,6 @@ SCORER_bind-flax := data/models/mazenamo-bind-flax.npz
 METHOD_iflax-no3r-bind := bind-flax --method flax
 # Beside the paper's iFlax and iFlax w/o 3R in the tables: the binding-trained scorers (iflax-no3r-bind: issue 24's
 # pair "Flax vs iFlax w/o 3R", the Flax planner with a scorer trained with the Flax planner, docs/results.md).
-PAPER_AS := iflax-bind=iflax iflax-no3r-bind=iflax-no3r
+PAPER_AS := iflax-no3r-bind=iflax-no3r
 # iflax as it was before the recovery levers (T1 = B/2, the relaxed plan only once expansion is stuck).
 METHOD_iflax-before := bilevel --method iflax --t1-share 0.5 --no-early-relax

@@ -10,7 +10,8 @@ from ..cli import (batch_options, budget_option, cap_seconds, check_jobs, check_
                    engine_option, output_option, parse_records, read_input, tool, version_option, write_json)
 from ..exitcodes import BAD_INPUT, ToolError
 from ..expansion import GAMMA, Q_MAX
-from ..pipeline import METHODS, MODES, Settings, run
+from ..pipeline import METHODS, MODES, Settings, rules_for, run
+from ..rules import load_rules
 from ..pddl_task import read_text
 from ..fd_output import REFUTERS, format_plan
 from ..scored import from_record, from_text, is_record
@@ -55,6 +56,9 @@ Methods: {METHOD_HELP}. Budgets: T1 = share x B (iflax 1/6, flax 1/6, ploi 1), T
 @click.option("--q-max", type=float, default=Q_MAX, show_default=True, help="First score threshold.")
 @click.option("--gamma", type=float, default=GAMMA, show_default=True, help="Threshold decay per step.")
 @click.option("--rule", default=None, help="Relaxation rule for Repair/Restart (default: the domain's default).")
+@click.option("--rules", "rules_file", type=click.Path(dir_okay=False), default=None,
+              help="The rules file (relaxations and complementary rules) to plan with (default: the domain's "
+                   "domains/<name>/rules.json).")
 @click.option("--sketch-margin", type=int, default=None,
               help="Widen Repair's patch, the relaxed plan's objects, by the objects within N neighbour steps (the "
                    "rules file's \"neighbours\": the cells beside a relaxed path) before the complementary "
@@ -77,8 +81,8 @@ Methods: {METHOD_HELP}. Budgets: T1 = share x B (iflax 1/6, flax 1/6, ploi 1), T
 @version_option
 @tool
 def main(records, domain, method, budget, t1, t2, t1_share, early_relax, call_cap, expansion_jobs, refute, q_max, gamma,
-         rule, sketch_margin, restart_rules, mode, fallback_full, ssp, report, clock_start, out_dir, plan_dir, jobs,
-         cluster, quiet, engine, output):
+         rule, rules_file, sketch_margin, restart_rules, mode, fallback_full, ssp, report, clock_start, out_dir,
+         plan_dir, jobs, cluster, quiet, engine, output):
     check_schedule(budget, q_max, gamma, t1, t2)
     if t1_share is not None and not 0 < t1_share <= 1:
         raise ToolError(f"--t1-share must be in (0, 1], got {t1_share:g}", BAD_INPUT)
@@ -94,7 +98,9 @@ def main(records, domain, method, budget, t1, t2, t1_share, early_relax, call_ca
                         early_relax=early_relax, call_cap=cap_seconds(call_cap, budget),
                         expansion_jobs=expansion_jobs, refute=refute,
                         sketch_margin=sketch_margin,
-                        restart_rules=tuple(r for r in restart_rules.split(",") if r))
+                        restart_rules=tuple(r for r in restart_rules.split(",") if r), rules_file=rules_file)
+    if rules_file:
+        load_rules(rules_file)  # a missing or malformed file is bad input before any planning
     log = lambda msg: click.echo(f"plan3r: {msg}", err=True)  # noqa: E731
     if out_dir is None:
         if plan_dir:
@@ -132,9 +138,10 @@ def plan_one(scored, settings: Settings, started: float, log) -> tuple:
     """Return (report, exit code, problem path) of planning one scored task under ``settings``."""
     names = [name for name in (settings.rule, *settings.restart_rules) if name is not None]
     if names:
-        from ..rules import require_rules
-
-        rules = require_rules(scored.task)
+        rules = rules_for(scored.task, settings)
+        if rules is None:
+            raise ToolError(f"domain '{scored.task.domain.name}' has no rules: --rule needs a rules file (--rules)",
+                            exitcodes.NO_RULES)
         for name in names:
             rules.relaxation(name)  # an unknown rule is bad input before any planning
     info = run(scored.task, scored.scores, settings, log)

@@ -12,19 +12,12 @@ import click
 from ..cli import atomic_write, emit, output_option, read_records, tool, torch_model, version_option
 from ..exitcodes import BAD_INPUT, MODEL_ERROR, ToolError
 from ..graph import check_graph, dumps, vocabulary
-from ..files import shipped_dir
 from ..pddl_task import domains_dir_for, load_domain
 
-MODELS_DIR = shipped_dir("models")
 
 # Set before numpy loads: OpenBLAS otherwise starts a thread per core, which made a one-record call 0.24 s
 # instead of 0.14 s on two shared cores, and buys nothing on our small matrices.
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
-
-
-def default_model(domain_name: str):
-    """Return data/models/<domain folder name>.npz, where a model of this domain is looked for by default."""
-    return MODELS_DIR / f"{domains_dir_for(domain_name).name}.npz"
 
 
 def resolve_domain(name: str) -> str:
@@ -68,12 +61,13 @@ def main(graphs, model_path, init, domain, hidden, steps, seed, device, each_dir
     records = read_records(graphs)
     for n, rec in enumerate(records, 1):
         check_graph(rec, f"{graphs} record {n}")
+    from .. import model_file  # numpy: only once inputs are known good
+
     if model_path is None:
-        path = default_model(records[0]["domain_name"])
+        path = model_file.default_path(records[0]["domain_name"])
         if not path.is_file():
             raise ToolError(f"no -m given and no default model {path}", MODEL_ERROR)
         model_path = str(path)
-    from .. import model_file  # numpy: only once inputs are known good
 
     model = model_file.read(model_path)
     inputs, mapping = model_file.inputs_for(model, records, str(graphs))  # another domain's: its declared mapping

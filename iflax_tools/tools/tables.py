@@ -11,7 +11,8 @@ from ..metrics import STAGES, summarize
 METHOD_NAMES = {
     "lama": "LAMA", "ploi": "PLOI", "flax": "Flax", "flax3r": "Flax3R", "iflax-no3r": "iFlax w/o 3R",
     "iflax": "iFlax", "iflax-no3r-bind": "iFlax w/o 3R (binding-trained, Flax planner)",
-    "iflax-bind": "iFlax (binding-trained scorer)", **{f"iflax-RR{i}": f"iFlax (RR{i})" for i in range(1, 6)},
+    "iflax-bind": "iFlax (binding-trained scorer)", "iflax-10s": "iFlax (10 s-trained scorer)",
+    **{f"iflax-RR{i}": f"iFlax (RR{i})" for i in range(1, 6)},
     "iflax-zeroshot": "iFlax (MazeNamo model, zero-shot)", "iflax-untrained": "iFlax (untrained model)",
     "iflax-trained": "iFlax (containers model, bilevel)",
     "iflax-warm": "iFlax, FD's translator, no refuter",
