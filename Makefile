@@ -1,6 +1,7 @@
 # iflax-tools: install, test, bench and demo here; the experiments, by job, in mk/ (every recipe a tool call
 # that writes a file, so every intermediate artifact can be opened; see README "The training loop"):
 #   mk/data.mk    training, validation and test sets          make data
+#   mk/learn.mk   a scorer from a folder of problems          make learn DOMAIN=<name> TRAIN_DIR=<folder>
 #   mk/loop.mk    the bilevel loop and the offline baseline   make epoch, make train, make offline, make ship
 #   mk/eval.mk    every method on the test sets, the tables   make eval, make eval-rules, make curves, make speed-ratio
 #   mk/levers.mk  scorer and recovery levers on validation    make coverage, make pick, make val-fr, make levers-3r
@@ -22,7 +23,7 @@ batch_ok = [ $$rc -eq $(EXIT_OK) ] || [ $$rc -eq $(EXIT_UNSOLVED) ] || [ $$rc -e
 .SECONDARY:
 
 .PHONY: install test test-all bench bench-warm bench-ground bench-incremental bench-cluster demo clean data epoch one-epoch train offline ship \
-        eval eval-reports eval-rules results curves speed-ratio coverage pick val-fr levers-3r train-levers FORCE
+        learn learn-ship eval eval-reports eval-rules results curves speed-ratio coverage pick val-fr levers-3r train-levers FORCE
 
 install: $(VENV)/.installed
 
@@ -95,7 +96,7 @@ clean:
 
 # ---------------------------------------------------------------- settings of every experiment
 DOMAIN ?= mazenamo
-include domains/$(DOMAIN)/experiment.mk
+-include domains/$(DOMAIN)/experiment.mk# a domain of one's own may have none (make learn)
 JOBS ?= 2# problems planned at once (a batch's --jobs; with CLUSTER=local the instance's CPUs)
 SEED ?= 0
 TIME_SCALE ?= 1
@@ -115,4 +116,4 @@ field = $(word $(1),$(subst :, ,$(2)))
 # The release's benchmark, read in place (nothing is copied): training splits, test splits, domains.
 PUBLISHED ?= ../shared/benchmarks/flax
 
-include mk/data.mk mk/loop.mk mk/eval.mk mk/levers.mk
+include mk/data.mk mk/learn.mk mk/loop.mk mk/eval.mk mk/levers.mk

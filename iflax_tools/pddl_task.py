@@ -22,10 +22,9 @@ Atom = tuple  # (predicate, *object names)
 
 DOMAINS_DIR = Path(os.environ.get("IFLAX_DOMAINS", shipped_dir("domains")))
 
-# Published benchmark names that our domain folders answer to.
-DOMAIN_ALIASES = {"difficultlogistics": "logisticsplus"}
-
 _DOMAIN_NAME_RE = re.compile(r"\(\s*:domain\s+([^\s()]+)\s*\)", re.IGNORECASE)
+_DEFINE_DOMAIN_RE = re.compile(r"\(\s*define\s*\(\s*domain\s+([^\s()]+)\s*\)", re.IGNORECASE)
+_COMMENT_RE = re.compile(r";[^\n]*")  # a domain folder answers to the name its domain.pddl defines
 
 
 @dataclass(frozen=True)
@@ -130,7 +129,7 @@ def format_atom(atom: Atom) -> str:
     return "(" + " ".join(atom) + ")"
 
 
-_COMMENT_RE = re.compile(r";[^\n]*")
+_COMMENT_RE = re.compile(r";[^\n]*")  # a domain folder answers to the name its domain.pddl defines
 _TOKEN_RE = re.compile(r"[()]|[^\s();]+")
 _NAME_RE = re.compile(r"[A-Za-z][-_A-Za-z0-9]*\Z")
 _VARIABLE_RE = re.compile(r"\?[A-Za-z][-_A-Za-z0-9]*\Z")
@@ -296,8 +295,23 @@ def domain_name_of(problem_text: str) -> str:
 
 
 def domains_dir_for(name: str) -> Path:
-    """Return ``domains/<name>/`` for a domain name or one of its published aliases."""
-    return DOMAINS_DIR / DOMAIN_ALIASES.get(name.lower(), name.lower())
+    """Return ``domains/<name>/`` for a domain name, else the folder of domains/ whose domain.pddl defines that
+    domain (LogisticsPlus's file keeps the published name difficultlogistics; a user's domains/<folder>/ may hold
+    any name), else ``domains/<name>/`` (which then does not exist)."""
+    direct = DOMAINS_DIR / name.lower()
+    if direct.is_dir():
+        return direct
+    return _defined_in(DOMAINS_DIR, name.lower()) or direct
+
+
+@lru_cache(maxsize=None)
+def _defined_in(domains_dir: Path, name: str) -> Path | None:
+    for path in sorted(domains_dir.glob("*/domain.pddl")):
+        head = path.read_text(errors="replace")[:4000]
+        m = _DEFINE_DOMAIN_RE.search(_COMMENT_RE.sub("", head))
+        if m and m.group(1).lower() == name:
+            return path.parent
+    return None
 
 
 def find_domain(problem_path, problem_text: str, domain=None) -> str:

@@ -20,6 +20,7 @@ from . import planner, processes, reachability, rules as rules_mod
 from .expansion import EXPAND, GAMMA, Q_MAX, Attempt, Context, Outcome, incremental_expansion, iterative_expansion, \
     plan_objects, threshold_schedule
 from .pddl_task import Task, natural_key
+from .rules_inference import infer_rules
 
 
 @dataclass(frozen=True)
@@ -143,8 +144,9 @@ def run(task: Task, scores: dict | None, settings: Settings, log=None) -> dict:
     ctx = Context(task, scores or {}, rules, on_call=calls.append, engine=settings.engine, t0=start,
                   call_cap=settings.call_cap, refute=settings.refuter(method))
     notes = []
-    if METHODS[method].recovery != "none" and rules is None:
-        notes.append(f"domain '{task.domain.name}' has no rules: recovery is Rollback only")
+    if METHODS[method].recovery != "none" and rules.path == INFERRED:
+        notes.append(f"domain '{task.domain.name}' has no rules file: recovery rules inferred from the domain "
+                     f"and this problem (infer-rules writes them)")
         log(notes[-1])
     if method == "lama":
         result = Result.of(ctx.attempt(task.objects, end, "full"), "full")
@@ -167,10 +169,18 @@ def run(task: Task, scores: dict | None, settings: Settings, log=None) -> dict:
     return report
 
 
+INFERRED = "inferred"  # a report's "rules" when the run inferred them
+
+
 def rules_for(task: Task, settings: Settings):
     """Return the rules a run plans with: the file ``settings.rules_file`` names, else the domain's rules file,
-    else None."""
-    return rules_mod.load_rules(settings.rules_file) if settings.rules_file else rules_mod.find_rules(task)
+    else rules inferred from the domain and this task (`rules_inference`)."""
+    if settings.rules_file:
+        return rules_mod.load_rules(settings.rules_file)
+    found = rules_mod.find_rules(task)
+    if found is not None:
+        return found
+    return rules_mod.rules_from(infer_rules(task.domain.path, task.domain.name, [task]), INFERRED)
 
 
 def _run_scored(ctx: Context, method: str, settings: Settings, start: float, end: float, log, notes) -> Result:

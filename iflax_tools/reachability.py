@@ -64,13 +64,13 @@ def _typed_list(items: list) -> list:
     return out + [(name, "object") for name in pending]
 
 
-def _conjuncts(condition) -> list:
+def positive_conjuncts(condition) -> list:
     """Return the positive atoms a condition requires; what it cannot read is dropped (counts as true)."""
     if not condition:
         return []
     head = condition[0]
     if head == "and":
-        return [a for part in condition[1:] for a in _conjuncts(part)]
+        return [a for part in condition[1:] for a in positive_conjuncts(part)]
     if head in ("not", "or", "imply", "exists", "forall", "="):
         return []
     return [tuple(condition)]
@@ -94,7 +94,7 @@ def _adds(effect) -> list:
 def _schema(entry: list) -> Schema:
     fields = dict(zip(entry[2::2], entry[3::2]))
     params = tuple(_typed_list(fields.get(":parameters", [])))
-    return Schema(entry[1], params, tuple(_conjuncts(fields.get(":precondition"))),
+    return Schema(entry[1], params, tuple(positive_conjuncts(fields.get(":precondition"))),
                   tuple(_adds(fields.get(":effect"))))
 
 

@@ -134,9 +134,14 @@ def load_rules(path) -> Rules:
     bad = _problem_in(data)
     if bad:
         raise ToolError(f"malformed rules file {path}: {bad}", BAD_INPUT)
+    return rules_from(data, str(path), path.parent.name)
+
+
+def rules_from(data: dict, source: str, domain: str = "") -> Rules:
+    """Return the rules of a well-formed rules file's content; ``source`` names where they came from."""
     relaxations = dict(data.get("relaxations", {}))
     default = data.get("default_relaxation") or (next(iter(relaxations)) if relaxations else None)
-    return Rules(str(data.get("domain", path.parent.name)), str(path), relaxations, default,
+    return Rules(str(data.get("domain", domain)), source, relaxations, default,
                  tuple(data.get("complementary", [])), tuple(data.get("neighbours", [])))
 
 

@@ -6,6 +6,7 @@ EPOCHS ?= 20# a domain's experiment.mk may set its own (the paper: 20 MazeNamo, 
 STEP_EPOCHS ?= 15# gradient epochs per bilevel epoch: 20 x 15 = the offline baseline's 300
 OFFLINE_EPOCHS ?= 300
 OFFLINE_LIMIT ?= 60
+OFFLINE_PLAN_ARGS ?=# plan options of the offline labels (default lama-first; e.g. --alias seq-opt-lmcut)
 # BCE with the reference code's positive weight: with plain BCE (weight 1) ~9 % positives collapse recall to 0.
 TRAIN_ARGS ?= --pos-weight 10 --lr 1e-3 --batch 16
 INIT_ARGS ?=# score --init options of the bilevel loop's and the offline baseline's initial model (--hidden, --steps)
@@ -67,7 +68,7 @@ offline: $(OFFLINE)/model.npz
 # A task not solved within the limit keeps its report and gives no label; a missing report stops `label`.
 $(OFFLINE)/labels.jsonl: | $(TRAIN_INPUTS)
 	@mkdir -p $(OFFLINE)
-	plan $(TRAIN_TASKS:%=$(TRAIN_DIR)/%.pddl) --budget $(OFFLINE_LIMIT) --out-dir $(OFFLINE)/reports \
+	plan $(TRAIN_TASKS:%=$(TRAIN_DIR)/%.pddl) --budget $(OFFLINE_LIMIT) $(OFFLINE_PLAN_ARGS) --out-dir $(OFFLINE)/reports \
 	  --plan-dir $(OFFLINE)/plans --jobs $(JOBS) $(CLUSTER_ARG) 2> $(OFFLINE)/plan.log || true
 	label --skip-unsolved $(TRAIN_TASKS:%=$(OFFLINE)/reports/%.json) -o $@
 

@@ -36,9 +36,10 @@ def assert_refused(tool, result, code, text):
     assert len(lines) == 1 and lines[0].startswith(f"{tool}: ") and text in lines[0], lines
 
 
-def run_tool(*args, input=None, cwd=None, timeout=120):
-    """Run a bin/ tool as a real subprocess; return the CompletedProcess (text mode)."""
-    env = dict(os.environ, PATH=f"{BIN}{os.pathsep}{os.environ.get('PATH', '')}")
+def run_tool(*args, input=None, cwd=None, timeout=120, env=None):
+    """Run a bin/ tool as a real subprocess (``env``: the environment, default this one); return the
+    CompletedProcess (text mode)."""
+    env = dict(env or os.environ, PATH=f"{BIN}{os.pathsep}{os.environ.get('PATH', '')}")
     return subprocess.run(
         [str(BIN / args[0]), *map(str, args[1:])],
         input=input, capture_output=True, text=True, cwd=cwd, env=env, timeout=timeout,

@@ -202,7 +202,7 @@ def test_every_method_solves_the_hand_made_maze(tmp_path, method):
     assert info["t1"] == pytest.approx(METHODS[method].t1_share * 30, abs=1e-3)
 
 
-def test_a_domain_without_rules_recovers_by_rollback_only(tmp_path):
+def test_a_domain_without_rules_recovers_with_rules_inferred(tmp_path):
     from iflax_tools.pddl_task import load_task
 
     task = load_task(TINY)
@@ -211,9 +211,27 @@ def test_a_domain_without_rules_recovers_by_rollback_only(tmp_path):
     rec.write_text(json.dumps({"problem": task.path, "domain": task.domain.path, "objects": objs,
                                "scores": [0.5] * len(objs), "goal_objects": []}) + "\n")
     proc, info = plan3r(rec, "--budget", "30", "--t1", "0.01", tmp_path=tmp_path)
-    assert "has no rules" in proc.stderr and info["rules"] is None
+    assert "no rules file: recovery rules inferred" in proc.stderr and info["rules"] == "inferred"
+    assert info["rule"] == "DR" and any("inferred" in n for n in info["notes"])
     assert_valid(info, proc)
-    assert info["stage"] == "rollback" and set(info["branches"]) == {"rollback"}
+    assert info["stage"] in ("repair", "restart", "rollback") and info["branches"]["relax"]["status"] == "solved"
+    relax_calls = [c for c in info["calls"] if c["branch"] == "relax"]
+    assert len(relax_calls) == 1 and relax_calls[0]["message"].startswith("delete-relaxed")
+
+
+def test_plan3r_plans_with_a_given_rules_file_and_refuses_a_malformed_one(tmp_path):
+    rec = tmp_path / "rec.json"
+    plan_based_record(MAZE, hit=1.0, miss=0.3, path=rec)
+    given = tmp_path / "mine.json"
+    given.write_text((ROOT / "domains" / "mazenamo" / "rules.json").read_text())
+    proc, info = plan3r(rec, "--budget", "30", "--rules", given, tmp_path=tmp_path)
+    assert_valid(info, proc)
+    assert info["rules"] == str(given) and info["notes"] == []
+    given.write_text('{"format": "iflax-rules", "relaxations": {"X": {}}}')
+    report = tmp_path / "bad.json"
+    bad = run_tool("plan3r", rec, "--budget", "30", "--rules", given, "--report", report)
+    assert bad.returncode == exitcodes.BAD_INPUT and bad.stdout == "" and not report.exists()
+    assert len(bad.stderr.strip().splitlines()) == 1 and "malformed rules file" in bad.stderr
 
 
 def test_unsolved_within_budget_exits_12_with_a_report(tmp_path):

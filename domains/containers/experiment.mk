@@ -14,10 +14,11 @@ TEST_GROUPS :=
 test_gen = --size $(call field,2,$(1)) --level $(call field,3,$(1))
 RULES_SET := 10x10 12x12
 RULES := RR1 RR2 RR3
-# The study's scorers: MazeNamo's shipped model through domains/containers/transfer.json (zero-shot), an untrained
+# The study's scorers: a MazeNamo model through domains/containers/transfer.json (zero-shot: the one measured in
+# results/containers.md, shipped for MazeNamo before the binding-trained scorer), an untrained
 # containers model, and the bilevel loop's containers model (data/models/containers.npz: make train DOMAIN=containers
 # EPOCHS=10 INIT_ARGS="--steps 16" -j2; make ship EPOCHS=10).
-SCORER_zeroshot := data/models/mazenamo.npz
+SCORER_zeroshot := data/models/mazenamo-10s.npz
 SCORER_untrained = $(RUNS)/containers-untrained.npz# `=`: RUNS is set after this file is read
 METHOD_iflax-zeroshot := zeroshot --method iflax
 METHOD_iflax-untrained := untrained --method iflax

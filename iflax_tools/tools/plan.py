@@ -37,13 +37,17 @@ STATUS_EXIT = {
 @click.option("--translate-options", default=None, metavar="OPTIONS",
               help="Options for Fast Downward's translator, as one string, e.g. '--invariant-generation-max-time 5'.")
 @click.option("--memory-limit", type=int, default=None, help="Planner memory limit in MiB (default: none).")
+@click.option("--fallback-alias", default=None, metavar="ALIAS",
+              help="When the configuration runs out of time or memory, plan again with this alias and the same "
+                   "budget (e.g. lama-first after seq-opt-lmcut); the report's alias says which one planned, "
+                   "first_try what the first one did.")
 @batch_options("PROBLEM")
 @engine_option
 @output_option
 @version_option
 @tool
-def main(problems, domain, budget, report, alias, search, translate_options, memory_limit, out_dir, plan_dir, jobs,
-         cluster, quiet, engine, output):
+def main(problems, domain, budget, report, alias, search, translate_options, memory_limit, fallback_alias, out_dir,
+         plan_dir, jobs, cluster, quiet, engine, output):
     """Plan PROBLEM ('-' for stdin) with lama-first (or --alias) on the full problem; plan on stdout.
     Many PROBLEMS go with --out-dir DIR; the exit code is then 0 when all are solved, else the first failure's."""
     if budget <= 0 or (memory_limit is not None and memory_limit <= 0):
@@ -53,8 +57,11 @@ def main(problems, domain, budget, report, alias, search, translate_options, mem
         check_alias(alias)
     elif alias != ALIAS:
         raise exitcodes.ToolError("--search replaces --alias: give one of them", exitcodes.BAD_INPUT)
-    config = Configuration(alias, search, tuple(shlex.split(translate_options or "")))
-    options = {"budget": budget, "config": config, "memory_limit": memory_limit, "engine": engine}
+    translate = tuple(shlex.split(translate_options or ""))
+    config = Configuration(alias, search, translate)
+    fallback = Configuration(check_alias(fallback_alias), None, translate) if fallback_alias else None
+    options = {"budget": budget, "config": config, "memory_limit": memory_limit, "engine": engine,
+               "fallback": fallback}
     if out_dir is None:
         if len(problems) > 1 or plan_dir:
             raise exitcodes.ToolError("many problems and --plan-dir go with --out-dir DIR", exitcodes.BAD_INPUT)
@@ -84,8 +91,17 @@ def main(problems, domain, budget, report, alias, search, translate_options, mem
 
 def plan_problem(source, options: dict) -> dict:
     """Return the report of planning a problem (a `pddl_task.Source`: its files go to FD and VAL untouched)
-    whole, with "plan" when solved and valid on it."""
-    config = options["config"]
+    whole, with "plan" when solved and valid on it; with a fallback configuration that ran, "first_try" says what
+    the first one did."""
+    info = _plan_with(source, options, options["config"])
+    fallback = options.get("fallback")
+    if fallback is not None and info["status"] in ("timeout", "memout"):
+        first = {k: info.get(k) for k in ("alias", "status", "wall_time")}
+        info = {**_plan_with(source, options, fallback), "first_try": first}
+    return info
+
+
+def _plan_with(source, options: dict, config) -> dict:
     result = plan(source.domain_path, source.for_planner(), options["budget"], options["memory_limit"],
                   engine=options["engine"], config=config)
     method = "search" if config.search else ("lama" if config.alias == ALIAS else config.alias)
