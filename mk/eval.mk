@@ -3,11 +3,22 @@
 # experiment.mk) in place from BENCHMARK, in this project's layout (test/<family>/<set>/) or the release's own
 # (pddl_files/problems/<family>_problems/pddl_<set>/), the first TEST_COUNT problems of each by number;
 # TESTS=generated runs our generated sets TEST_SETS under $(DATA)/test, reported as "<domain>-generated".
-TESTS ?= published
+# TESTS=folder (the default when TEST_DIR is given) plans the first TEST_COUNT problems of TEST_DIR, by number, as
+# one set "test" at TEST_BUDGET seconds each: a domain of one's own (make learn), e.g. PLOI's benchmark.
+TESTS ?= $(if $(TEST_DIR),folder,published)
+TEST_BUDGET ?= 60
 BENCHMARK ?= $(PUBLISHED)
 pub_test_dir = $(firstword $(wildcard $(BENCHMARK)/test/$(PUB_FAMILY)/$(1) $(BENCHMARK)/pddl_files/problems/$(PUB_FAMILY)_problems/pddl_$(1)))
 first_by_number = $(shell ls $(1) 2>/dev/null | sed -n 's/\.pddl$$//p' | awk -F_ '{print $$NF, $$0}' | sort -n | head -n $(TEST_COUNT) | cut -d' ' -f2)
-ifeq ($(TESTS),generated)
+ifeq ($(TESTS),folder)
+EVAL_SPECS := test:$(TEST_BUDGET)
+EVAL ?= $(RUNS)/$(DOMAIN)-eval
+EVAL_RESULT ?= $(RESULTS)/$(DOMAIN)
+EVAL_SETS ?= test
+EVAL_RULES_SET ?= test
+test_dir = $(TEST_DIR)
+eval_tasks = $(call first_by_number,$(TEST_DIR))
+else ifeq ($(TESTS),generated)
 EVAL_SPECS := $(TEST_SETS)
 EVAL ?= $(RUNS)/$(DOMAIN)-eval-generated
 EVAL_RESULT ?= $(RESULTS)/$(DOMAIN)-generated
@@ -27,12 +38,13 @@ eval_tasks = $(call first_by_number,$(call pub_test_dir,$(1)))
 endif
 # The paper's numbers (data/paper/) go beside ours on the published sets.
 # PAPER_AS (OURS=THEIRS ...): our methods set beside a paper method of another name (experiment.mk).
-PAPER_ARG = $(if $(filter generated,$(TESTS)),,--paper data/paper/results.jsonl $(PAPER_AS:%=--paper-as %))
+PAPER_ARG = $(if $(filter generated folder,$(TESTS)),,--paper data/paper/results.jsonl $(PAPER_AS:%=--paper-as %))
 
 # The methods, as data: METHOD_<label> := SCORER PLAN3R-ARGS. A scorer is none (the full problem, no model),
 # offline, bilevel, or a name with SCORER_<name> (a model file; seed N reads its -sN file) in experiment.mk,
 # where a domain adds methods of its own the same way.
 METHOD_lama := none --method lama
+METHOD_lama-fd := none --method lama --engine driver# plain Fast Downward: its own driver and translator
 METHOD_ploi := offline --method ploi
 METHOD_flax := offline --method flax
 METHOD_flax3r := offline --method iflax
@@ -43,7 +55,7 @@ METHOD_iflax-warm := bilevel --method iflax --engine warm --refute none# FD's tr
 METHOD_flax3r-warm := offline --method iflax --engine warm --refute none
 METHOD_iflax-blind := bilevel --method iflax --refute blind# the blind refuter beside each sub-task's search
 $(foreach r,$(RULES),$(eval METHOD_iflax-$(r) := bilevel --method iflax --rule $(r)))
-METHODS ?= lama ploi flax flax3r iflax-no3r iflax
+METHODS ?= $(if $(filter folder,$(TESTS)),lama-fd lama ploi flax iflax,lama ploi flax flax3r iflax-no3r iflax)
 RULE_METHODS := $(RULES:%=iflax-%)
 method_scorer = $(firstword $(METHOD_$(1)))
 method_args = $(wordlist 2,99,$(METHOD_$(1)))

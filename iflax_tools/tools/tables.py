@@ -9,7 +9,7 @@ from ..metrics import STAGES, summarize
 
 # Display names of the methods, in the paper's column order; unknown labels follow, as written.
 METHOD_NAMES = {
-    "lama": "LAMA", "ploi": "PLOI", "flax": "Flax", "flax3r": "Flax3R", "iflax-no3r": "iFlax w/o 3R",
+    "lama-fd": "FD lama-first", "lama": "LAMA", "ploi": "PLOI", "flax": "Flax", "flax3r": "Flax3R", "iflax-no3r": "iFlax w/o 3R",
     "iflax": "iFlax", "iflax-no3r-bind": "iFlax w/o 3R (binding-trained, Flax planner)",
     "iflax-bind": "iFlax (binding-trained scorer)", "iflax-10s": "iFlax (10 s-trained scorer)",
     **{f"iflax-RR{i}": f"iFlax (RR{i})" for i in range(1, 6)},
