@@ -147,3 +147,31 @@ def test_a_search_and_translator_options_of_ones_own_run_and_the_report_says_wha
     bad = run_tool("plan", "--domain", PIGEONS, TEST_DATA / "pigeons-3.pddl", "--search", "astar(nosuch())",
                    "--engine", engine)
     assert bad.returncode == exitcodes.PLANNER_ERROR and len(bad.stderr.strip().splitlines()) <= 2
+
+
+def gripper(n: int) -> str:
+    balls = " ".join(f"ball{i}" for i in range(n))
+    return (f"(define (problem gripper-costs-{n}) (:domain gripper-costs)\n"
+            f"  (:objects rooma roomb - room {balls} - ball left right - gripper)\n"
+            f"  (:init (= (total-cost) 0) (at-robby rooma) (free left) (free right) "
+            + " ".join(f"(at ball{i} rooma)" for i in range(n)) + ")\n"
+            "  (:goal (and " + " ".join(f"(at ball{i} roomb)" for i in range(n)) + "))\n"
+            "  (:metric minimize (total-cost)))\n")
+
+
+def test_a_fallback_alias_plans_what_the_first_configuration_cannot_and_the_report_says_so(tmp_path):
+    """Optimal A* with LM-cut cannot prove a 40-ball Gripper plan optimal in seconds; lama-first plans it at once."""
+    domain = TEST_DATA / "classic" / "gripper-costs" / "domain.pddl"
+    big, small = tmp_path / "big.pddl", tmp_path / "small.pddl"
+    big.write_text(gripper(40))
+    small.write_text(gripper(2))
+    out = tmp_path / "out"
+    proc = run_tool("plan", "--domain", domain, big, small, "--alias", "seq-opt-lmcut", "--fallback-alias",
+                    "lama-first", "--budget", "8", "--out-dir", out, timeout=120)
+    assert proc.returncode == 0, proc.stderr
+    first, second = (json.loads((out / f"{n}.json").read_text()) for n in ("big", "small"))
+    assert first["status"] == "solved" and first["alias"] == "lama-first" and first["valid"] is True
+    assert first["first_try"]["alias"] == "seq-opt-lmcut" and first["first_try"]["status"] == "timeout"
+    assert second["alias"] == "seq-opt-lmcut" and "first_try" not in second
+    bad = run_tool("plan", big, "--domain", domain, "--fallback-alias", "no-such-alias")
+    assert bad.returncode == exitcodes.BAD_INPUT and len(bad.stderr.strip().splitlines()) == 1
