@@ -127,12 +127,14 @@ results:
 	  --sets "$(foreach s,$(EVAL_SPECS),$(call field,1,$(s)))" --keep $(EVAL_RESULT).jsonl -o $(EVAL_RESULT).jsonl
 	tables $(EVAL_RESULT).jsonl $(PAPER_ARG) -o $(EVAL_RESULT).md
 
-# --- this machine's speed against the paper's: full-problem LAMA on the published easy sets with SPEED_SCALE x the
-# budgets (so every problem is solved), its mean time against the paper's LAMA WPT there; prints the budget scale.
+# --- the machine factor (make calibrate, or speed-ratio): plain Fast Downward lama-first (lama-fd; our grounder's
+# lama beside it) on the published easy sets with SPEED_SCALE x the budgets (so every problem is solved), its mean
+# time against the paper's LAMA WPT there; prints the factor, the BUDGET_SCALE of a run on the paper's footing.
 SPEED_SETS ?= $(PUB_SPEED_SETS)
 SPEED_SCALE ?= 10
+calibrate: speed-ratio
 speed-ratio:
-	@$(MAKE) --no-print-directory eval-reports EVAL=$(RUNS)/$(DOMAIN)-speed EVAL_SETS="$(SPEED_SETS)" METHODS=lama \
+	@$(MAKE) --no-print-directory eval-reports EVAL=$(RUNS)/$(DOMAIN)-speed EVAL_SETS="$(SPEED_SETS)" METHODS="lama-fd lama" \
 	  BUDGET_SCALE=$(SPEED_SCALE)
 	@mkdir -p $(RESULTS)
 	collect-results $(RUNS)/$(DOMAIN)-speed/reports -o $(RESULTS)/$(DOMAIN)-speed.jsonl

@@ -43,10 +43,10 @@ METHOD_iflax-bind := bind --method iflax
 R3_SETS := valtest
 R3_FILES_valtest = $(sort $(wildcard $(DATA)/valtest/*.pddl))
 R3_BUDGET_valtest := 30
-# dr was measured before the rules file named road and air-link as neighbours (so without a widened patch, as
-# --sketch-margin 0 is now); dr-road widens Repair's patch by one road or air link (iflax's margin 1).
-R3_ARGS_dr := --rule DR --sketch-margin 0
-R3_ARGS_dr-road := --rule DR
-R3_ARGS_rr2 := --rule RR2 --sketch-margin 0
+# The rows of lever `default` are RR1's, the default before DR (commit d52acdd; `rr1` now); dr-road was measured
+# with road and air-link as the rules file's neighbours (commit 33256f4), so with Repair's patch widened by one road.
+R3_ARGS_rr1 := --rule RR1
+R3_ARGS_dr := --rule DR
+R3_ARGS_rr2 := --rule RR2
 R3_ARGS_flax3r-dr := --rule DR
 R3_SCORER_flax3r-dr := offline
