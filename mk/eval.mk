@@ -54,6 +54,14 @@ METHOD_iflax-warm := bilevel --method iflax --engine warm --refute none# FD's tr
 # no refuter: iflax's sub-task engine as issue 25 found it
 METHOD_flax3r-warm := offline --method iflax --engine warm --refute none
 METHOD_iflax-blind := bilevel --method iflax --refute blind# the blind refuter beside each sub-task's search
+# iFlax with the rules infer-rules draws from the domain and 20 training problems, in place of domains/<name>/rules.json
+# (Flax3R likewise): how much of recovery the hand-written rules carry.
+INFERRED_RULES ?= $(RUNS)/$(DOMAIN)-inferred-rules.json
+METHOD_iflax-inferred := bilevel --method iflax --rules $(INFERRED_RULES)
+METHOD_flax3r-inferred := offline --method iflax --rules $(INFERRED_RULES)
+$(INFERRED_RULES): | $(TRAIN_INPUTS)
+	@mkdir -p $(@D)
+	infer-rules domains/$(DOMAIN)/domain.pddl $(wordlist 1,20,$(TRAIN_TASKS:%=$(TRAIN_DIR)/%.pddl)) -o $@
 $(foreach r,$(RULES),$(eval METHOD_iflax-$(r) := bilevel --method iflax --rule $(r)))
 METHODS ?= $(if $(filter folder,$(TESTS)),lama-fd lama ploi flax iflax,lama ploi flax flax3r iflax-no3r iflax)
 RULE_METHODS := $(RULES:%=iflax-%)
@@ -107,7 +115,8 @@ eval_score = score -m $(call model_of,$(call method_scorer,$(call r_label,$(1)))
 eval_plan3r = plan3r $(call method_args,$(call r_label,$(1))) --budget $(call scaled,$(call set_budget,$(call r_set,$(1)))) --ssp
 eval_pipeline = $(if $(filter none,$(call method_scorer,$(call r_label,$(1)))),$(call eval_plan3r,$(1)) $(2) $(call eval_input,$(1)),\
   pddl2graph $(call eval_input,$(1)) | $(call eval_score,$(1)) | $(call eval_plan3r,$(1)) $(2))
-$(EVAL)/reports/%.json: | $(foreach v,$(filter SCORER_%,$(.VARIABLES)),$($(v)))
+$(EVAL)/reports/%.json: | $(foreach v,$(filter SCORER_%,$(.VARIABLES)),$($(v))) \
+                          $(if $(filter %-inferred,$(METHODS)),$(INFERRED_RULES))
 	@mkdir -p $(@D)
 	@rc=0; start=$$(date +%s.%N); { $(call eval_pipeline,$*,--report $@ --clock-start $$start) > /dev/null; } \
 	  2> $(@:.json=.log) || rc=$$?; $(batch_ok) || { cat $(@:.json=.log) >&2; exit $$rc; }

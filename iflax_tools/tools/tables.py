@@ -16,6 +16,7 @@ METHOD_NAMES = {
     "iflax-zeroshot": "iFlax (MazeNamo model, zero-shot)", "iflax-untrained": "iFlax (untrained model)",
     "iflax-trained": "iFlax (containers model, bilevel)",
     "iflax-warm": "iFlax, FD's translator, no refuter",
+    "iflax-inferred": "iFlax, inferred rules", "flax3r-inferred": "Flax3R, inferred rules",
     "iflax-bind-warm": "iFlax (binding-trained), FD's translator, no refuter",
 }
 
