@@ -1,5 +1,5 @@
 # iflax-tools: install, test, bench and demo here; the experiments, by job, in mk/ (every recipe a tool call
-# that writes a file, so every intermediate artifact can be opened; see README "The training loop"):
+# that writes a file, so every intermediate artifact can be opened; see docs/training.md):
 #   mk/data.mk    training, validation and test sets          make data
 #   mk/learn.mk   a scorer from a folder of problems          make learn DOMAIN=<name> TRAIN_DIR=<folder>
 #   mk/loop.mk    the bilevel loop and the offline baseline   make epoch, make train, make offline, make ship
@@ -73,7 +73,7 @@ bench-ground: install
 	$(PY) bench/bench_ground.py $(GROUND_ARGS) > bench/results/ground.md.tmp && mv bench/results/ground.md.tmp bench/results/ground.md
 	cat bench/results/ground.md
 
-# Issue 25: our grounder on the nested sub-tasks of one problem, the fixpoint continued against found from scratch.
+# Our grounder on the nested sub-tasks of one problem, the fixpoint continued against found from scratch.
 bench-incremental: install
 	mkdir -p bench/results
 	$(PY) bench/bench_incremental.py $(INCREMENTAL_ARGS) > bench/results/incremental.md.tmp && mv bench/results/incremental.md.tmp bench/results/incremental.md
@@ -103,7 +103,7 @@ TIME_SCALE ?= 1
 BUDGET_SCALE ?= 1
 scaled = $$(awk 'BEGIN{print $(1) * $(BUDGET_SCALE)}')
 # CLUSTER=ADDRESS (default $IFLAX_CLUSTER): every batch goes to the stream tools' --cluster (one Ray task per
-# problem; `local` = a Ray instance here with JOBS CPUs); see README "On a cluster".
+# problem; `local` = a Ray instance here with JOBS CPUs); see docs/tools.md, "On a cluster".
 CLUSTER ?= $(IFLAX_CLUSTER)
 CLUSTER_ARG = $(if $(CLUSTER),--cluster $(CLUSTER))
 DATA ?= data/$(DOMAIN)

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Incremental grounding against grounding from scratch, on the nested sub-tasks of one problem (a benchmark, not a
-test; issue 25).
+test).
 
 Per problem of the grounding bench's sets (bench_ground.SETS; its shipped scorer): two chains of nested
 sub-tasks, as one process plans them:
@@ -91,7 +91,7 @@ def fmt(x, digits=3):
 
 
 def report(rows: list) -> str:
-    out = ["# Incremental grounding against grounding from scratch (issue 25)", "",
+    out = ["# Incremental grounding against grounding from scratch ", "",
            "Our grounder (relaxed fixpoint, SAS task) on the nested sub-tasks of one problem, in one process, the two "
            "alternating first per sub-task; seconds are medians. *Later*: the sub-tasks after a chain's first, "
            "where the continued fixpoint is not empty (what expansion grounds after a step without a plan). "

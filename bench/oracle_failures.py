@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""What the tasks that every scorer fails would cost with the right objects (a diagnostic, not a test; issue 24).
+"""What the tasks that every scorer fails would cost with the right objects (a diagnostic, not a test).
 
 Per problem: the full problem planned by lama-first (our grounder, up to --full-limit seconds); then the sub-task of
 that plan's objects (and the goal's), and of the objects the plan needs (`label --needed`'s shrinking); and, for each

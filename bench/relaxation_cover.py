@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Which relaxation's path holds a plan on a MazeNamo problem, widened or not (a diagnostic, not a test; issue 24).
+"""Which relaxation's path holds a plan on a MazeNamo problem, widened or not (a diagnostic, not a test).
 
 Per problem: the objects a full-problem lama-first plan needs (`label --needed`'s shrinking), then for each
 relaxation of the rules file the relaxed plan's objects, closed (Comp(goal ∪ path)) and widened by 0, 1 and 2

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Whether Restart's start set holds a plan, widened or not (a MazeNamo diagnostic, not a test; issue 24, item 3).
+"""Whether Restart's start set holds a plan, widened or not (a MazeNamo diagnostic, not a test).
 
 Per problem: a full-problem lama-first plan and the objects it needs (`label --needed`'s shrinking); the relaxed
 plan's objects Õ (the domain's default relaxation, RR1 for MazeNamo); and three start sets, each planned alone:

@@ -6,7 +6,7 @@ heading and the goal ``(rAt r p_g)`` is another random empty cell. Positions are
 (row 0 at the top), obstacles ``o{index+1}`` after their cell, the robot ``r``.
 
 The probabilities reproduce the published 8x8 easy set's make-up; the published 10x10 training set
-holds more boxes and fewer walls (see docs/results.md, "What the published levels mean").
+holds more boxes and fewer walls (see docs/experiments.md, "What the published levels mean on this machine").
 """
 
 from __future__ import annotations

@@ -43,8 +43,8 @@ METHODS = {
     "flax": Method("flax", "expansion for B/6, then one relaxation repair (+ complementary rules), "
                            "then expansion from the repaired set for the rest of the budget", True, "flax", 1 / 6),
     # T1 = B/6 with the relaxed plan from t = 0, Repair's patch widened by one neighbour step, and the blind
-    # refuter once a call has searched half a second: chosen on validation (docs/results.md, "Recovery that
-    # recovers", "Room beside the relaxed path" and "A refuter that waits half a second").
+    # refuter once a call has searched half a second: chosen on validation (docs/experiments.md, "Recovery
+    # levers", "Room beside the relaxed path: Repair's patch widened" and "Refuters").
     "iflax": Method("iflax", "expansion for T1 = B/6 while the relaxed plan is made beside it, then parallel "
                              "Repair/Restart/Rollback for T2", True, "3r", 1 / 6, early_relax=True, sketch_margin=1,
                     refute="blind-0.5s"),

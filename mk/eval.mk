@@ -51,7 +51,7 @@ METHOD_flax3r := offline --method iflax
 METHOD_iflax-no3r := bilevel --method ploi
 METHOD_iflax := bilevel --method iflax
 METHOD_iflax-warm := bilevel --method iflax --engine warm --refute none# FD's translator in place of our grounder and
-# no refuter: iflax's sub-task engine as issue 25 found it
+# no refuter: iflax's sub-task engine before our grounder and the refuter
 METHOD_flax3r-warm := offline --method iflax --engine warm --refute none
 METHOD_iflax-blind := bilevel --method iflax --refute blind# the blind refuter beside each sub-task's search
 # iFlax with the rules infer-rules draws from the domain and 20 training problems, in place of domains/<name>/rules.json

@@ -113,7 +113,7 @@ endif
 # Reports: R3_DIR/reports/<set>/<lever>[@sN]/<task>.json; a rerun plans only the problems without a report.
 # The table (FR, WPT, OSR, SSP, stuck tasks, rescues, branch wins, the wait for the relaxed plan) goes to
 # R3_RESULT.md. Validation problems only, never a test split; a set's budget is one at which the shipped
-# scorers fail 15-40 % of it (docs/results.md, "Recovery levers").
+# scorers fail 15-40 % of it (docs/experiments.md, "Recovery levers").
 R3_SETS ?= val12 pubval10
 R3_FILES_val12 = $(sort $(wildcard $(DATA)/val12/*.pddl))# 24 generated 12x12 mazes, seed 300
 R3_BUDGET_val12 ?= 5
@@ -148,7 +148,7 @@ R3_SCORER_flax3r-default := offline
 # The relaxed plan's objects widened by N neighbour steps (--sketch-margin N; iflax's default is now 1, in Repair's
 # patch only): repair-margin1 is that default, margin0 the setting before it. (margin1 and margin2, which widened
 # Restart's base too, were measured at commits aa805d7 and e68444e, where --sketch-margin did that; repair-margin1
-# at 33c564c as --margin-for repair, since folded into --sketch-margin; docs/results.md.)
+# at 33c564c as --margin-for repair, since folded into --sketch-margin; docs/experiments.md.)
 R3_ARGS_repair-margin1 := --sketch-margin 1
 R3_ARGS_flax3r-repair-margin1 := --sketch-margin 1
 R3_SCORER_flax3r-repair-margin1 := offline
@@ -167,7 +167,7 @@ R3_MODEL_b1 ?= data/models/$(DOMAIN)-bind.npz
 R3_ARGS_bind :=
 R3_SCORER_bind := bind
 
-# The planner engine, the refuter and expansion's parallel steps (issue 25), each on two cores and pinned to one
+# The planner engine, the refuter and expansion's parallel steps, each on two cores and pinned to one
 # (R3_CPUS_<lever>: a taskset CPU list): warm = FD's translator, ground = our grounder (the default), blind = the
 # blind refuter beside each call, x2 = two thresholds at once.
 R3_ARGS_warm := --engine warm
@@ -184,7 +184,7 @@ R3_ARGS_flax3r-blind-05 := --refute blind-0.5s
 R3_SCORER_flax3r-blind-05 := offline
 $(foreach l,warm ground ground-x2 ground-blind ground-blind-x2,$(eval R3_ARGS_$(l)-1core := $(R3_ARGS_$(l)))$(eval R3_CPUS_$(l)-1core := 0))
 
-# --- training levers (issue 24, item 2), each measured with `make levers-3r R3_LEVERS=<lever>`: TL_EPOCHS bilevel
+# --- training levers, each measured with `make levers-3r R3_LEVERS=<lever>`: TL_EPOCHS bilevel
 # rounds from the shipped offline scorer of the same seed (the Flax3R scorer, so a lever's gain over
 # `flax3r-default` is the bilevel rounds' own), at the binding budget TL_BUDGET; each TL_ARGS_<lever> changes one
 # setting of `ft`. `make train-levers` trains every TL_LEVERS x TL_SEEDS run (each a resumable `make train`).

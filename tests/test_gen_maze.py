@@ -27,7 +27,7 @@ def easy_set(tmp_path_factory):
 
 def test_same_seed_same_files_whatever_the_jobs(easy_set, tmp_path):
     # Levels come from measured planner time, so under a loaded machine a draw near a band edge may change level
-    # between runs (docs/results.md); `--level any` keeps every solvable draw, which depends on the seed alone.
+    # between runs (docs/experiments.md); `--level any` keeps every solvable draw, which depends on the seed alone.
     files = sorted(p.name for p in easy_set.glob("*.pddl"))
     assert files == [f"mazenamo_problem_{i}.pddl" for i in range(5)]
     sets = []

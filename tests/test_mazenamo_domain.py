@@ -1,4 +1,4 @@
-"""domains/mazenamo/domain.pddl: the issue's vocabulary and its rules (two-way VAL compatibility with the
+"""domains/mazenamo/domain.pddl: the published vocabulary and its rules (two-way VAL compatibility with the
 published domain: test_published_domains.py)."""
 
 from conftest import published_domain, requires_shared

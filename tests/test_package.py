@@ -9,6 +9,8 @@ import zipfile
 
 import pytest
 
+import iflax_tools
+
 from conftest import ROOT
 
 PIPELINE = "pddl2graph p.pddl | score | plan3r --budget 30 > plan.txt && validate p.pddl plan.txt"
@@ -48,8 +50,9 @@ def test_the_wheel_carries_domains_models_and_generators_inside_the_package(inst
     names = zipfile.ZipFile(installed[2]).namelist()
     assert "iflax_tools/domains/mazenamo/domain.pddl" in names and "iflax_tools/models/mazenamo.npz" in names
     assert "iflax_tools/generators/common.py" in names
-    assert {n.split("/")[0] for n in names} <= {"iflax_tools", "iflax_tools-0.1.0.dist-info"}  # no top-level name
-    metadata = zipfile.ZipFile(installed[2]).read("iflax_tools-0.1.0.dist-info/METADATA").decode()
+    info = f"iflax_tools-{iflax_tools.__version__}.dist-info"  # the version CHANGELOG.md names last
+    assert {n.split("/")[0] for n in names} <= {"iflax_tools", info}  # no top-level name
+    metadata = zipfile.ZipFile(installed[2]).read(f"{info}/METADATA").decode()
     requires = [line for line in metadata.splitlines() if line.startswith("Requires-Dist:")]
     assert all("extra ==" in line for line in requires if line.split()[1].startswith(("torch", "ray")))
 

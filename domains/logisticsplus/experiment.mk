@@ -30,16 +30,17 @@ LEVERS_ALL := shipped base pub pub-k8 pub-k16
 # The published test split (make eval, TESTS=published): NAME:BUDGET, the paper's budget.
 PUB_TEST_SETS := test:30
 PUB_RULES_SET := test
-# The shipped scorers (make train / make offline with these): the published training split; see docs/results.md.
+# The shipped scorers (make train / make offline with these): the published training split; see docs/training.md.
 SHIP_ARGS := TRAIN_SET=train
-# The scorer trained with a binding planner (issue 24's regime; docs/results.md, "SokoMindPlus and LogisticsPlus
+# The scorer trained with a binding planner (docs/experiments.md, "SokoMindPlus and LogisticsPlus
 # in the binding regime"): 1 s per training task (where 28 of 30 training tasks reached 3R with the shipped
 # scorer), T1 = B/6, the relaxed plan from t = 0, the last epoch; seed 0. Trained with
 #   make -j2 train TRAIN_SET=train RUN=runs/logisticsplus-bilevel-bind TRAIN_BUDGET=1
 SCORER_bind := data/models/logisticsplus-bind.npz
 METHOD_iflax-bind := bind --method iflax
-# Recovery levers on validation (make levers-3r): 16 test-preset problems of another seed than the test sets'
-# (gen-logistics --preset test --level any --count 16 --seed 300 --no-check), at the test budget.
+# Recovery levers on validation (make levers-3r): test-preset problems of another seed than the test sets'
+# (gen-logistics --preset test --level any --count 16 --seed 300 --no-check), at the test budget; the 4 of 16 that
+# full-problem lama-first proved unsolvable (plan --budget 300) are removed (the manifest names them).
 R3_SETS := valtest
 R3_FILES_valtest = $(sort $(wildcard $(DATA)/valtest/*.pddl))
 R3_BUDGET_valtest := 30

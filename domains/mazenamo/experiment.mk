@@ -71,7 +71,7 @@ LEVER_TRAIN_k16-s1 = $(TRAIN_ARGS) --epochs 300 --seed 1
 LEVER_NET_k16-s2 := h16-k16-s2
 LEVER_TRAIN_k16-s2 = $(TRAIN_ARGS) --epochs 300 --seed 2
 # The shipped scorers (make train / make offline with these): the defaults (our generated 8x8 training set,
-# positive weight 10) with K = 16 message-passing rounds; see docs/results.md "Scorer levers".
+# positive weight 10) with K = 16 message-passing rounds; see docs/experiments.md, "Scorer levers".
 SHIP_ARGS := INIT_ARGS="--steps 16"
 # The published test splits (make eval, TESTS=published): NAME:BUDGET, the paper's budgets, size by size (the
 # tables' order); the relaxation-rule ablation on 15x15 expert, as the paper's.
@@ -81,7 +81,7 @@ PUB_RULES_SET := 15x15_expert
 # make speed-ratio: the easy sets on which the paper's LAMA solves everything (its WPT is then its mean time).
 PUB_SPEED_SETS := 10x10_easy 12x12_easy
 # The shipped scorer data/models/mazenamo.npz (seed N: -sN) is the one trained with a binding planner
-# (docs/results.md, "A training regime in which the planner binds"): 1 s per task, T1 = B/6, the relaxed plan from
+# (docs/experiments.md, "The binding regime"): 1 s per task, T1 = B/6, the relaxed plan from
 # t = 0, epoch 20, trained with  make -j2 train RUN=runs/mazenamo-bilevel-b1 EPOCHS=20 TRAIN_BUDGET=1
 # INIT_ARGS="--steps 16". `bind` names it for the levers (mk/levers.mk).
 SCORER_bind := data/models/mazenamo.npz
@@ -101,8 +101,8 @@ TL_ARGS_ft-pub10 = $(TL_ARGS_ft) TRAIN_SET=10x10_train OFFLINE=$(RUNS)/mazenamo-
 #   INIT_ARGS="--steps 16" TRAIN_PLAN_ARGS="--method flax"   (from runs/mazenamo-bilevel-b1's init.npz; epoch 20)
 SCORER_bind-flax := data/models/mazenamo-bind-flax.npz
 METHOD_iflax-no3r-bind := bind-flax --method flax
-# Beside the paper's iFlax and iFlax w/o 3R in the tables: the binding-trained scorers (iflax-no3r-bind: issue 24's
-# pair "Flax vs iFlax w/o 3R", the Flax planner with a scorer trained with the Flax planner, docs/results.md).
+# Beside the paper's iFlax and iFlax w/o 3R in the tables: the binding-trained scorers (iflax-no3r-bind: the
+# pair "Flax vs iFlax w/o 3R", the Flax planner with a scorer trained with the Flax planner, docs/experiments.md).
 PAPER_AS := iflax-no3r-bind=iflax-no3r
 # iflax as it was before the recovery levers (T1 = B/2, the relaxed plan only once expansion is stuck).
 METHOD_iflax-before := bilevel --method iflax --t1-share 0.5 --no-early-relax

@@ -27,11 +27,19 @@ LEVERS_ALL := shipped base pub pub-k8 pub-k16
 # The published test splits (make eval, TESTS=published): NAME:BUDGET, the paper's budgets.
 PUB_TEST_SETS := test_15x15:10 test_18x18:40 test_20x20:60
 PUB_RULES_SET := test_20x20
-# The shipped scorers (make train / make offline with these): the published split, K = 8; see docs/results.md.
+# The shipped scorers (make train / make offline with these): the published split, K = 8; see docs/training.md.
 SHIP_ARGS := TRAIN_SET=train INIT_ARGS="--steps 8"
-# The scorer trained with a binding planner (issue 24's regime; docs/results.md, "SokoMindPlus and LogisticsPlus
+# The scorer trained with a binding planner (docs/experiments.md, "SokoMindPlus and LogisticsPlus
 # in the binding regime"): 2 s per training task (where 18 of 30 training tasks reached 3R with the shipped
 # scorer), T1 = B/6, the relaxed plan from t = 0, the last epoch; seed 0. Trained with
 #   make -j2 train TRAIN_SET=train INIT_ARGS="--steps 8" RUN=runs/sokomindplus-bilevel-bind TRAIN_BUDGET=2
 SCORER_bind := data/models/sokomindplus-bind.npz
 METHOD_iflax-bind := bind --method iflax
+# Recovery levers on validation (make levers-3r): 16 generated 15x15 problems of another seed than the test sets'
+# (gen-soko --size 15 --level any --count 16 --seed 300: each one planned, so solvable), at the 15x15 budget.
+R3_SETS := val15
+R3_FILES_val15 = $(sort $(wildcard $(DATA)/val15/*.pddl))
+R3_BUDGET_val15 := 10
+R3_ARGS_dr := --rule DR
+R3_ARGS_flax3r-dr := --rule DR
+R3_SCORER_flax3r-dr := offline

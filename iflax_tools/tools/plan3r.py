@@ -28,7 +28,7 @@ problem, 12 when no stage found one, 11 when the full problem was proved unsolva
 e.g. `pddl2graph *.pddl | score | plan3r --out-dir DIR`): each problem is planned with its own budget and
 written to DIR/<stem>.plan (when solved) and DIR/<stem>.json (its report); a problem whose report exists is
 skipped, so a rerun resumes; exit 0 when every problem is solved, else 12 (or the first input error's code).
-With --cluster ADDRESS each problem of a stream is one task on a Ray cluster (see README, "On a cluster").
+With --cluster ADDRESS each problem of a stream is one task on a Ray cluster (see docs/tools.md, "On a cluster").
 Methods: {METHOD_HELP}. Budgets: T1 = share x B (iflax 1/6, flax 1/6, ploi 1), T2 = B - T1.""")
 @domain_option
 @click.argument("records", type=click.Path(allow_dash=True), default="-")
