@@ -1,4 +1,5 @@
-"""The README is a short manual in the present tense: no work diary, and short enough to read."""
+"""The README is a short manual in the present tense: no work diary, short enough to read, and its results are the
+results files' own numbers."""
 
 import re
 
@@ -15,3 +16,19 @@ def test_the_readme_keeps_no_diary():
 
 def test_the_readme_is_at_most_250_lines():
     assert len(README.splitlines()) <= 250, f"the README has {len(README.splitlines())} lines"
+
+
+def test_every_number_of_the_results_summary_is_in_the_files_it_names():
+    """Each block of the README's results section (a paragraph or table, from one bold heading to the next) names
+    the results/*.md files it comes from; each of its decimal numbers must be in one of them or in the paper's rows."""
+    section = README[README.index("## Results"):README.index("## Where to read more")]
+    paper = (ROOT / "data" / "paper" / "results.jsonl").read_text()
+    checked = 0
+    for block in re.split(r"\n(?=\*\*)", section):
+        files = re.findall(r"`(results/[\w.-]+\.md)`", block)
+        text = "".join((ROOT / f).read_text() for f in files)
+        numbers = re.findall(r"(?<![\w.])\d+\.\d+(?![\w.])", block)
+        missing = [n for n in numbers if n not in text and n not in paper]
+        assert not missing, f"README numbers not in {files or 'any named results file'}: {missing}"
+        checked += len(numbers)
+    assert checked >= 50

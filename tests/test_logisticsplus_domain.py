@@ -50,12 +50,12 @@ def _rules():
 
 
 @requires_shared
-def test_default_relaxation_unlocks_every_hub():
+def test_rr1_unlocks_every_hub():
     from iflax_tools.rules import relax
 
     task = load_task(published_problems("difficultlogistics/train")[10])
     assert any(a[0] == "locked" for a in task.init)
-    relaxed = relax(task, _rules())
+    relaxed = relax(task, _rules(), "RR1")
     assert relaxed.init == frozenset(a for a in task.init if a[0] != "locked")
     text = relaxed.to_pddl()
     res = plan(OURS, text, 30)
@@ -106,3 +106,22 @@ def test_second_relaxation_sets_a_goal_package_on_a_dropped_one_on_the_ground():
     text = relaxed.to_pddl()
     res = plan(OURS, text, 30)
     assert res.solved and validate(OURS, text, res.plan).valid
+
+
+@requires_shared
+def test_the_default_relaxation_reads_a_relaxed_plan_off_the_delete_relaxation():
+    """DR: no steps, so the relaxed task is the task; its relaxed plan's objects come with no planner call and,
+    closed under Comp with the goal's, hold the locked hubs and the key packages that open them."""
+    from iflax_tools.expansion import Context
+    from iflax_tools.pipeline import relaxed_plan_objects, sketch_set
+    from iflax_tools.rules import relax
+
+    task = load_task(published_problems("difficultlogistics/train")[10])
+    rules = _rules()
+    assert rules.default_relaxation == "DR" and relax(task, rules).init == task.init
+    calls = []
+    sketch = relaxed_plan_objects(Context(task, {}, rules, on_call=calls.append), None, float("inf"))
+    assert sketch and [c.message.split(":")[0] for c in calls] == ["delete-relaxed"]
+    base = sketch_set(task, rules, sketch)
+    assert {a[1] for a in task.init if a[0] in ("locked", "key-package")} <= base and task.goal_objects() <= base
+    assert len(base) < len(task.objects)
