@@ -344,3 +344,21 @@ def test_refute_blind_runs_beside_each_call_and_the_report_says_so(tmp_path):
     proc, info = plan3r(rec, "--budget", "20", "--refute", "blind", "--expansion-jobs", "2", tmp_path=tmp_path)
     assert_valid(info, proc)
     assert info["refute"] == "blind" and info["expansion_jobs"] == 2
+
+
+def test_a_relaxation_that_loses_the_goal_fails_its_branches_and_rollback_still_plans(tmp_path):
+    """A rules file (inferred or written) whose relaxation removes every cell but the goal's has no relaxed plan:
+    Repair and Restart give up, Rollback goes on and the run still returns a valid plan."""
+    rules = json.loads((ROOT / "domains" / "mazenamo" / "rules.json").read_text())
+    rules["relaxations"] = {"LOSE": {"description": "remove every non-goal cell",
+                                     "steps": [{"op": "remove", "select": {"type": "pos", "goal": False}}]}}
+    rules["default_relaxation"] = "LOSE"
+    given = tmp_path / "lose.json"
+    given.write_text(json.dumps(rules))
+    rec = tmp_path / "rec.json"
+    uniform_record(MAZE, 0.5, rec)
+    proc, info = plan3r(rec, "--budget", "30", "--t1", "0.01", "--rules", given, tmp_path=tmp_path)
+    assert_valid(info, proc)
+    assert info["branches"]["relax"]["status"] == "no relaxed plan"
+    assert info["branches"]["repair"]["status"] == info["branches"]["restart"]["status"] == "no relaxed plan"
+    assert info["stage"] == "rollback"
