@@ -106,3 +106,6 @@ METHOD_iflax-no3r-bind := bind-flax --method flax
 PAPER_AS := iflax-no3r-bind=iflax-no3r
 # iflax as it was before the recovery levers (T1 = B/2, the relaxed plan only once expansion is stuck).
 METHOD_iflax-before := bilevel --method iflax --t1-share 0.5 --no-early-relax
+# The headline table (make eval): Flax3R and iFlax with the three scorer seeds, the other methods with seed 0.
+EVAL_SEEDS_flax3r := 0 1 2
+EVAL_SEEDS_iflax := 0 1 2
