@@ -18,9 +18,12 @@ import time
 from collections import defaultdict, deque
 from dataclasses import dataclass, field
 from functools import lru_cache
+from itertools import product
 
 REACHABLE, UNREACHABLE = True, False
 _CHECK_EVERY = 512  # facts between deadline checks
+NOT = "!"  # the prefix of a negated fluent's facts (`relaxed_plan`'s compilation of negative preconditions)
+NEGATED_FACTS_MAX = 200_000  # negated facts a task may need (objects ** arity per predicate) for that compilation
 
 
 @dataclass(frozen=True)
@@ -42,6 +45,7 @@ class RelaxedDomain:
     constants: dict  # name -> type
     triggers: dict  # predicate -> [_Trigger]: the schemas a new fact of that predicate may enable
     closed: bool  # every parameter of every schema appears in one of its preconditions
+    negated: tuple = ()  # (predicate, arity) of the fluents whose negations are compiled in (`negations=True`)
 
 
 class _Unsupported(Exception):
@@ -91,16 +95,48 @@ def _adds(effect) -> list:
     return [tuple(effect)]
 
 
-def _schema(entry: list) -> Schema:
+def _negative_conjuncts(condition) -> list:
+    """Return the atoms a condition requires false (its top-level conjunction's negated atoms)."""
+    if not condition:
+        return []
+    if condition[0] == "and":
+        return [a for part in condition[1:] for a in _negative_conjuncts(part)]
+    if condition[0] == "not" and isinstance(condition[1], list) and condition[1] and condition[1][0] != "=":
+        return [tuple(condition[1])]
+    return []
+
+
+def _dels(effect) -> list:
+    if not effect:
+        return []
+    head = effect[0]
+    if head == "and":
+        return [a for part in effect[1:] for a in _dels(part)]
+    if head == "not":
+        return [tuple(effect[1])]
+    if head == "when":
+        return _dels(effect[2])
+    return []
+
+
+def _schema(entry: list, negated: set = frozenset()) -> Schema:
+    """Return an action's schema; with ``negated`` (fluent predicates), its negative preconditions on them become
+    NOT-prefixed preconditions and its deletes of them NOT-prefixed adds."""
     fields = dict(zip(entry[2::2], entry[3::2]))
     params = tuple(_typed_list(fields.get(":parameters", [])))
-    return Schema(entry[1], params, tuple(positive_conjuncts(fields.get(":precondition"))),
-                  tuple(_adds(fields.get(":effect"))))
+    pre, adds = positive_conjuncts(fields.get(":precondition")), _adds(fields.get(":effect"))
+    if negated:
+        pre += [(NOT + a[0],) + a[1:] for a in _negative_conjuncts(fields.get(":precondition")) if a[0] in negated]
+        adds += [(NOT + a[0],) + a[1:] for a in _dels(fields.get(":effect")) if a[0] in negated]
+    return Schema(entry[1], params, tuple(pre), tuple(adds))
 
 
-def relaxed_domain(domain_lists: list) -> RelaxedDomain | None:
-    """Return the relaxation of a parsed domain (the translator's nested lists), or None when unsupported."""
-    parents, constants, schemas = {}, {}, []
+def relaxed_domain(domain_lists: list, negations: bool = False) -> RelaxedDomain | None:
+    """Return the relaxation of a parsed domain (the translator's nested lists), or None when unsupported. With
+    ``negations``, a negative precondition on a fluent counts (as a NOT-prefixed fact, true where the init lacks the
+    atom and added by every action that deletes it) instead of being dropped: still an over-approximation, so a
+    relaxed plan then goes through what undoes a lock rather than past it."""
+    parents, constants, entries = {}, {}, []
     try:
         for entry in domain_lists[2:]:
             if entry[0] == ":types":
@@ -108,9 +144,16 @@ def relaxed_domain(domain_lists: list) -> RelaxedDomain | None:
             elif entry[0] == ":constants":
                 constants.update(_typed_list(entry[1:]))
             elif entry[0] == ":action":
-                schemas.append(_schema(entry))
+                entries.append(entry)
             elif entry[0] == ":derived":
                 raise _Unsupported("derived predicates")
+        fields = [dict(zip(entry[2::2], entry[3::2])) for entry in entries]
+        negated = {}
+        if negations:
+            fluents = {a[0] for f in fields for a in _adds(f.get(":effect")) + _dels(f.get(":effect"))}
+            negated = {a[0]: len(a) - 1 for f in fields for a in _negative_conjuncts(f.get(":precondition"))
+                       if a[0] in fluents}
+        schemas = [_schema(entry, set(negated)) for entry in entries]
     except (_Unsupported, StopIteration, IndexError, TypeError):
         return None
     supertypes = {}
@@ -125,7 +168,7 @@ def relaxed_domain(domain_lists: list) -> RelaxedDomain | None:
         for trigger in _triggers(schema, index):
             triggers[trigger.first[0]].append(trigger)
     closed = all({v for v, _ in s.params} <= {t for atom in s.pre for t in atom[1:]} for s in schemas)
-    return RelaxedDomain(tuple(schemas), supertypes, constants, dict(triggers), closed)
+    return RelaxedDomain(tuple(schemas), supertypes, constants, dict(triggers), closed, tuple(sorted(negated.items())))
 
 
 @lru_cache(maxsize=32)
@@ -136,8 +179,8 @@ def _parsed(path: str, mtime: float) -> list:
 
 
 @lru_cache(maxsize=32)
-def _relaxed(path: str, mtime: float) -> RelaxedDomain | None:
-    return relaxed_domain(_parsed(path, mtime))
+def _relaxed(path: str, mtime: float, negations: bool = False) -> RelaxedDomain | None:
+    return relaxed_domain(_parsed(path, mtime), negations)
 
 
 def parsed_domain(domain_path: str) -> list:
@@ -146,10 +189,11 @@ def parsed_domain(domain_path: str) -> list:
     return _parsed(path, os.path.getmtime(path))
 
 
-def domain_relaxation(domain_path: str) -> RelaxedDomain | None:
-    """Return the relaxation of a domain file (parsed once per process), or None when unsupported."""
+def domain_relaxation(domain_path: str, negations: bool = False) -> RelaxedDomain | None:
+    """Return the relaxation of a domain file (parsed once per process; ``negations``: see `relaxed_domain`), or
+    None when unsupported."""
     path = os.path.abspath(domain_path)
-    return _relaxed(path, os.path.getmtime(path))
+    return _relaxed(path, os.path.getmtime(path), negations)
 
 
 def goal_reachable(task, deadline: float | None = None) -> bool | None:
@@ -167,10 +211,13 @@ def relaxed_plan(task, deadline: float | None = None) -> tuple:
     first achiever; verdict is REACHABLE with the plan, UNREACHABLE with none, or None (no plan) when the domain is
     unsupported or the deadline (time.monotonic) came first. No grounding, no search: milliseconds where a planner
     call on the same task grounds it whole."""
-    domain = domain_relaxation(task.domain.path)
+    domain = domain_relaxation(task.domain.path, negations=True)
+    if domain is not None and sum(len(task.objects) ** k for _, k in domain.negated) > NEGATED_FACTS_MAX:
+        domain = domain_relaxation(task.domain.path)  # too many negated facts: negative preconditions dropped
     if domain is None:
         return None, []
     objects, init = _lowered(task, domain)
+    init = init | _negated_init(domain, objects, init)
     supports: dict = {}
     verdict = _spread(task, domain, deadline, True, _Fixpoint(domain, {}, set()), objects, init, supports)[0]
     if verdict is not REACHABLE:
@@ -238,6 +285,17 @@ def explore(task, deadline: float | None = None, previous: Explored | None = Non
         state = _Fixpoint(domain, {}, set())
     reached = _spread(task, domain, deadline, False, state, objects, init)[0]
     return None if reached is None else Explored(reached, state.facts, state.actions, state, continued)
+
+
+def _negated_init(domain: RelaxedDomain, objects: dict, init: set) -> set:
+    """Return the NOT-prefixed facts that hold initially: each negated fluent's atoms over the objects that the init
+    lacks."""
+    out = set()
+    for pred, arity in domain.negated:
+        for args in product(objects, repeat=arity):
+            if (pred, *args) not in init:
+                out.add((NOT + pred, *args))
+    return out
 
 
 def _continues(state: _Fixpoint, domain: RelaxedDomain, objects: dict, init: set) -> bool:

@@ -3,7 +3,7 @@ difficultlogistics: test_published_domains.py)."""
 
 import re
 
-from conftest import published_domain, published_problems, requires_shared
+from conftest import ROOT, published_domain, published_problems, requires_shared
 from iflax_tools.pddl_task import DOMAINS_DIR, load_domain, load_task
 from iflax_tools.planner import plan
 from iflax_tools.validator import validate
@@ -125,3 +125,19 @@ def test_the_default_relaxation_reads_a_relaxed_plan_off_the_delete_relaxation()
     base = sketch_set(task, rules, sketch)
     assert {a[1] for a in task.init if a[0] in ("locked", "key-package")} <= base and task.goal_objects() <= base
     assert len(base) < len(task.objects)
+
+
+def test_the_delete_relaxed_plan_goes_through_the_lock_it_needs():
+    """A validation problem whose goal lies behind a locked hub: the relaxed plan reads `(not (locked ?to))` as a
+    fact that only activate-switch adds, so it fetches the key (from another city, by plane), and Restart's base
+    holds those objects; with negative preconditions dropped, it drove straight through the lock."""
+    from iflax_tools import reachability
+    from iflax_tools.pipeline import sketch_set
+
+    task = load_task(ROOT / "data" / "logisticsplus" / "valtest" / "difficultlogistics_problem_15.pddl")
+    verdict, actions = reachability.relaxed_plan(task)
+    assert verdict is reachability.REACHABLE
+    assert ("activate-switch", ("pkg2_1", "truck1_1", "l1_9", "l1_6")) in actions
+    objects = {a for _, args in actions for a in args}
+    assert {"pkg2_1", "plane2", "l2_7", "l1_5"} <= sketch_set(task, _rules(), objects)
+    assert reachability.domain_relaxation(task.domain.path, negations=True).negated == (("locked", 1),)

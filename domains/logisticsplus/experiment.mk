@@ -51,3 +51,6 @@ R3_ARGS_dr := --rule DR
 R3_ARGS_rr2 := --rule RR2
 R3_ARGS_flax3r-dr := --rule DR
 R3_SCORER_flax3r-dr := offline
+# dr-not: DR once the delete relaxation reads negative preconditions on fluents (a locked hub is passed only after
+# activate-switch), the same options as dr.
+R3_ARGS_dr-not := --rule DR
