@@ -183,10 +183,19 @@ def rules_for(task: Task, settings: Settings):
     return rules_mod.rules_from(infer_rules(task.domain.path, task.domain.name, [task]), INFERRED)
 
 
+def relaxes_early(rules, settings: Settings) -> bool:
+    """Return whether 3R's relaxed plan is made from t = 0, in a process beside expansion: as the run or the method
+    says, unless the relaxation reads it off the delete relaxation, which takes a second at most, so it is made
+    only once expansion is stuck and never competes with expansion for a core."""
+    if rules is None or not rules.relaxations or not settings.relax_early():
+        return False
+    return rules.relaxation(settings.rule)[1].get("plan") != rules_mod.DELETE_RELAXED
+
+
 def _run_scored(ctx: Context, method: str, settings: Settings, start: float, end: float, log, notes) -> Result:
     recovery = METHODS[method].recovery
     early = None
-    if recovery == "3r" and settings.relax_early() and ctx.rules is not None:
+    if recovery == "3r" and relaxes_early(ctx.rules, settings):
         early = _Branches(ctx, None, settings, end)  # the relaxed plan's deadline: the run's end at the latest
         early.start("relax")
     try:
@@ -542,7 +551,7 @@ def _report(task: Task, ctx: Context, method: str, settings: Settings, result: R
         "fallback_full": settings.fallback_full, "call_cap": settings.call_cap,
         "expansion_jobs": settings.expansion_jobs, "refute": ctx.refute, "sketch_margin": settings.margin(),
         "restart_rules": list(settings.restart_rules),
-        "early_relax": METHODS[method].recovery == "3r" and settings.relax_early(),
+        "early_relax": METHODS[method].recovery == "3r" and relaxes_early(ctx.rules, settings),
         "notes": notes,
     }
     return report
