@@ -72,10 +72,11 @@ OFFLINE_MODEL = $(if $(wildcard $(OFFLINE)/model.npz),$(OFFLINE)/model.npz,$(or 
 model_of = $(if $(SCORER_$(1)),$(call seeded,$(SCORER_$(1)),$(2)),$(if $(filter 0,$(2)),$(if $(filter offline,$(1)),$(OFFLINE_MODEL),$(SHIPPED)),$(call seeded,$(if $(filter offline,$(1)),$(SHIPPED_OFFLINE),$(SHIPPED)),$(2))))
 # Scorer seeds: 0 is the shipped models; N the models `make ship SEED=N` writes (data/models/<domain>-sN.npz and
 # <domain>-offline-sN.npz). A scored method's reports of seed N live under <method>@sN/.
-# EVAL_SEEDS_<method> (experiment.mk) gives a method the seeds its headline table claims (the pair the claim rests on,
-# Flax3R and iFlax, three), those of them whose model file exists; EVAL_SEEDS on the command line sets every method's.
+# EVAL_SEEDS_<method> (experiment.mk) gives a method the seeds its headline table on the published splits claims (the
+# pair the claim rests on, Flax3R and iFlax, three), those of them whose model file exists; EVAL_SEEDS on the command
+# line sets every method's.
 EVAL_SEEDS ?= 0
-method_seeds = $(if $(filter command line,$(origin EVAL_SEEDS)),$(EVAL_SEEDS),$(if $(EVAL_SEEDS_$(1)),$(foreach n,$(EVAL_SEEDS_$(1)),$(if $(or $(filter 0,$(n)),$(wildcard $(call model_of,$(call method_scorer,$(1)),$(n)))),$(n))),$(EVAL_SEEDS)))
+method_seeds = $(if $(filter command line,$(origin EVAL_SEEDS)),$(EVAL_SEEDS),$(if $(and $(filter published,$(TESTS)),$(EVAL_SEEDS_$(1))),$(foreach n,$(EVAL_SEEDS_$(1)),$(if $(or $(filter 0,$(n)),$(wildcard $(call model_of,$(call method_scorer,$(1)),$(n)))),$(n))),$(EVAL_SEEDS)))
 method_dirs = $(if $(filter none,$(call method_scorer,$(1))),$(1),$(foreach n,$(call method_seeds,$(1)),$(1)$(if $(filter 0,$(n)),,@s$(n))))
 set_budget = $(call field,$(words $(subst :, ,$(call eval_spec,$(1)))),$(call eval_spec,$(1)))
 eval_spec = $(filter $(1):%,$(EVAL_SPECS))
