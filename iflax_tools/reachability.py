@@ -80,19 +80,20 @@ def positive_conjuncts(condition) -> list:
     return [tuple(condition)]
 
 
-def _adds(effect) -> list:
+def _adds(effect, deleted: bool = False) -> list:
+    """Return the atoms an effect adds (``deleted``: those it deletes)."""
     if not effect:
         return []
     head = effect[0]
     if head == "and":
-        return [a for part in effect[1:] for a in _adds(part)]
+        return [a for part in effect[1:] for a in _adds(part, deleted)]
     if head == "not":
-        return []
+        return [tuple(effect[1])] if deleted else []
     if head == "when":
-        return _adds(effect[2])  # the condition is dropped: more reachable, never less
+        return _adds(effect[2], deleted)  # the condition is dropped: more reachable, never less
     if head in ("forall", "increase", "decrease", "assign", "scale-up", "scale-down"):
         raise _Unsupported(head)
-    return [tuple(effect)]
+    return [] if deleted else [tuple(effect)]
 
 
 def _negative_conjuncts(condition) -> list:
@@ -106,19 +107,6 @@ def _negative_conjuncts(condition) -> list:
     return []
 
 
-def _dels(effect) -> list:
-    if not effect:
-        return []
-    head = effect[0]
-    if head == "and":
-        return [a for part in effect[1:] for a in _dels(part)]
-    if head == "not":
-        return [tuple(effect[1])]
-    if head == "when":
-        return _dels(effect[2])
-    return []
-
-
 def _schema(entry: list, negated: set = frozenset()) -> Schema:
     """Return an action's schema; with ``negated`` (fluent predicates), its negative preconditions on them become
     NOT-prefixed preconditions and its deletes of them NOT-prefixed adds."""
@@ -127,7 +115,7 @@ def _schema(entry: list, negated: set = frozenset()) -> Schema:
     pre, adds = positive_conjuncts(fields.get(":precondition")), _adds(fields.get(":effect"))
     if negated:
         pre += [(NOT + a[0],) + a[1:] for a in _negative_conjuncts(fields.get(":precondition")) if a[0] in negated]
-        adds += [(NOT + a[0],) + a[1:] for a in _dels(fields.get(":effect")) if a[0] in negated]
+        adds += [(NOT + a[0],) + a[1:] for a in _adds(fields.get(":effect"), deleted=True) if a[0] in negated]
     return Schema(entry[1], params, tuple(pre), tuple(adds))
 
 
@@ -150,7 +138,7 @@ def relaxed_domain(domain_lists: list, negations: bool = False) -> RelaxedDomain
         fields = [dict(zip(entry[2::2], entry[3::2])) for entry in entries]
         negated = {}
         if negations:
-            fluents = {a[0] for f in fields for a in _adds(f.get(":effect")) + _dels(f.get(":effect"))}
+            fluents = {a[0] for f in fields for a in _adds(f.get(":effect")) + _adds(f.get(":effect"), deleted=True)}
             negated = {a[0]: len(a) - 1 for f in fields for a in _negative_conjuncts(f.get(":precondition"))
                        if a[0] in fluents}
         schemas = [_schema(entry, set(negated)) for entry in entries]
