@@ -54,3 +54,6 @@ R3_SCORER_flax3r-dr := offline
 # dr-not: DR once the delete relaxation reads negative preconditions on fluents (a locked hub is passed only after
 # activate-switch), the same options as dr.
 R3_ARGS_dr-not := --rule DR
+# inferred: DR with the rules infer-rules draws from 20 training problems instead of rules.json (make eval builds
+# the file: $(INFERRED_RULES)).
+R3_ARGS_inferred = --rules $(INFERRED_RULES)
