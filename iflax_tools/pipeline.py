@@ -189,7 +189,7 @@ def relaxes_early(rules, settings: Settings) -> bool:
     only once expansion is stuck and never competes with expansion for a core."""
     if rules is None or not rules.relaxations or not settings.relax_early():
         return False
-    return rules.relaxation(settings.rule)[1].get("plan") != rules_mod.DELETE_RELAXED
+    return not rules.delete_relaxed(settings.rule)
 
 
 def _run_scored(ctx: Context, method: str, settings: Settings, start: float, end: float, log, notes) -> Result:
@@ -300,7 +300,7 @@ def relaxed_plan_objects(ctx: Context, rule: str | None, deadline: float, branch
     relaxation (`reachability.relaxed_plan`; the planner only where that gives no verdict)."""
     relaxed = rules_mod.relax(ctx.task, ctx.rules, rule)
     t0 = time.monotonic()
-    if ctx.rules.relaxation(rule)[1].get("plan") == rules_mod.DELETE_RELAXED:
+    if ctx.rules.delete_relaxed(rule):
         verdict, actions = reachability.relaxed_plan(relaxed, deadline)
         if verdict is not None:
             status = "solved" if verdict is reachability.REACHABLE else "unsolvable"

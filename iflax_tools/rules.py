@@ -96,6 +96,10 @@ class Rules:
     complementary: tuple = field(default_factory=tuple)
     neighbours: tuple = ()  # predicates whose init atoms join neighbouring objects (`widen`)
 
+    def delete_relaxed(self, name: str | None) -> bool:
+        """Return whether a relaxation (the default one for None) reads its relaxed plan off the delete relaxation."""
+        return self.relaxation(name)[1].get("plan") == DELETE_RELAXED
+
     def relaxation(self, name: str | None) -> tuple:
         """Return (name, spec) of a relaxation, the default one for None; a ToolError for an unknown name."""
         name = name or self.default_relaxation

@@ -23,7 +23,6 @@ from __future__ import annotations
 from collections import defaultdict
 
 from . import reachability
-from .pddl_task import Task
 
 DEFAULT_RELAXATION = "DR"
 NEIGHBOUR_DEGREE = 8  # partners an object may have, at most, along a neighbour predicate
@@ -62,16 +61,6 @@ def _actions(domain_path: str) -> list:
     return out
 
 
-def _kinds(task: Task, static_unary: set) -> dict:
-    """Return object -> its kind: its type and the static unary facts of the init that name it (an untyped domain's
-    type predicates)."""
-    facts = defaultdict(set)
-    for atom in task.init:
-        if len(atom) == 2 and atom[0].lower() in static_unary:
-            facts[atom[1]].add(atom[0].lower())
-    return {o: (t, frozenset(facts[o])) for o, t in task.objects.items()}
-
-
 def infer_rules(domain_path: str, domain_name: str, problems: list) -> dict:
     """Return a rules file's content (a dict in `rules.py`'s format) inferred from a domain file and sample
     problems (`Task`s of it, at least one)."""
@@ -84,24 +73,20 @@ def infer_rules(domain_path: str, domain_name: str, problems: list) -> dict:
     functional, inverse, chained, degree, seen = (defaultdict(lambda: True), defaultdict(lambda: True),
                                                   defaultdict(bool), defaultdict(int), set())
     for task in problems:
-        images, preimages, partners = defaultdict(set), defaultdict(set), defaultdict(set)
+        images, preimages = defaultdict(set), defaultdict(set)  # (predicate, object) -> its seconds / its firsts
         for atom in task.init:
             if len(atom) == 3:
                 pred = atom[0].lower()
                 seen.add(pred)
                 images[(pred, atom[1])].add(atom[2])
                 preimages[(pred, atom[2])].add(atom[1])
-                partners[(pred, atom[1])].add(atom[2])
-                partners[(pred, atom[2])].add(atom[1])
-        for pred in seen:
-            firsts = {o for (p, o) in images if p == pred}
-            chained[pred] |= any((pred, o) in preimages for o in firsts)
-        for (pred, _), values in images.items():
-            functional[pred] &= len(values) == 1
-        for (pred, _), values in preimages.items():
-            inverse[pred] &= len(values) == 1
-        for (pred, _), values in partners.items():
-            degree[pred] = max(degree[pred], len(values))
+        for key, values in images.items():
+            functional[key[0]] &= len(values) == 1
+            chained[key[0]] |= key in preimages  # an object both first and second: a chain
+        for key, values in preimages.items():
+            inverse[key[0]] &= len(values) == 1
+        for key in images.keys() | preimages.keys():
+            degree[key[0]] = max(degree[key[0]], len(images.get(key, set()) | preimages.get(key, set())))
     complementary, neighbours = [], []
     for pred in sorted(seen):
         if pred not in changed and chained[pred]:

@@ -24,7 +24,7 @@ TRAIN_INPUTS = $(TRAIN_TASKS:%=$(TRAIN_DIR)/%.pddl)
 RUN ?= $(LEARN)/bilevel
 OFFLINE ?= $(LEARN)/offline
 EPOCHS ?= $(LEARN_EPOCHS)
-OFFLINE_EPOCHS ?= $(shell echo $$(( $(EPOCHS) * 15 )))
+OFFLINE_EPOCHS ?= $(shell echo $$(( $(EPOCHS) * $(STEP_EPOCHS) )))# as many gradient epochs as the bilevel rounds
 OFFLINE_LIMIT ?= $(LABEL_BUDGET)
 OFFLINE_PLAN_ARGS ?= --alias $(LABEL_ALIAS) --fallback-alias lama-first --memory-limit 4000
 TRAIN_BUDGET ?= $(shell cat $(LEARN)/budget.txt 2>/dev/null)
