@@ -109,6 +109,8 @@ CLUSTER_ARG = $(if $(CLUSTER),--cluster $(CLUSTER))
 DATA ?= data/$(DOMAIN)
 RUNS ?= runs
 RESULTS ?= results
+# The machine factor `make calibrate` measures; every table states it.
+MACHINE_FACTOR ?= $(RESULTS)/machine-factor.json
 # Runs and shipped models of SEED=N (N > 0) carry -sN in their names; seed 0's have none.
 seeded = $(if $(filter 0,$(2)),$(1),$(patsubst %.npz,%-s$(2).npz,$(1)))
 seed_suffix = $(if $(filter 0,$(SEED)),,-s$(SEED))

@@ -6,19 +6,23 @@ is its mean planning time). The ratio of the means per set, and their geometric 
 our budgets on the paper's footing (`make eval BUDGET_SCALE=...`). The ratio is of planning times (the paper reports
 no other); each run's end-to-end time stands beside it.
 
-    .venv/bin/python bench/speed_ratio.py results/mazenamo-speed.jsonl data/paper/results.jsonl
+    .venv/bin/python bench/speed_ratio.py results/mazenamo-speed.jsonl data/paper/results.jsonl [results/machine-factor.json]
+
+With a third path it also writes the factor there as JSON, where `tables` and `readme-tables` read it.
 """
 
 import json
 import math
+import os
 import statistics
 import sys
+import time
 
 FACTOR_METHOD = "lama-fd"  # plain Fast Downward, its driver and translator, as a user runs it: the machine factor
 NAMES = {"lama-fd": "plain FD lama-first", "lama": "lama-first, our grounder"}
 
 
-def main(rows_path: str, paper_path: str) -> None:
+def main(rows_path: str, paper_path: str, factor_path: str | None = None) -> None:
     rows = [json.loads(x) for x in open(rows_path) if x.strip()]
     paper = {(p["set"], p["method"]): p for p in (json.loads(x) for x in open(paper_path) if x.strip())}
     out = ["| set | planner here | problems | solved here | mean here (s) | median (s) | end to end, mean (s) | paper LAMA WPT (s) "
@@ -43,7 +47,13 @@ def main(rows_path: str, paper_path: str) -> None:
     out.append(f"\nMachine factor (plain Fast Downward lama-first here against the paper's LAMA, geometric mean of "
                f"the sets' ratios; `make eval BUDGET_SCALE=...` puts budgets on the paper's footing): **{scale:.2f}**")
     print("\n".join(out))
+    if factor_path:
+        record = {"factor": round(scale, 3), "planner": FACTOR_METHOD, "rows": rows_path,
+                  "sets": sorted({r["set"] for r in rows}), "measured": time.strftime("%Y-%m-%d")}
+        with open(factor_path + ".tmp", "w") as f:
+            f.write(json.dumps(record, sort_keys=True) + "\n")
+        os.replace(factor_path + ".tmp", factor_path)
 
 
 if __name__ == "__main__":
-    main(*sys.argv[1:3])
+    main(*sys.argv[1:4])

@@ -98,8 +98,13 @@ eval:
 # Here every problem is a make target of its own (make -jN runs N at once), so that each is timed end to end as a
 # user runs it. On a cluster: one batch per set, method and seed whose reports land where the per-problem rule
 # writes them (so either way resumes the other), without end_to_end_time.
+# EVAL_RESUME=yes: a task whose row is in $(EVAL_RESULT).jsonl already is not planned again, so that a table whose run
+# spans machines that keep no runs/ goes on from the rows committed so far.
+rows_done = $(if $(filter yes,$(EVAL_RESUME)),$(patsubst %,$(EVAL)/reports/%.json,$(subst @s0/,/,$(shell sed -n \
+  's/.*"method": "\([^"]*\)".*"seed": \([0-9]*\),.*"set": "\([^"]*\)".*"task": "\([^"]*\)".*/\3\/\1@s\2\/\4/p' \
+  $(wildcard $(EVAL_RESULT).jsonl)))))
 ifeq ($(CLUSTER),)
-eval-reports: $(call eval_targets,$(METHODS))
+eval-reports: $(filter-out $(rows_done),$(call eval_targets,$(METHODS)))
 else
 eval-reports: $(foreach s,$(EVAL_SETS),$(foreach m,$(METHODS),$(foreach d,$(call method_dirs,$(m)),$(EVAL)/batch/$(s)/$(d))))
 endif
@@ -108,7 +113,7 @@ eval-rules:
 	@$(MAKE) --no-print-directory $(call eval_targets,ploi $(RULE_METHODS),$(EVAL_RULES_SET))
 	collect-results $(EVAL)/reports --sets "$(EVAL_RULES_SET)" --methods "ploi $(RULE_METHODS)" \
 	  --keep $(EVAL_RESULT)-rules.jsonl -o $(EVAL_RESULT)-rules.jsonl
-	tables $(EVAL_RESULT)-rules.jsonl $(PAPER_ARG) -o $(EVAL_RESULT)-rules.md
+	tables $(EVAL_RESULT)-rules.jsonl $(PAPER_ARG) --machine $(MACHINE_FACTOR) -o $(EVAL_RESULT)-rules.md
 endif
 
 # One report per (set, method, seed, task): one problem through the user's pipeline `pddl2graph | score | plan3r`
@@ -138,7 +143,7 @@ results:
 	@mkdir -p $(RESULTS)
 	collect-results $(EVAL)/reports $(if $(filter generated,$(TESTS)),--manifests $(DATA)/test) \
 	  --sets "$(foreach s,$(EVAL_SPECS),$(call field,1,$(s)))" --keep $(EVAL_RESULT).jsonl -o $(EVAL_RESULT).jsonl
-	tables $(EVAL_RESULT).jsonl $(PAPER_ARG) -o $(EVAL_RESULT).md
+	tables $(EVAL_RESULT).jsonl $(PAPER_ARG) --machine $(MACHINE_FACTOR) -o $(EVAL_RESULT).md
 
 # --- the machine factor (make calibrate, or speed-ratio): plain Fast Downward lama-first (lama-fd; our grounder's
 # lama beside it) on the published easy sets with SPEED_SCALE x the budgets (so every problem is solved), its mean
@@ -151,7 +156,7 @@ speed-ratio:
 	  BUDGET_SCALE=$(SPEED_SCALE)
 	@mkdir -p $(RESULTS)
 	collect-results $(RUNS)/$(DOMAIN)-speed/reports -o $(RESULTS)/$(DOMAIN)-speed.jsonl
-	$(PY) bench/speed_ratio.py $(RESULTS)/$(DOMAIN)-speed.jsonl data/paper/results.jsonl > $(RESULTS)/$(DOMAIN)-speed.md.tmp
+	$(PY) bench/speed_ratio.py $(RESULTS)/$(DOMAIN)-speed.jsonl data/paper/results.jsonl $(MACHINE_FACTOR) > $(RESULTS)/$(DOMAIN)-speed.md.tmp
 	mv $(RESULTS)/$(DOMAIN)-speed.md.tmp $(RESULTS)/$(DOMAIN)-speed.md && cat $(RESULTS)/$(DOMAIN)-speed.md
 
 # --- validation curves: Flax3R (offline checkpoints) vs iFlax (bilevel epochs) on a validation set, each

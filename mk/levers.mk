@@ -226,7 +226,7 @@ $(foreach s,$(R3_SETS),$(foreach l,$(R3_LEVERS),$(foreach n,$(R3_SEEDS),$(eval $
 # Seeds outermost: a stop leaves every lever with the same seeds measured.
 levers-3r: $(foreach n,$(R3_SEEDS),$(foreach l,$(R3_LEVERS),$(foreach s,$(R3_SETS),$(call r3_dir,$(s),$(l),$(n))/.done)))
 	collect-results $(R3_DIR)/reports --sets "$(R3_SETS)" --methods "$(R3_LEVERS)" --keep $(R3_RESULT).jsonl -o $(R3_RESULT).jsonl
-	tables $(R3_RESULT).jsonl -o $(R3_RESULT).md
+	tables $(R3_RESULT).jsonl --machine $(MACHINE_FACTOR) -o $(R3_RESULT).md
 	cat $(R3_RESULT).md
 train-levers: $(OFFLINE)/labels.jsonl
 	@$(foreach l,$(TL_LEVERS),$(foreach n,$(TL_SEEDS),$(MAKE) --no-print-directory train RUN=$(call tl_run,$(l),$(n)) \

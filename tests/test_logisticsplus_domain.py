@@ -86,10 +86,11 @@ def test_comp_pairs_arguments_and_keeps_hubs_and_keys():
     from iflax_tools.rules import comp
 
     task = parse_task(LOCKED % "(key-package k) (at k l1) (on-ground k) (clear k)", load_domain(OURS))
-    # l2 is locked and k a key: always kept; p at l2 pulls nothing new; l3 is l2's panel
-    assert comp(task, [], _rules()) == {"k", "l2", "l1", "l3", "p", "t"}
+    # l2 is locked and k a key: always kept; k pulls its place l1, the places their city c, l2 its panel l3; `at`
+    # runs forward only, so a kept place does not pull what stands on it (p at l2, the truck t at l1)
+    assert comp(task, [], _rules()) == {"k", "l2", "l1", "l3", "c"}
     nokey = parse_task(LOCKED.replace("(locked l2) (switch-for l3 l2) ", "") % "", load_domain(OURS))
-    assert comp(nokey, ["t"], _rules()) == {"t", "l1"}
+    assert comp(nokey, ["t"], _rules()) == {"t", "l1", "c"}
 
 
 def test_second_relaxation_sets_a_goal_package_on_a_dropped_one_on_the_ground():
@@ -139,5 +140,6 @@ def test_the_delete_relaxed_plan_goes_through_the_lock_it_needs():
     assert verdict is reachability.REACHABLE
     assert ("activate-switch", ("pkg2_1", "truck1_1", "l1_9", "l1_6")) in actions
     objects = {a for _, args in actions for a in args}
-    assert {"pkg2_1", "plane2", "l2_7", "l1_5"} <= sketch_set(task, _rules(), objects)
+    planes = {args[0] for name, args in actions if name == "fly-airplane"}  # which plane flies depends on set order
+    assert planes and {"pkg2_1", "l2_7", "l1_5"} | planes <= sketch_set(task, _rules(), objects)
     assert reachability.domain_relaxation(task.domain.path, negations=True).negated == (("locked", 1),)

@@ -57,3 +57,7 @@ R3_ARGS_dr-not := --rule DR
 # inferred: DR with the rules infer-rules draws from 20 training problems instead of rules.json (make eval builds
 # the file: $(INFERRED_RULES)).
 R3_ARGS_inferred = --rules $(INFERRED_RULES)
+# The shipped rules.json keeps the hand-written relaxations and takes the complementary rules and neighbours that
+# `infer-rules` wrote from 20 training problems (chosen on valtest: FR 0 either way, WPT 4.03 s against 5.77 s);
+# the fully hand-written file beside it, as a method.
+METHOD_iflax-hand-written := bilevel --method iflax --rules domains/logisticsplus/rules-hand-written.json

@@ -24,6 +24,7 @@ TOOLS = {
     "epoch-metrics": "epoch_metrics",
     "collect-results": "collect_results",
     "tables": "tables",
+    "readme-tables": "readme_tables",
     "curves": "curves",
     "coverage": "coverage",
     "scene2pddl": "scene2pddl",

@@ -1,6 +1,8 @@
 """`tables`: render result rows (from collect-results) as the paper's Markdown tables."""
 
+import json
 import statistics
+from pathlib import Path
 
 import click
 
@@ -19,6 +21,14 @@ METHOD_NAMES = {
     "iflax-inferred": "iFlax, inferred rules", "flax3r-inferred": "Flax3R, inferred rules",
     "iflax-bind-warm": "iFlax (binding-trained), FD's translator, no refuter",
 }
+
+
+def machine_factor(path) -> str:
+    """Return the machine factor that `make calibrate` wrote to ``path`` (JSON with "factor") as the text a caption
+    quotes, or "not measured" when there is no such file."""
+    if not path or not Path(path).is_file():
+        return "not measured (`make calibrate`)"
+    return f"{json.loads(Path(path).read_text())['factor']:.2f} (`make calibrate`)"
 
 
 def _fmt(value, digits=3):
@@ -195,10 +205,12 @@ def _pooled(groups, sets, method):
                    "beside ours.")
 @click.option("--paper-as", "paper_as", multiple=True, metavar="OURS=THEIRS",
               help="Set our method OURS beside the paper's THEIRS (e.g. iflax-bind=iflax); repeatable.")
+@click.option("--machine", type=click.Path(dir_okay=False), default=None,
+              help="The machine factor `make calibrate` wrote (results/machine-factor.json), stated above the tables.")
 @click.option("-o", "--output", type=click.Path(dir_okay=False), default=None)
 @version_option
 @tool
-def main(rows_file, paper, paper_as, output):
+def main(rows_file, paper, paper_as, machine, output):
     """Render RESULTS (JSON lines from collect-results) as Markdown tables."""
     aliases = dict(pair.split("=", 1) for pair in paper_as if "=" in pair)
     if len(aliases) != len(paper_as):
@@ -207,6 +219,9 @@ def main(rows_file, paper, paper_as, output):
     for r in rows:
         r.setdefault("budget", None)
     text = render_tables(rows)
+    if machine:
+        text = (f"Machine factor {machine_factor(machine)}: plain Fast Downward lama-first's time on this machine over "
+                f"the paper's LAMA's, on the published easy mazes.\n\n") + text
     if paper:
         beside = render_beside_paper(rows, read_records(paper), aliases)
         text += "\n" + beside if beside else ""
