@@ -78,8 +78,9 @@ SHIP_ARGS := INIT_ARGS="--steps 16"
 PUB_TEST_SETS := $(foreach lv,easy medium hard expert,10x10_$(lv):5) $(foreach lv,easy medium hard expert,12x12_$(lv):20) \
                  $(foreach lv,easy medium hard expert,15x15_$(lv):40)
 PUB_RULES_SET := 15x15_expert
-# make speed-ratio: the easy sets on which the paper's LAMA solves everything (its WPT is then its mean time).
-PUB_SPEED_SETS := 10x10_easy 12x12_easy
+# make calibrate: the easy set on which the paper's LAMA solves everything (its WPT is then its mean time); 12x12_easy
+# is left out for its cost (plain FD took ~26 s a problem there, the paper's LAMA 4.35 s: a larger ratio still).
+PUB_SPEED_SETS := 10x10_easy
 # The shipped scorer data/models/mazenamo.npz (seed N: -sN) is the one trained with a binding planner
 # (docs/experiments.md, "The binding regime"): 1 s per task, T1 = B/6, the relaxed plan from
 # t = 0, epoch 20, trained with  make -j2 train RUN=runs/mazenamo-bilevel-b1 EPOCHS=20 TRAIN_BUDGET=1
