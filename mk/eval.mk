@@ -145,6 +145,11 @@ results:
 	  --sets "$(foreach s,$(EVAL_SPECS),$(call field,1,$(s)))" --keep $(EVAL_RESULT).jsonl -o $(EVAL_RESULT).jsonl
 	tables $(EVAL_RESULT).jsonl $(PAPER_ARG) --machine $(MACHINE_FACTOR) -o $(EVAL_RESULT).md
 
+# The README's results summary: its generated tables rebuilt from the rows files their markers name
+# (tests/test_docs.py fails when the committed README differs from this).
+readme:
+	readme-tables README.md --machine $(MACHINE_FACTOR)
+
 # --- the machine factor (make calibrate, or speed-ratio): plain Fast Downward lama-first (lama-fd; our grounder's
 # lama beside it) on the published easy sets with SPEED_SCALE x the budgets (so every problem is solved), its mean
 # time against the paper's LAMA WPT there; prints the factor, the BUDGET_SCALE of a run on the paper's footing.

@@ -4,6 +4,9 @@ results files' own numbers."""
 import re
 
 from conftest import ROOT
+from iflax_tools.cli import parse_records
+from iflax_tools.tools.readme_tables import BLOCK, regenerate
+from iflax_tools.tools.tables import machine_factor
 
 README = (ROOT / "README.md").read_text()
 DIARY = re.compile(r"session|issue [0-9]|item [0-9]", re.I)
@@ -21,7 +24,7 @@ def test_the_readme_is_at_most_250_lines():
 def test_every_number_of_the_results_summary_is_in_the_files_it_names():
     """Each block of the README's results section (a paragraph or table, from one bold heading to the next) names
     the results/*.md files it comes from; each of its decimal numbers must be in one of them or in the paper's rows."""
-    section = README[README.index("## Results"):README.index("## Where to read more")]
+    section = BLOCK.sub("", README[README.index("## Results"):README.index("## Where to read more")])
     paper = (ROOT / "data" / "paper" / "results.jsonl").read_text()
     checked = 0
     for block in re.split(r"\n(?=\*\*)", section):
@@ -31,4 +34,14 @@ def test_every_number_of_the_results_summary_is_in_the_files_it_names():
         missing = [n for n in numbers if n not in text and n not in paper]
         assert not missing, f"README numbers not in {files or 'any named results file'}: {missing}"
         checked += len(numbers)
-    assert checked >= 50
+    assert checked >= 15
+
+
+def test_the_readme_tables_are_what_their_rows_files_give():
+    """The generated tables (between `readme-tables` markers) are `make readme`'s output from the committed rows."""
+    assert len(BLOCK.findall(README)) >= 3
+    paper_path = ROOT / "data" / "paper" / "results.jsonl"
+    fresh = regenerate(README, ROOT, machine_factor(ROOT / "results" / "machine-factor.json"),
+                       parse_records(paper_path.read_text(), paper_path))
+    stale = [n for n, (old, new) in enumerate(zip(README.splitlines(), fresh.splitlines()), 1) if old != new]
+    assert fresh == README, f"README lines {stale[:5]} differ from their rows files: run make readme"

@@ -243,3 +243,41 @@ def test_curves_pool_seeds_into_a_mean_line_with_a_band_and_a_table(tmp_path):
     assert text.count("<polyline") == 3 and text.count("<polygon") == 3  # a mean line and a band per panel
     rows = table.read_text().splitlines()
     assert rows[2].startswith("| 1 |") and "0.300 (0.200–0.400)" in rows[2]  # epoch 1's OSR: mean (min–max)
+
+
+def test_readme_tables_rebuild_a_marked_table_from_its_rows(tmp_path, monkeypatch):
+    from iflax_tools.tools.readme_tables import main as readme_cmd
+
+    def row(method, seed, task, ok):
+        return {**report(status="solved" if ok else "unsolved", stage="expansion" if ok else "none"),
+                "method": method, "seed": seed, "set": "10x10_hard", "task": task}
+
+    rows = [row("lama", 0, "t0", False), row("lama", 0, "t1", False),
+            row("iflax", 0, "t0", True), row("iflax", 0, "t1", False),
+            row("iflax", 1, "t0", True), row("iflax", 1, "t1", True)]
+    (tmp_path / "rows.jsonl").write_text("".join(json.dumps(r) + "\n" for r in rows))
+    (tmp_path / "factor.json").write_text(json.dumps({"factor": 2.5, "measured": "2026-01-02"}))
+    page = tmp_path / "page.md"
+    page.write_text("# Results\n\n<!-- readme-tables rows.jsonl --methods lama,iflax --paper-domain mazenamo -->\n"
+                    "| an old table |\n<!-- end readme-tables -->\n\nafter\n")
+    monkeypatch.chdir(tmp_path)
+    paper = str(ROOT / "data" / "paper" / "results.jsonl")
+    res = CliRunner().invoke(readme_cmd, [str(page), "--machine", "factor.json", "--paper", paper])
+    assert res.exit_code == 0, res.output
+    text = page.read_text()
+    # LAMA fails both (WPT 100 %); iFlax fails 1 of 2 with seed 0 (WPT (1 + 5) / 2 of 5 s) and none with seed 1
+    # (1 s of 5): FR 0.250 ± 0.354 over seeds, WPT 40.0 %; the paper's 10x10 hard: 0.250 / 85.4 %, 0.035 / 20.8 %
+    assert "| LAMA | 1.000 / 0.250 | 100.0 / 85.4 |" in text
+    assert "| iFlax | 0.250 ± 0.354 / 0.035 | 40.0 / 20.8 |" in text
+    assert "1 set, 2 tasks a set, 1 or 2 scorer seeds; machine factor 2.50 (`make calibrate`, 2026-01-02)" in text
+    assert "an old table" not in text and text.endswith("<!-- end readme-tables -->\n\nafter\n")
+    # a second run leaves the page as it is
+    assert CliRunner().invoke(readme_cmd, [str(page), "--machine", "factor.json", "--paper", paper]).exit_code == 0
+    assert page.read_text() == text
+    page.write_text("<!-- readme-tables rows.jsonl --colour red -->\n<!-- end readme-tables -->\n")
+    res = CliRunner().invoke(readme_cmd, [str(page)])
+    assert res.exit_code == 40 and "--colour" in res.stderr
+    page.write_text("<!-- readme-tables rows.jsonl --methods ploi -->\n<!-- end readme-tables -->\n")
+    res = CliRunner().invoke(readme_cmd, [str(page)])
+    assert res.exit_code == 40 and "no rows of ploi" in res.stderr
+    assert page.read_text().startswith("<!-- readme-tables rows.jsonl --methods ploi -->")

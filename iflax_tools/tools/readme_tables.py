@@ -25,7 +25,6 @@ from ..metrics import summarize
 from .tables import METHOD_NAMES, machine_factor
 
 BLOCK = re.compile(r"^<!-- readme-tables (?P<spec>.*?) -->\n(?P<body>.*?)^<!-- end readme-tables -->$", re.M | re.S)
-PAPER = Path("data/paper/results.jsonl")
 
 
 def _spec(text: str) -> dict:
@@ -111,9 +110,9 @@ def render_block(spec: dict, rows: list, paper: list, factor: str) -> str:
     return "\n".join(lines) + "\n"
 
 
-def regenerate(text: str, root: Path, factor: str) -> str:
-    """Return ``text`` with every generated table rebuilt from the rows its marker names (paths from ``root``)."""
-    paper = parse_records(read_text(root / PAPER), PAPER) if (root / PAPER).is_file() else []
+def regenerate(text: str, root: Path, factor: str, paper: list) -> str:
+    """Return ``text`` with every generated table rebuilt from the rows its marker names (paths from ``root``), the
+    ``paper``'s records beside ours."""
 
     def rebuild(match):
         spec = _spec(match["spec"])
@@ -128,15 +127,18 @@ def regenerate(text: str, root: Path, factor: str) -> str:
 @click.argument("markdown", type=click.Path(dir_okay=False, exists=True))
 @click.option("--machine", type=click.Path(dir_okay=False), default="results/machine-factor.json", show_default=True,
               help="The machine factor `make calibrate` writes; quoted under every table.")
+@click.option("--paper", type=click.Path(dir_okay=False), default="data/paper/results.jsonl", show_default=True,
+              help="The paper's records (JSON lines), set beside ours where a marker names --paper-domain.")
 @click.option("-o", "--output", type=click.Path(dir_okay=False), default=None,
               help="Write here (- for stdout); default: rewrite MARKDOWN in place.")
 @version_option
 @tool
-def main(markdown, machine, output):
+def main(markdown, machine, paper, output):
     """Rebuild MARKDOWN's generated tables from the result rows their markers name (paths from the current
     directory)."""
     text = read_text(markdown)
-    emit(regenerate(text, Path.cwd(), machine_factor(machine)), output or markdown)
+    records = parse_records(read_text(paper), paper) if Path(paper).is_file() else []
+    emit(regenerate(text, Path.cwd(), machine_factor(machine), records), output or markdown)
 
 
 if __name__ == "__main__":

@@ -28,7 +28,8 @@ def machine_factor(path) -> str:
     quotes, or "not measured" when there is no such file."""
     if not path or not Path(path).is_file():
         return "not measured (`make calibrate`)"
-    return f"{json.loads(Path(path).read_text())['factor']:.2f} (`make calibrate`)"
+    record = json.loads(Path(path).read_text())
+    return f"{record['factor']:.2f} (`make calibrate`, {record.get('measured', 'undated')})"
 
 
 def _fmt(value, digits=3):
