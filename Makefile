@@ -23,7 +23,7 @@ batch_ok = [ $$rc -eq $(EXIT_OK) ] || [ $$rc -eq $(EXIT_UNSOLVED) ] || [ $$rc -e
 .SECONDARY:
 
 .PHONY: install test test-all bench bench-warm bench-ground bench-incremental bench-cluster demo clean data epoch one-epoch train offline ship \
-        learn learn-ship eval eval-reports eval-rules results readme curves speed-ratio calibrate coverage pick val-fr levers-3r train-levers FORCE
+        learn learn-ship eval eval-reports eval-rules eval-paper-machine results readme curves speed-ratio calibrate coverage pick val-fr levers-3r train-levers FORCE
 
 install: $(VENV)/.installed
 

@@ -150,6 +150,14 @@ results:
 readme:
 	readme-tables README.md --machine $(MACHINE_FACTOR)
 
+# The paper's machine: the same table with every budget times the machine factor that `make calibrate` wrote, so
+# that a problem gets as many planner steps as on the paper's machine (results/<domain>-paper-machine.*).
+machine_scale = $(shell sed -n 's/.*"factor": \([0-9.]*\).*/\1/p' $(MACHINE_FACTOR) 2>/dev/null)
+eval-paper-machine:
+	@[ -n "$(machine_scale)" ] || { echo "$@: no machine factor in $(MACHINE_FACTOR): run make calibrate first" >&2; exit 2; }
+	@$(MAKE) --no-print-directory eval BUDGET_SCALE=$(machine_scale) EVAL=$(RUNS)/$(DOMAIN)-eval-paper-machine \
+	  EVAL_RESULT=$(RESULTS)/$(DOMAIN)-paper-machine
+
 # --- the machine factor (make calibrate, or speed-ratio): plain Fast Downward lama-first (lama-fd; our grounder's
 # lama beside it) on the published easy sets with SPEED_SCALE x the budgets (so every problem is solved), its mean
 # time against the paper's LAMA WPT there; prints the factor, the BUDGET_SCALE of a run on the paper's footing.
