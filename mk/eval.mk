@@ -140,15 +140,16 @@ FORCE:
 
 # The committed rows are the record: a checkout's new reports replace their own rows and leave the others (--keep).
 results:
-	@mkdir -p $(RESULTS)
+	@mkdir -p $(RESULTS) $(EVAL)/reports
 	collect-results $(EVAL)/reports $(if $(filter generated,$(TESTS)),--manifests $(DATA)/test) \
 	  --sets "$(foreach s,$(EVAL_SPECS),$(call field,1,$(s)))" --keep $(EVAL_RESULT).jsonl -o $(EVAL_RESULT).jsonl
 	tables $(EVAL_RESULT).jsonl $(PAPER_ARG) --machine $(MACHINE_FACTOR) -o $(EVAL_RESULT).md
 
-# The README's results summary: its generated tables rebuilt from the rows files their markers name
-# (tests/test_docs.py fails when the committed README differs from this).
+# The README's results summary and the headline tables of docs/results.md: their generated tables rebuilt from the
+# rows files their markers name (tests/test_docs.py fails when a committed page differs from this).
 readme:
 	readme-tables README.md --machine $(MACHINE_FACTOR)
+	readme-tables docs/results.md --machine $(MACHINE_FACTOR)
 
 # The paper's machine: the same table with every budget times the machine factor that `make calibrate` wrote, so
 # that a problem gets as many planner steps as on the paper's machine (results/<domain>-paper-machine.*).

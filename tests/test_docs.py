@@ -3,6 +3,8 @@ results files' own numbers."""
 
 import re
 
+import pytest
+
 from conftest import ROOT
 from iflax_tools.cli import parse_records
 from iflax_tools.tools.readme_tables import BLOCK, regenerate
@@ -37,11 +39,22 @@ def test_every_number_of_the_results_summary_is_in_the_files_it_names():
     assert checked >= 15
 
 
-def test_the_readme_tables_are_what_their_rows_files_give():
+@pytest.mark.parametrize("page", ["README.md", "docs/results.md"])
+def test_the_generated_tables_are_what_their_rows_files_give(page):
     """The generated tables (between `readme-tables` markers) are `make readme`'s output from the committed rows."""
-    assert len(BLOCK.findall(README)) >= 3
+    text = (ROOT / page).read_text()
+    assert len(BLOCK.findall(text)) >= 2
     paper_path = ROOT / "data" / "paper" / "results.jsonl"
-    fresh = regenerate(README, ROOT, machine_factor(ROOT / "results" / "machine-factor.json"),
+    fresh = regenerate(text, ROOT, machine_factor(ROOT / "results" / "machine-factor.json"),
                        parse_records(paper_path.read_text(), paper_path))
-    stale = [n for n, (old, new) in enumerate(zip(README.splitlines(), fresh.splitlines()), 1) if old != new]
-    assert fresh == README, f"README lines {stale[:5]} differ from their rows files: run make readme"
+    stale = [n for n, (old, new) in enumerate(zip(text.splitlines(), fresh.splitlines()), 1) if old != new]
+    assert fresh == text, f"{page} lines {stale[:5]} differ from their rows files: run make readme"
+
+
+def test_the_headline_tables_read_the_table_make_eval_writes():
+    """The README's MazeNamo summary and the headline of docs/results.md are generated from results/mazenamo.jsonl,
+    the rows `make eval` writes, and show its iflax: the method that plans with the default scorer."""
+    for text in (README, (ROOT / "docs" / "results.md").read_text()):
+        first = BLOCK.search(text)["spec"].split()
+        assert first[0] == "results/mazenamo.jsonl"
+        assert "iflax" in first[first.index("--methods") + 1].split(",")

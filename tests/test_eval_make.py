@@ -38,10 +38,13 @@ def test_eval_reads_the_release_layout_and_reports_both_clocks_per_seed(tmp_path
     before = {p: p.stat().st_mtime_ns for p in reports.rglob("*.json")}
     run_make("eval-reports", *args)  # a rerun resumes: nothing is planned again
     assert {p: p.stat().st_mtime_ns for p in reports.rglob("*.json")} == before
-    # a checkout with no runs/ goes on from the committed rows: with EVAL_RESUME=yes nothing is planned again
+    # a checkout with no runs/ goes on from the committed rows: with EVAL_RESUME=yes nothing is planned again, and
+    # the table keeps every row
     shutil.rmtree(tmp_path / "runs")
-    run_make("eval-reports", *args, "EVAL_RESUME=yes")
+    committed = (tmp_path / "results" / "mazenamo.jsonl").read_text()
+    run_make("eval", *args, "EVAL_RESUME=yes")
     assert not list((tmp_path / "runs").rglob("*.json"))
+    assert (tmp_path / "results" / "mazenamo.jsonl").read_text() == committed
     # the paper's machine: every budget times the factor make calibrate wrote
     (tmp_path / "results" / "machine-factor.json").write_text('{"factor": 2.5, "planner": "lama-fd"}\n')
     dry = run_make("-n", "eval-paper-machine", *args).stdout

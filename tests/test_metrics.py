@@ -274,6 +274,13 @@ def test_readme_tables_rebuild_a_marked_table_from_its_rows(tmp_path, monkeypatc
     # a second run leaves the page as it is
     assert CliRunner().invoke(readme_cmd, [str(page), "--machine", "factor.json", "--paper", paper]).exit_code == 0
     assert page.read_text() == text
+    # a method that has not run every set yet says over how many sets its mean is
+    more = [{**r, "set": "10x10_expert"} for r in rows if r["method"] == "lama"]
+    (tmp_path / "rows.jsonl").write_text("".join(json.dumps(r) + "\n" for r in rows + more))
+    page.write_text("<!-- readme-tables rows.jsonl --methods lama,iflax -->\n<!-- end readme-tables -->\n")
+    assert CliRunner().invoke(readme_cmd, [str(page), "--machine", "factor.json"]).exit_code == 0
+    text = page.read_text()
+    assert "| LAMA | 1.000 | 100.0 |" in text and "| iFlax (1 of 2 sets) | 0.250 ± 0.354 |" in text
     page.write_text("<!-- readme-tables rows.jsonl --colour red -->\n<!-- end readme-tables -->\n")
     res = CliRunner().invoke(readme_cmd, [str(page)])
     assert res.exit_code == 40 and "--colour" in res.stderr

@@ -92,6 +92,8 @@ def render_block(spec: dict, rows: list, paper: list, factor: str) -> str:
             lines.append(f"| {name} | " + " | ".join(cells) + " |")
             continue
         shared = [s for s in sets if all(s in by_set for by_set in seeds.values())]
+        if len(shared) < len(sets):  # a method still running: its mean is over fewer sets than the others'
+            name += f" ({len(shared)} of {len(sets)} sets)"
         stats = [[summarize(by_set[s]) for s in shared] for by_set in seeds.values()]
         fr = _mean_sd([statistics.fmean(st["failure_rate"] for st in seed) for seed in stats], 3)
         wpt = f"{statistics.fmean(st['wpt_pct'] for seed in stats for st in seed):.1f}"
