@@ -21,6 +21,7 @@ from iflax_tools import api
 from iflax_tools.expansion import plan_objects
 from iflax_tools.pipeline import INFERRED, Settings, rules_for, sketch_set
 from iflax_tools.rules import comp
+from iflax_tools.tools.tables import machine_caption
 
 
 def kind_of(task, obj: str) -> str:
@@ -107,6 +108,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("folders", nargs="+", type=Path, help="folders of plan3r reports (one method's)")
     ap.add_argument("--known", type=Path, required=True, help="folder of full-problem `plan` reports (<stem>.json)")
+    ap.add_argument("--machine", help="the machine factor `make calibrate` wrote, stated above the table of causes")
     args = ap.parse_args()
     rows = []
     for folder in args.folders:
@@ -117,7 +119,7 @@ def main():
                 rows.append({"run": str(folder), **diagnose(report, args.known, scores)})
                 print(json.dumps(rows[-1]))
     causes = collections.Counter(r["cause"].split(": missing")[0] for r in rows)
-    print("\n| cause | failed runs |\n|---|---|")
+    print("\n" + (machine_caption(args.machine) if args.machine else "") + "| cause | failed runs |\n|---|---|")
     for cause, n in causes.most_common():
         print(f"| {cause} | {n} |")
 

@@ -12,6 +12,8 @@ import json
 import sys
 from pathlib import Path
 
+from iflax_tools.tools.tables import machine_caption
+
 
 def val_fr(folder: Path, budget: float, hard: set) -> tuple:
     """Return (FR over all reports, FR over the hard ones, count) of a folder of plan3r reports, or None."""
@@ -34,6 +36,7 @@ def main():
                     help="FOLDER:BUDGET: another val-fr folder under --levers (e.g. val-fr-2.5s:2.5), FR columns of its own")
     ap.add_argument("--methods", default="iflax flax")
     ap.add_argument("--describe", action="append", default=[], help="LEVER=what it changes")
+    ap.add_argument("--machine", help="the machine factor `make calibrate` wrote, stated above the table")
     args = ap.parse_args()
     described = dict(d.split("=", 1) for d in args.describe)
     root = Path(args.levers)
@@ -63,7 +66,7 @@ def main():
     lines.append("")
     lines.append(f"Validation: {len(problems)} problems; full-problem LAMA fails "
                  + ", ".join(f"{len(hard[f])} within {b:g} s" for f, b in runs) + " (`val-hard`).")
-    sys.stdout.write("\n".join(lines) + "\n")
+    sys.stdout.write((machine_caption(args.machine) if args.machine else "") + "\n".join(lines) + "\n")
 
 
 if __name__ == "__main__":

@@ -190,6 +190,14 @@ def test_epoch_metrics_and_curves(tmp_path):
     text = svg.read_text()
     assert text.startswith("<svg") and text.count("<polyline") == 6  # 3 panels x 2 series
     assert "iFlax (bilevel)" in text and "Flax3R (offline)" in text
+    # the numbers as a table, under the machine factor make calibrate wrote
+    (tmp_path / "factor.json").write_text(json.dumps({"factor": 2.5, "measured": "2026-01-02"}))
+    table = tmp_path / "c.md"
+    res = CliRunner().invoke(curves_cmd, args + ["-o", str(svg), "--markdown", str(table),
+                                                 "--machine", str(tmp_path / "factor.json")])
+    assert res.exit_code == 0, res.output
+    assert table.read_text().startswith("Machine factor 2.50 (`make calibrate`, 2026-01-02)")
+    assert "| epoch |" in table.read_text()
     assert CliRunner().invoke(curves_cmd, ["nolabel"]).exit_code == 40
     res = CliRunner().invoke(curves_cmd, [f"R&D<x>={tmp_path / 'bilevel'}", "-o", str(svg)])
     assert res.exit_code == 0, res.output

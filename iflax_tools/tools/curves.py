@@ -11,6 +11,7 @@ import click
 
 from ..cli import emit, tool, version_option
 from ..exitcodes import BAD_INPUT, ToolError
+from .tables import machine_caption
 
 PANELS = (("failure_rate", "Failure rate"), ("osr", "Object-selection ratio"), ("ssp", "SSP"))
 COLOURS = ("#c0392b", "#2c3e50", "#27ae60", "#8e44ad")
@@ -102,9 +103,11 @@ def render_svg(series: list) -> str:
 @click.argument("series", nargs=-1, metavar="LABEL=DIR[,DIR...]...")
 @click.option("-o", "--output", type=click.Path(dir_okay=False), default=None)
 @click.option("--markdown", type=click.Path(dir_okay=False), default=None, help="Also write the numbers as a table.")
+@click.option("--machine", type=click.Path(dir_okay=False), default=None,
+              help="The machine factor `make calibrate` wrote (results/machine-factor.json), stated above the table.")
 @version_option
 @tool
-def main(series, output, markdown):
+def main(series, output, markdown, machine):
     """Plot validation summaries per epoch, one line per LABEL=DIR (DIR/epoch-NN/summary.json); several DIRs,
     comma-separated, are seeds of one training: their mean, and the band from the lowest to the highest."""
     if not series:
@@ -123,7 +126,7 @@ def main(series, output, markdown):
         lines.append((label, COLOURS[i % len(COLOURS)], _pooled(runs)))
     emit(render_svg(lines), output)
     if markdown:
-        emit(render_table(lines), markdown)
+        emit((machine_caption(machine) if machine else "") + render_table(lines), markdown)
 
 
 if __name__ == "__main__":

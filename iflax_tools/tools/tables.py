@@ -32,6 +32,12 @@ def machine_factor(path) -> str:
     return f"{record['factor']:.2f} (`make calibrate`, {record.get('measured', 'undated')})"
 
 
+def machine_caption(path) -> str:
+    """Return the sentence above a results table that states the machine factor in ``path``."""
+    return (f"Machine factor {machine_factor(path)}: plain Fast Downward lama-first's time on this machine over the "
+            f"paper's LAMA's, on the published easy mazes.\n\n")
+
+
 def _fmt(value, digits=3):
     return "–" if value is None else f"{value:.{digits}f}"
 
@@ -221,8 +227,7 @@ def main(rows_file, paper, paper_as, machine, output):
         r.setdefault("budget", None)
     text = render_tables(rows)
     if machine:
-        text = (f"Machine factor {machine_factor(machine)}: plain Fast Downward lama-first's time on this machine over "
-                f"the paper's LAMA's, on the published easy mazes.\n\n") + text
+        text = machine_caption(machine) + text
     if paper:
         beside = render_beside_paper(rows, read_records(paper), aliases)
         text += "\n" + beside if beside else ""
