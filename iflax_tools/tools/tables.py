@@ -19,6 +19,7 @@ METHOD_NAMES = {
     "iflax-trained": "iFlax (containers model, bilevel)",
     "iflax-warm": "iFlax, FD's translator, no refuter",
     "iflax-inferred": "iFlax, inferred rules", "flax3r-inferred": "Flax3R, inferred rules",
+    "iflax-hand-written": "iFlax, hand-written rules",
     "iflax-bind-warm": "iFlax (binding-trained), FD's translator, no refuter",
 }
 
