@@ -119,7 +119,7 @@ def main():
                 rows.append({"run": str(folder), **diagnose(report, args.known, scores)})
                 print(json.dumps(rows[-1]))
     causes = collections.Counter(r["cause"].split(": missing")[0] for r in rows)
-    print("\n" + (machine_caption(args.machine) if args.machine else "") + "| cause | failed runs |\n|---|---|")
+    print("\n" + machine_caption(args.machine) + "| cause | failed runs |\n|---|---|")
     for cause, n in causes.most_common():
         print(f"| {cause} | {n} |")
 

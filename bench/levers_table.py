@@ -66,7 +66,7 @@ def main():
     lines.append("")
     lines.append(f"Validation: {len(problems)} problems; full-problem LAMA fails "
                  + ", ".join(f"{len(hard[f])} within {b:g} s" for f, b in runs) + " (`val-hard`).")
-    sys.stdout.write((machine_caption(args.machine) if args.machine else "") + "\n".join(lines) + "\n")
+    sys.stdout.write(machine_caption(args.machine) + "\n".join(lines) + "\n")
 
 
 if __name__ == "__main__":

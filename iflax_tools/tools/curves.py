@@ -126,7 +126,7 @@ def main(series, output, markdown, machine):
         lines.append((label, COLOURS[i % len(COLOURS)], _pooled(runs)))
     emit(render_svg(lines), output)
     if markdown:
-        emit((machine_caption(machine) if machine else "") + render_table(lines), markdown)
+        emit(machine_caption(machine) + render_table(lines), markdown)
 
 
 if __name__ == "__main__":

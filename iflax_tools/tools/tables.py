@@ -34,7 +34,9 @@ def machine_factor(path) -> str:
 
 
 def machine_caption(path) -> str:
-    """Return the sentence above a results table that states the machine factor in ``path``."""
+    """Return the sentence above a results table that states the machine factor in ``path``; "" without a path."""
+    if not path:
+        return ""
     return (f"Machine factor {machine_factor(path)}: plain Fast Downward lama-first's time on this machine over the "
             f"paper's LAMA's, on the published easy mazes.\n\n")
 
@@ -226,9 +228,7 @@ def main(rows_file, paper, paper_as, machine, output):
     rows = read_records(rows_file)
     for r in rows:
         r.setdefault("budget", None)
-    text = render_tables(rows)
-    if machine:
-        text = machine_caption(machine) + text
+    text = machine_caption(machine) + render_tables(rows)
     if paper:
         beside = render_beside_paper(rows, read_records(paper), aliases)
         text += "\n" + beside if beside else ""
