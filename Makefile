@@ -35,11 +35,13 @@ $(VENV)/.installed: pyproject.toml constraints.txt
 	bin/plan --domain tests/data/pigeons-domain.pddl tests/data/pigeons-3.pddl --report /dev/null > /dev/null  # FD and VAL run
 	touch $@
 
+# Test files run on TEST_JOBS workers (pytest-xdist), each file on one worker so that its module fixtures are made once.
+TEST_JOBS ?= 2
 test: install
-	$(PY) -m pytest -q --durations=15
+	$(PY) -m pytest -q -n $(TEST_JOBS) --dist loadfile --durations=15
 
 test-all: install
-	$(PY) -m pytest -q -m ''
+	$(PY) -m pytest -q -n $(TEST_JOBS) --dist loadfile -m ''
 
 # The plan3r table: 20 published 10x10 and 10 generated 12x12, lama vs iflax untrained vs trained on full plans.
 BENCH_ARGS ?= --n10 20 --n12 10 --trained $(or $(wildcard runs/mazenamo-offline/model.npz),data/models/mazenamo.npz)
