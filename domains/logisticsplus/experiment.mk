@@ -15,7 +15,6 @@ TRAIN_ARGS := --pos-weight 1 --lr 1e-3 --batch 16
 EPOCHS := 10
 STEP_EPOCHS := 30
 TEST_SETS := test-any:test:any:30
-# TEST_COUNT: 20 test instances, as the paper (the default).
 TEST_SEED := 100
 TEST_GROUPS :=
 RULES_SET := test-any
@@ -30,6 +29,11 @@ LEVERS_ALL := shipped base pub pub-k8 pub-k16
 # The published test split (make eval, TESTS=published): NAME:BUDGET, the paper's budget.
 PUB_TEST_SETS := test:30
 PUB_RULES_SET := test
+# The headline table (make eval): every problem of the dev split (50), Flax3R and iFlax with the three scorer seeds,
+# the other methods with seed 0.
+TEST_COUNT := 50
+EVAL_SEEDS_flax3r := 0 1 2
+EVAL_SEEDS_iflax := 0 1 2
 # The shipped scorers (make train / make offline with these): the published training split; see docs/training.md.
 SHIP_ARGS := TRAIN_SET=train
 # The scorer trained with a binding planner (docs/experiments.md, "SokoMindPlus and LogisticsPlus
