@@ -30,7 +30,8 @@ LEVERS_ALL := shipped base pub pub-k8 pub-k16
 PUB_TEST_SETS := test:30
 PUB_RULES_SET := test
 # The headline table (make eval): every problem of the dev split (50), Flax3R and iFlax with the three scorer seeds,
-# the other methods with seed 0.
+# the other methods with seed 0. TEST_COUNT is also the size of the generated set TEST_SETS: the committed
+# data/logisticsplus/test/test-any holds the 20 drawn before (make data TEST_COUNT=20 redraws it as it is).
 TEST_COUNT := 50
 EVAL_SEEDS_flax3r := 0 1 2
 EVAL_SEEDS_iflax := 0 1 2
