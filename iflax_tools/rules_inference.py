@@ -22,7 +22,7 @@ from __future__ import annotations
 
 from collections import defaultdict
 
-from . import reachability
+from . import reachability, rules as rules_mod
 
 DEFAULT_RELAXATION = "DR"
 NEIGHBOUR_DEGREE = 8  # partners an object may have, at most, along a neighbour predicate
@@ -59,6 +59,120 @@ def _actions(domain_path: str) -> list:
                      if len(a) == 2}
             out.append((unary, added, deleted))
     return out
+
+
+def _try_adds(effect, deleted: bool = False) -> list:
+    try:
+        return reachability._adds(effect, deleted)
+    except reachability._Unsupported:
+        return []
+
+
+def _supertypes(parsed: list) -> dict:
+    """Return each declared type's ancestors, itself included (``object`` is everyone's)."""
+    parent = {}
+    for entry in parsed:
+        if entry and entry[0] == ":types":
+            parent = {name: typ for name, typ in reachability._typed_list(entry[1:]) if isinstance(typ, str)}
+    def up(t, seen=()):
+        return {t, "object"} | (up(parent[t], seen + (t,)) if t in parent and t not in seen else set())
+    return defaultdict(lambda: {"object"}, {t: up(t) for t in set(parent) | set(parent.values())})
+
+
+def _related(a: str, b: str, ancestors: dict) -> bool:
+    return a in ancestors[b] or b in ancestors[a]
+
+
+def _movers(parsed: list, static_unary: set) -> list:
+    """Return one (type, static unary needs, frees) per action parameter whose leaving adds a unary fact:
+    frees lists (deleted predicate, the parameter's position in it, the other position, the added predicate, the
+    other argument's type)."""
+    out = []
+    for entry in parsed:
+        if not (entry and entry[0] == ":action"):
+            continue
+        fields = dict(zip(entry[2::2], entry[3::2]))
+        types = dict(reachability._typed_list(fields.get(":parameters", [])))
+        pre = reachability.positive_conjuncts(fields.get(":precondition"))
+        adds = _try_adds(fields.get(":effect"))
+        frees = defaultdict(list)
+        for atom in _try_adds(fields.get(":effect"), deleted=True):
+            if len(atom) != 3 or not all(a in types for a in atom[1:]):
+                continue
+            for i in (1, 2):
+                o, y = atom[i], atom[3 - i]
+                frees[o] += [(atom[0], i, 3 - i, q[0], types[y]) for q in adds if len(q) == 2 and q[1] == y]
+        for o, found in frees.items():
+            if found:
+                needs = frozenset(a[0] for a in pre if len(a) == 2 and a[1] == o and a[0] in static_unary)
+                out.append((types[o], needs, found))
+    return out
+
+
+def _obstacle_relaxations(parsed: list, static_unary: set, spelling: dict, problems: list) -> tuple:
+    """Return ({name: relaxation}, the default's name or None): one relaxation per kind of obstacle (module
+    docstring), the kinds most actions move first."""
+    ancestors = _supertypes(parsed)
+    movers = _movers(parsed, static_unary)
+    needed_by = defaultdict(set)  # unary predicate -> the parameter types of each action that needs it
+    for entry in parsed:
+        if entry and entry[0] == ":action":
+            fields = dict(zip(entry[2::2], entry[3::2]))
+            types = set(dict(reachability._typed_list(fields.get(":parameters", []))).values())
+            for a in reachability.positive_conjuncts(fields.get(":precondition")):
+                if len(a) == 2:
+                    needed_by[a[0]].add(frozenset(types))
+
+    def blocks(typ, q):  # some action that needs q moves no object of typ's kind
+        return any(not any(_related(typ, t, ancestors) for t in types) for types in needed_by[q])
+
+    same_kind = {}  # binary predicate -> its two argument types
+    for entry in parsed:
+        if entry and entry[0] == ":predicates":
+            for form in entry[1:]:
+                args = reachability._typed_list(form[1:])
+                if len(args) == 2:
+                    same_kind[form[0]] = [t for _, t in args]
+    kinds = {(typ, needs) for typ, needs, frees in movers if any(blocks(typ, f[3]) for f in frees)}
+    ranked = []
+    for typ, needs in kinds:
+        moving = [m for m in movers if m[0] in ancestors[typ] and m[1] <= needs]
+        frees = sorted({f for m in moving for f in m[2]})
+        ranked.append((-len(moving), len(needs), typ, sorted(needs), frees))
+    relaxations, default = {}, None
+    for n, (_, _, typ, needs, frees) in enumerate(sorted(ranked), 1):
+        on_remove = [{"match": [spelling.get(p, p)] + ["?o" if k == i else "?y" for k in (1, 2)],
+                      "unless": [[spelling.get(p, p)] + ["?other" if k == i else "?y" for k in (1, 2)]],
+                      "add": [[spelling.get(q, q), "?y"]]} for p, i, _, q, _ in frees]
+        lacks = sorted((p, j) for p, types in same_kind.items() if all(_related(t, typ, ancestors) for t in types)
+                       for j in (1, 2) if not any(f[0] == p and f[1] == j for f in frees))
+        select = {"type": sorted(t for t in _types_in(problems) if typ in ancestors[t.lower()]) or [typ],
+                  "goal": False, "has": [spelling.get(q, q) for q in needs]}
+        if lacks:  # never strand what rests on a removed obstacle
+            select["lacks"] = [{"pred": spelling.get(p, p), "arg": j} for p, j in lacks]
+        name = f"RM{n}"
+        relaxations[name] = {
+            "description": f"remove the non-goal {typ} objects{' with ' + ', '.join(select['has']) if needs else ''}; "
+                           f"what their leaving adds ({', '.join(sorted({a['add'][0][0] for a in on_remove}))}) "
+                           "is added",
+            "steps": [{"op": "remove", "select": select, "on_remove": on_remove}]}
+        if default is None and problems and _helps(relaxations[name], problems, spelling):
+            default = name
+    return relaxations, default
+
+
+def _types_in(problems: list) -> set:
+    return {t for task in problems for t in task.objects.values()}
+
+
+def _helps(relaxation: dict, problems: list, spelling: dict) -> bool:
+    """Return whether a relaxation removes objects of some sample problem and leaves the goal reachable (in the
+    delete relaxation) in each one where it was."""
+    rules = rules_mod.rules_from({"relaxations": {"R": relaxation}}, "inferred")
+    relaxed = [rules_mod.relax(t, rules, "R") for t in problems]
+    return (any(len(r.objects) < len(t.objects) for r, t in zip(relaxed, problems))
+            and all(reachability.goal_reachable(r) is not False or reachability.goal_reachable(t) is False
+                    for r, t in zip(relaxed, problems)))
 
 
 def infer_rules(domain_path: str, domain_name: str, problems: list) -> dict:
@@ -103,12 +217,18 @@ def infer_rules(domain_path: str, domain_name: str, problems: list) -> dict:
     others = set().union(*(unary for unary, _, dels in actions if not dels & one_way))
     keys = (set().union(*openers) & static_unary) - others if openers else set()
     complementary += [{"keep": {"has": [spelling[p]]}} for p in sorted(one_way | keys)]
+    spelling.update({p.lower(): p for t in problems[:1] for p in t.domain.predicates})
+    try:
+        obstacles, default = _obstacle_relaxations(reachability.parsed_domain(domain_path), static_unary, spelling,
+                                                   problems)
+    except reachability._Unsupported:  # either-types: no obstacle relaxation, the delete relaxation stands
+        obstacles, default = {}, None
     return {
         "format": "iflax-rules", "version": 1, "domain": domain_name, "inferred": True,
-        "default_relaxation": DEFAULT_RELAXATION,
+        "default_relaxation": default or DEFAULT_RELAXATION,
         "relaxations": {DEFAULT_RELAXATION: {
             "description": "the delete relaxation of the whole task: a relaxed plan read off it, no planner call",
-            "steps": [], "plan": "delete-relaxed"}},
+            "steps": [], "plan": "delete-relaxed"}, **obstacles},
         "complementary": complementary,
         "neighbours": neighbours,
     }

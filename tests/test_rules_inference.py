@@ -46,7 +46,7 @@ def check_delete_relaxed_plan(task, actions):
 @pytest.mark.parametrize("case", CLASSIC, ids=lambda p: p.name)
 def test_inferred_rules_parse_keep_the_goal_and_its_reachability(case, tmp_path):
     rules, data = inferred(tmp_path, case / "domain.pddl", case / "problem.pddl")
-    assert data["inferred"] is True and rules.default_relaxation == "DR"
+    assert data["inferred"] is True and rules.default_relaxation == "DR"  # no obstacles in the corpus
     task = load_task(case / "problem.pddl", case / "domain.pddl")
     closed = sketch_set(task, rules, [])
     assert task.goal_objects() <= closed
@@ -73,6 +73,44 @@ def test_a_generated_maze_gets_mazenamos_pairs_and_grid_neighbours(tmp_path):
     verdict, actions = reachability.relaxed_plan(task)
     assert verdict is reachability.REACHABLE and actions
     check_delete_relaxed_plan(task, actions)
+
+
+def test_a_mazes_light_obstacles_are_the_default_relaxation_and_their_cells_empty(tmp_path):
+    """The light obstacles can be pushed and lifted, the heavy ones only pushed, the walls never moved: the kind the
+    most actions move is removed by default; the cells it held become empty and the heavy box under it clear."""
+    proc = run_tool("gen-maze", "--size", "8", "--level", "any", "--no-check", "--seed", "4", "--count", "3", "-o",
+                    tmp_path / "m")
+    assert proc.returncode == 0, proc.stderr
+    mazes = sorted((tmp_path / "m").glob("*.pddl"))
+    rules, data = inferred(tmp_path, TEST_DATA.parent.parent / "domains" / "mazenamo" / "domain.pddl", *mazes)
+    assert rules.default_relaxation == "RM1" and set(data["relaxations"]) == {"DR", "RM1", "RM2"}
+    assert data["relaxations"]["RM1"]["steps"][0]["select"]["has"] == ["isLight", "isMoveable"]
+    solvable = [t for t in map(load_task, mazes) if reachability.goal_reachable(t)]  # unchecked draws
+    assert solvable
+    for task in solvable:
+        relaxed = relax(task, rules)
+        light = {a[1] for a in task.init if a[0] == "isLight"} - task.goal_objects()
+        assert light and set(relaxed.objects) == set(task.objects) - light
+        freed = {a[2] for a in task.init if a[0] == "oAt" and a[1] in light}
+        still = {a[2] for a in relaxed.init if a[0] == "oAt"}
+        assert {("posEmpty", p) for p in freed - still} <= relaxed.init
+        assert {("clear", a[2]) for a in task.init if a[0] == "upon" and a[1] in light} <= relaxed.init
+        assert reachability.goal_reachable(relaxed) is True
+        for name in rules.relaxations:  # RM2 never strands a light box on a removed heavy one
+            assert reachability.goal_reachable(relax(task, rules, name)) is True
+
+
+def test_sokoban_boxes_off_the_goal_are_removed_and_the_relaxed_task_planned(tmp_path):
+    proc = run_tool("gen-soko", "--size", "8", "--level", "any", "--seed", "2", "--count", "1", "-o", tmp_path / "s")
+    assert proc.returncode == 0, proc.stderr
+    problem = sorted((tmp_path / "s").glob("*.pddl"))[0]
+    rules, _ = inferred(tmp_path, TEST_DATA.parent.parent / "domains" / "sokomindplus" / "domain.pddl", problem)
+    task = load_task(problem)
+    boxes = {a[1] for a in task.init if a[0] == "isBox"}
+    relaxed = relax(task, rules)
+    assert set(relaxed.objects) == set(task.objects) - (boxes - task.goal_objects())
+    objects = relaxed_plan_objects(Context(task, {}, rules), None, time.monotonic() + 60)
+    assert objects and set(objects) <= set(relaxed.objects)
 
 
 def test_one_way_facts_and_what_opens_them_are_kept(tmp_path):
