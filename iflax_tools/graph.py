@@ -10,7 +10,9 @@ Layout (every problem of a domain gets the same one, whatever its objects):
   reverse). Edges between the same ordered pair are merged into one edge whose feature is the OR of
   their bits (a multigraph written as one edge per ordered pair); edges are sorted by (sender, receiver).
   Arguments that are domain constants are not nodes and add no edge; an atom with a repeated object
-  gives a self-loop;
+  gives a self-loop. A binary init relation that holds between every two distinct objects of those it relates,
+  at least `CLIQUE_MIN` of them (inequality: `not-eq` between every two locations), adds no edge: it tells none of
+  them from another, and its edges would swamp every other message a node gets;
 - graph features = multi-hot over 0-ary predicates true in init ⊕ required by the goal.
 Predicates and types are sorted by name (the parser does not keep file order).
 """
@@ -26,6 +28,8 @@ FORMAT = "iflax-graph"
 VERSION = 1
 SOURCES = ("init", "goal")
 DIRECTIONS = ("forward", "reverse")
+
+CLIQUE_MIN = 5  # objects a relation must join, every two, to be dropped as telling them apart from nothing
 
 REQUIRED_FIELDS = (
     "domain_name", "domain", "problem", "objects", "types", "goal_objects", "vocabulary",
@@ -49,6 +53,21 @@ def vocabulary(domain: Domain) -> dict:
     }
 
 
+def complete_relations(task: Task) -> set:
+    """Return the binary predicates whose init atoms join every two distinct objects among those they name (at
+    least `CLIQUE_MIN` objects)."""
+    pairs: dict = {}
+    for atom in task.init:
+        if len(atom) == 3 and atom[1] != atom[2]:
+            pairs.setdefault(atom[0], set()).add(atom[1:])
+    out = set()
+    for pred, held in pairs.items():
+        named = {o for pair in held for o in pair}
+        if len(named) >= CLIQUE_MIN and len(held) == len(named) * (len(named) - 1):
+            out.add(pred)
+    return out
+
+
 def task_to_graph(task: Task) -> dict:
     """Return the graph record of a task (plain JSON types, deterministic)."""
     vocab = vocabulary(task.domain)
@@ -65,10 +84,13 @@ def task_to_graph(task: Task) -> dict:
             nodes[index[o]][col] = 1
     graph = [0] * len(graph_col)
     edges: dict = {}  # (sender, receiver) -> set of edge feature columns
+    uninformative = complete_relations(task)
 
     for source, atoms in (("init", task.init), ("goal", task.goal)):
         for atom in atoms:
             pred, args = atom[0], atom[1:]
+            if source == "init" and pred in uninformative:
+                continue
             if not args:
                 col = graph_col.get(f"{source}:{pred}")
                 if col is not None:

@@ -158,3 +158,29 @@ def test_mazenamo_layout_matches_across_problems():
     assert a["vocabulary"]["graph_features"] == ["init:handempty", "goal:handempty"]
     goal = a["goal_objects"]
     assert "r" in goal and len(goal) == 2
+
+
+FERRY_LIKE = """(define (domain hops)
+  (:predicates (loc ?l) (at ?l) (not-eq ?a ?b))
+  (:action hop :parameters (?a ?b) :precondition (and (at ?a) (not-eq ?a ?b)) :effect (and (at ?b) (not (at ?a)))))
+"""
+
+
+def hops_problem(tmp_path, n: int, drop_one: bool = False):
+    locs = [f"l{i}" for i in range(n)]
+    pairs = [(a, b) for a in locs for b in locs if a != b][1 if drop_one else 0:]
+    (tmp_path / "domain.pddl").write_text(FERRY_LIKE)
+    problem = tmp_path / f"p{n}.pddl"
+    problem.write_text(f"(define (problem p{n}) (:domain hops) (:objects {' '.join(locs)}) (:init (at l0) "
+                       + " ".join(f"(loc {x})" for x in locs) + " " + " ".join(f"(not-eq {a} {b})" for a, b in pairs)
+                       + f") (:goal (at l{n - 1})))")
+    return load_task(problem, tmp_path / "domain.pddl")
+
+
+def test_an_inequality_between_every_two_objects_adds_no_edge(tmp_path):
+    """`not-eq` between every two of 6 locations tells no location from another: no edge; one pair short of
+    that, or between 4 locations only, it is a relation like any other."""
+    edge_preds = lambda rec: {name.split(":")[0] for names in named_edges(rec).values() for name in names}
+    assert edge_preds(task_to_graph(hops_problem(tmp_path, 6))) == set()
+    assert edge_preds(task_to_graph(hops_problem(tmp_path, 6, drop_one=True))) == {"not-eq"}
+    assert edge_preds(task_to_graph(hops_problem(tmp_path, 4))) == {"not-eq"}
