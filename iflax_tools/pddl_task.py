@@ -130,8 +130,10 @@ def format_atom(atom: Atom) -> str:
 
 
 _COMMENT_RE = re.compile(r";[^\n]*")  # a domain folder answers to the name its domain.pddl defines
-_TOKEN_RE = re.compile(r"[()]|[^\s();]+")
+# A list with no list inside (most of a problem: its init atoms) is read in one match; else a parenthesis or a word.
+_TOKEN_RE = re.compile(r"(\([^()]*\))|([()])|([^\s();]+)")
 _NAME_RE = re.compile(r"[A-Za-z][-_A-Za-z0-9]*\Z")
+_NAMES_RE = re.compile(r"[A-Za-z][-_A-Za-z0-9]*(?: [A-Za-z][-_A-Za-z0-9]*)*\Z")
 _VARIABLE_RE = re.compile(r"\?[A-Za-z][-_A-Za-z0-9]*\Z")
 # Heads of goal formulas other than ``and``: words, not predicates, so the goal is not a conjunction of atoms.
 _LOGIC_WORDS = {"not", "or", "imply", "exists", "forall", "when", "either", "oneof"}
@@ -165,16 +167,18 @@ def _show(form) -> str:
 def _read_form(text: str, what: str, path: str) -> list:
     """Return the one top-level form of ``text`` as nested lists of atoms, ``;`` comments dropped."""
     stack = [[]]
-    for token in _TOKEN_RE.findall(_COMMENT_RE.sub("", text)):
-        if token == "(":
+    for flat, paren, word in _TOKEN_RE.findall(_COMMENT_RE.sub("", text)):
+        if flat:
+            stack[-1].append(flat[1:-1].split())
+        elif paren == "(":
             stack.append([])
-        elif token == ")":
+        elif paren:
             if len(stack) == 1:
                 raise _parse_error(what, path, "unbalanced parentheses: a ')' closes nothing")
             done = stack.pop()
             stack[-1].append(done)
         else:
-            stack[-1].append(token)
+            stack[-1].append(word)
     if len(stack) > 1:
         raise _parse_error(what, path, f"unbalanced parentheses: {len(stack) - 1} '(' never closed")
     forms = stack[0]
@@ -336,14 +340,16 @@ def find_domain(problem_path, problem_text: str, domain=None) -> str:
 
 def _atom(form, path: str, role: str) -> Atom:
     """Return ``(pred a b)`` as the tuple of its names; a ToolError when it is not a list of names."""
-    if not isinstance(form, list) or not form or not all(isinstance(x, str) and _NAME_RE.match(x) for x in form):
+    if not (isinstance(form, list) and form and all(isinstance(x, str) for x in form)
+            and _NAMES_RE.match(" ".join(form))):
         raise _parse_error("problem", path, f"{role} '{_show(form)}' is not an atom (a list of names)")
     return tuple(form)
 
 
 def _declared(atom: Atom, spelling: dict) -> Atom:
     """Return the atom with each argument spelled as its object or constant is declared (names ignore case)."""
-    return atom[:1] + tuple(spelling.get(a.lower(), a) for a in atom[1:])
+    get = spelling.get
+    return (atom[0], *[get(a.lower(), a) for a in atom[1:]])
 
 
 def _conjuncts(goal, path: str):
@@ -365,12 +371,31 @@ def _conjuncts(goal, path: str):
         yield True, _atom(goal, path, "goal atom")
 
 
+def _plain_atoms(forms: list, spelling: dict) -> tuple:
+    """Return (the atoms of the :init entries that are lists of names, declared spelling; the other entries),
+    the common case read with one match an entry (a large problem has tens of thousands)."""
+    atoms, others = [], []
+    get, match = spelling.get, _NAMES_RE.match
+    for form in forms:
+        if isinstance(form, list) and form and isinstance(form[0], str) and form[0].lower() not in ("=", "not"):
+            try:
+                plain = match(" ".join(form))
+            except TypeError:  # a nested list: not an atom
+                plain = None
+            if plain:
+                atoms.append((form[0], *[get(a.lower(), a) for a in form[1:]]))
+                continue
+        others.append(form)
+    return atoms, others
+
+
 def _init_fact(form, path: str, spelling: dict):
     """Return ('atom', Atom) or ('numeric', ((function, *args), value)) for one :init entry."""
-    if _head(form) == "=" and len(form) == 3 and isinstance(form[2], str) and _NUMBER_RE.match(form[2]):
+    head = _head(form)
+    if head == "=" and len(form) == 3 and isinstance(form[2], str) and _NUMBER_RE.match(form[2]):
         return "numeric", (_declared(_atom(form[1], path, "numeric fluent"), spelling), form[2])
-    timed = _head(form) == "at" and len(form) == 3 and isinstance(form[1], str) and _NUMBER_RE.match(form[1])
-    if _head(form) in ("=", "not") or timed:
+    timed = head == "at" and len(form) == 3 and isinstance(form[1], str) and _NUMBER_RE.match(form[1])
+    if head in ("=", "not") or timed:
         raise ToolError(f"{path}: the init uses '{_show(form)}': the pruned pipeline reads atoms and numeric "
                         "values (= (f ...) N); plan this problem whole with `plan`", BAD_INPUT)
     return "atom", _declared(_atom(form, path, "init atom"), spelling)
@@ -402,8 +427,9 @@ def parse_task(problem_text: str, domain: Domain, path: str = "<stdin>") -> Task
     pairs = _typed_list(sections.get(":objects", []), "problem", path, "object")
     objects = _unique(sorted(pairs, key=lambda pair: natural_key(pair[0])), "problem", path, "object")
     spelling = {n.lower(): n for n in (*domain.constants, *objects)}
-    facts = [_init_fact(f, path, spelling) for f in _section(sections, ":init", path)]
-    init = frozenset(value for kind, value in facts if kind == "atom")
+    atoms, others = _plain_atoms(_section(sections, ":init", path), spelling)
+    facts = [_init_fact(f, path, spelling) for f in others]
+    init = frozenset(atoms + [value for kind, value in facts if kind == "atom"])
     numeric = tuple(value for kind, value in facts if kind == "numeric")
     formulas = _section(sections, ":goal", path)
     if len(formulas) != 1:
