@@ -338,18 +338,22 @@ def find_domain(problem_path, problem_text: str, domain=None) -> str:
     )
 
 
+def _names_only(form) -> bool:
+    """Return whether a form is a non-empty list of names (one match over the whole list)."""
+    return bool(isinstance(form, list) and form and all(isinstance(x, str) for x in form)
+                and _NAMES_RE.match(" ".join(form)))
+
+
 def _atom(form, path: str, role: str) -> Atom:
     """Return ``(pred a b)`` as the tuple of its names; a ToolError when it is not a list of names."""
-    if not (isinstance(form, list) and form and all(isinstance(x, str) for x in form)
-            and _NAMES_RE.match(" ".join(form))):
+    if not _names_only(form):
         raise _parse_error("problem", path, f"{role} '{_show(form)}' is not an atom (a list of names)")
     return tuple(form)
 
 
 def _declared(atom: Atom, spelling: dict) -> Atom:
     """Return the atom with each argument spelled as its object or constant is declared (names ignore case)."""
-    get = spelling.get
-    return (atom[0], *[get(a.lower(), a) for a in atom[1:]])
+    return (atom[0], *[spelling.get(a.lower(), a) for a in atom[1:]])
 
 
 def _conjuncts(goal, path: str):
@@ -375,17 +379,11 @@ def _plain_atoms(forms: list, spelling: dict) -> tuple:
     """Return (the atoms of the :init entries that are lists of names, declared spelling; the other entries),
     the common case read with one match an entry (a large problem has tens of thousands)."""
     atoms, others = [], []
-    get, match = spelling.get, _NAMES_RE.match
     for form in forms:
-        if isinstance(form, list) and form and isinstance(form[0], str) and form[0].lower() not in ("=", "not"):
-            try:
-                plain = match(" ".join(form))
-            except TypeError:  # a nested list: not an atom
-                plain = None
-            if plain:
-                atoms.append((form[0], *[get(a.lower(), a) for a in form[1:]]))
-                continue
-        others.append(form)
+        if _names_only(form) and form[0].lower() not in ("=", "not"):
+            atoms.append(_declared(form, spelling))
+        else:
+            others.append(form)
     return atoms, others
 
 

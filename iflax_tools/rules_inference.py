@@ -47,17 +47,25 @@ def _effect_atoms(effect, out_add: set, out_del: set) -> None:
         out_add.add(str(head).lower())
 
 
+def _action_fields(parsed: list) -> list:
+    """Return (keyword -> body, parameter -> type) of each action of a parsed domain."""
+    out = []
+    for entry in parsed:
+        if entry and entry[0] == ":action":
+            fields = dict(zip(entry[2::2], entry[3::2]))
+            out.append((fields, dict(reachability._typed_list(fields.get(":parameters", [])))))
+    return out
+
+
 def _actions(domain_path: str) -> list:
     """Return (static-or-not unary precondition predicates, added, deleted) of each action of a domain file."""
     out = []
-    for entry in reachability.parsed_domain(domain_path)[2:]:
-        if entry and entry[0] == ":action":
-            fields = dict(zip(entry[2::2], entry[3::2]))
-            added, deleted = set(), set()
-            _effect_atoms(fields.get(":effect"), added, deleted)
-            unary = {str(a[0]).lower() for a in reachability.positive_conjuncts(fields.get(":precondition"))
-                     if len(a) == 2}
-            out.append((unary, added, deleted))
+    for fields, _ in _action_fields(reachability.parsed_domain(domain_path)):
+        added, deleted = set(), set()
+        _effect_atoms(fields.get(":effect"), added, deleted)
+        unary = {str(a[0]).lower() for a in reachability.positive_conjuncts(fields.get(":precondition"))
+                 if len(a) == 2}
+        out.append((unary, added, deleted))
     return out
 
 
@@ -88,11 +96,7 @@ def _movers(parsed: list, static_unary: set) -> list:
     frees lists (deleted predicate, the parameter's position in it, the other position, the added predicate, the
     other argument's type)."""
     out = []
-    for entry in parsed:
-        if not (entry and entry[0] == ":action"):
-            continue
-        fields = dict(zip(entry[2::2], entry[3::2]))
-        types = dict(reachability._typed_list(fields.get(":parameters", [])))
+    for fields, types in _action_fields(parsed):
         pre = reachability.positive_conjuncts(fields.get(":precondition"))
         adds = _try_adds(fields.get(":effect"))
         frees = defaultdict(list)
@@ -115,13 +119,10 @@ def _obstacle_relaxations(parsed: list, static_unary: set, spelling: dict, probl
     ancestors = _supertypes(parsed)
     movers = _movers(parsed, static_unary)
     needed_by = defaultdict(set)  # unary predicate -> the parameter types of each action that needs it
-    for entry in parsed:
-        if entry and entry[0] == ":action":
-            fields = dict(zip(entry[2::2], entry[3::2]))
-            types = set(dict(reachability._typed_list(fields.get(":parameters", []))).values())
-            for a in reachability.positive_conjuncts(fields.get(":precondition")):
-                if len(a) == 2:
-                    needed_by[a[0]].add(frozenset(types))
+    for fields, types in _action_fields(parsed):
+        for a in reachability.positive_conjuncts(fields.get(":precondition")):
+            if len(a) == 2:
+                needed_by[a[0]].add(frozenset(types.values()))
 
     def blocks(typ, q):  # some action that needs q moves no object of typ's kind
         return any(not any(_related(typ, t, ancestors) for t in types) for types in needed_by[q])

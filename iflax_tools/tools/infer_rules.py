@@ -20,8 +20,9 @@ from ..rules_inference import infer_rules
 def main(domain, problems, output):
     """Write a rules file (JSON, the format of domains/README.md) for DOMAIN, a domain file, inferred from it and
     from PROBLEMS, sample problems of it: the delete relaxation, a relaxation per kind of obstacle (the default
-    where there is one), complementary pairs from the binary init facts, neighbour predicates and keep rules. Save it as domains/<name>/rules.json, or give it to
-    `plan3r --rules FILE`; `plan3r` infers the same from each problem when its domain has no rules file."""
+    where there is one), complementary pairs from the binary init facts, neighbour predicates and keep rules. Save
+    it as domains/<name>/rules.json, or give it to `plan3r --rules FILE`; `plan3r` infers the same from each
+    problem when its domain has no rules file."""
     dom = load_domain(domain)
     tasks = [load_task(p, domain) for p in problems]
     foreign = [t.path for t in tasks if t.domain.name != dom.name]
