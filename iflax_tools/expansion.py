@@ -67,6 +67,7 @@ class Context:
     t0: float = field(default_factory=time.monotonic)  # the run's start: calls record their start from it
     call_cap: float | None = None  # seconds one expansion step may take before expansion moves on (None: no cap)
     refute: str | None = None  # a refuter run beside each call (planner.REFUTERS), or None
+    repair_continues: object = None  # 3R: an Event, set once Repair is the stuck call kept running (or None)
 
     def __post_init__(self):
         if not self.source:
@@ -158,10 +159,16 @@ def rollback_order(scores: dict, start, objects) -> list:
     return sorted(rest, key=lambda o: (-scores.get(o, 0.0), natural_key(o)))
 
 
+SKIPPED = "skipped"  # a set that another search holds: not planned again, expansion goes on
+
+
 def iterative_expansion(ctx: Context, base, deadline: float, q_max: float = Q_MAX, gamma: float = GAMMA,
-                        branch: str = "expansion") -> Outcome:
-    """Return the outcome of score-guided expansion from ``base``: each step planned with the time left."""
+                        branch: str = "expansion", skip=None) -> Outcome:
+    """Return the outcome of score-guided expansion from ``base``: each step planned with the time left, except a
+    set ``skip`` (a predicate on a frozenset of objects) says another search holds."""
     steps = threshold_schedule(ctx.scores, base, ctx.task.objects, q_max, gamma)
+    if skip is not None and len(steps) > 1:  # the last (full) set is planned even so: nothing comes after it
+        steps = [s for s in steps[:-1] if not skip(s[1])] + steps[-1:]
     trace = []
     previous, previous_planned = frozenset(base), False
     for n, (q, objs) in enumerate(steps):
@@ -181,8 +188,10 @@ def iterative_expansion(ctx: Context, base, deadline: float, q_max: float = Q_MA
 
 
 def incremental_expansion(ctx: Context, start, deadline: float, try_start: bool = True,
-                          branch: str = "rollback") -> Outcome:
-    """Return the outcome of adding the objects outside ``start`` one at a time in descending score order."""
+                          branch: str = "rollback", skip=None) -> Outcome:
+    """Return the outcome of adding the objects outside ``start`` one at a time in descending score order; a set
+    that ``skip`` (a predicate on a set of objects, asked just before its call) says another search holds is
+    passed over."""
     current = set(start)
     order = rollback_order(ctx.scores, current, ctx.task.objects)
     queue = ([None] if try_start else []) + order
@@ -192,6 +201,9 @@ def incremental_expansion(ctx: Context, start, deadline: float, try_start: bool 
             current.add(obj)
         if time.monotonic() >= deadline:
             return Outcome("stuck", branch, current=_names(current), n=n, trace=trace)
+        if skip is not None and n < len(queue) - 1 and skip(current):
+            trace.append({"n": n, "added": obj, "n_objects": len(current), "status": SKIPPED, "time": 0.0})
+            continue
         a = ctx.attempt(current, deadline, branch, ctx.score(obj) if obj else None, capped=n < len(queue) - 1)
         trace.append({"n": n, "added": obj, "n_objects": a.n_objects, "status": a.status, "time": a.time})
         if a.solved:

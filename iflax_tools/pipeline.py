@@ -35,6 +35,7 @@ class Method:
     early_relax: bool = False  # 3r: the relaxed plan from t = 0, beside expansion, unless told otherwise
     sketch_margin: int = 0  # neighbour steps that widen the relaxed plan's objects in Repair's patch
     refute: str | None = None  # a refuter beside every sub-task call (fd_output.REFUTERS), or None
+    keep_stuck: bool = False  # 3r: the stuck expansion call goes on as Repair's search when Repair's set is its set
 
 
 METHODS = {
@@ -47,7 +48,7 @@ METHODS = {
     # levers", "Room beside the relaxed path: Repair's patch widened" and "Refuters").
     "iflax": Method("iflax", "expansion for T1 = B/6 while the relaxed plan is made beside it, then parallel "
                              "Repair/Restart/Rollback for T2", True, "3r", 1 / 6, early_relax=True, sketch_margin=1,
-                    refute="blind-0.5s"),
+                    refute="blind-0.5s", keep_stuck=True),
 }
 MODES = ("deploy", "train")
 BRANCHES = ("repair", "restart", "rollback")  # also the tie-break order in train mode
@@ -80,6 +81,8 @@ class Settings:
     restart_rules: tuple = ()  # 3R: relaxations whose relaxed plans Restart adds to its base, one at a time, while
     # the base alone holds no plan (each planned in Restart's own process)
     rules_file: str | None = None  # the rules file to plan with; None: the domain's (`rules_for`)
+    keep_stuck: bool | None = None  # 3R: keep the stuck expansion call as Repair's search when Repair's set is
+    # the stuck set (`recover_3r`); None: the method's
 
     def relax_early(self) -> bool:
         """Return whether 3R's relaxed plan starts at t = 0 (this run's choice, else the method's)."""
@@ -90,6 +93,10 @@ class Settings:
         that runs, where that is not the one asked for), or None."""
         chosen = METHODS[method or self.method].refute if self.refute is None else self.refute
         return None if chosen == "none" else chosen
+
+    def keeps_stuck(self) -> bool:
+        """Return whether 3R keeps the stuck expansion call (this run's choice, else the method's)."""
+        return METHODS[self.method].keep_stuck if self.keep_stuck is None else self.keep_stuck
 
     def margin(self) -> int:
         """Return the neighbour steps that widen Repair's patch (this run's choice, else the method's)."""
@@ -194,21 +201,25 @@ def relaxes_early(rules, settings: Settings) -> bool:
 
 def _run_scored(ctx: Context, method: str, settings: Settings, start: float, end: float, log, notes) -> Result:
     recovery = METHODS[method].recovery
-    early = None
-    if recovery == "3r" and relaxes_early(ctx.rules, settings):
-        early = _Branches(ctx, None, settings, end)  # the relaxed plan's deadline: the run's end at the latest
-        early.start("relax")
+    pool = None  # 3R's processes that outlive expansion: the early relaxed plan, the stuck call kept
+    if recovery == "3r":
+        pool = _Branches(ctx, None, settings, end)  # the relaxed plan's deadline: the run's end at the latest
+        if relaxes_early(ctx.rules, settings):
+            pool.start("relax")
+        if settings.keeps_stuck():
+            ctx.repair_continues = processes.FORK.Event()  # before any branch forks: Rollback reads it
     try:
-        return _expand_then_recover(ctx, recovery, settings, start, end, log, early)
+        return _expand_then_recover(ctx, recovery, settings, start, end, log, pool)
     finally:
-        if early is not None:  # whatever happened (solved, exhausted, interrupted); a no-op once 3R ended it
-            early.terminate_all()
+        if pool is not None:  # whatever happened (solved, exhausted, interrupted); a no-op once 3R ended it
+            pool.terminate_all()
 
 
 def _expand_then_recover(ctx: Context, recovery: str, settings: Settings, start: float, end: float, log,
-                         early) -> Result:
+                         pool) -> Result:
     t1, t2 = settings.budgets()
-    outcome = expand(ctx, ctx.task.goal_objects(), start + t1, settings)
+    keep = pool if pool is not None and settings.keeps_stuck() else None
+    outcome = expand(ctx, ctx.task.goal_objects(), start + t1, settings, keep)
     if outcome.solved or outcome.status != "stuck" or recovery == "none":
         return Result.of(outcome, "expansion")
     stuck = {k: getattr(outcome, k) for k in ("current", "previous", "q", "n", "trace")}
@@ -217,29 +228,35 @@ def _expand_then_recover(ctx: Context, recovery: str, settings: Settings, start:
     if recovery == "flax":
         return _flax_repair(ctx, outcome, settings, end, stuck)
     deadline = time.monotonic() + t2
-    winner, branches = recover_3r(ctx, outcome, settings, deadline, log, early)
+    winner, branches = recover_3r(ctx, outcome, settings, deadline, log, pool)
     if winner is None:
         return Result(branches=branches, stuck=stuck)
     return Result.of(winner, winner["branch"], branches, stuck)
 
 
-def expand(ctx: Context, base, deadline: float, settings: Settings) -> Outcome:
-    """Return the outcome of score-guided expansion from ``base`` until ``deadline``: one step after another,
-    or with ``settings.expansion_jobs`` > 1 that many steps at once (`parallel_expansion`)."""
-    if settings.expansion_jobs > 1:
-        return parallel_expansion(ctx, base, deadline, settings)
+def expand(ctx: Context, base, deadline: float, settings: Settings, keep=None) -> Outcome:
+    """Return the outcome of score-guided expansion from ``base`` until ``deadline``: one step after another, or
+    with ``settings.expansion_jobs`` > 1 that many steps at once, or with ``keep`` each step in a process that
+    can outlive the deadline (`parallel_expansion`)."""
+    if settings.expansion_jobs > 1 or keep is not None:
+        return parallel_expansion(ctx, base, deadline, settings, keep)
     return iterative_expansion(ctx, base, deadline, settings.q_max, settings.gamma)
 
 
-def parallel_expansion(ctx: Context, base, deadline: float, settings: Settings) -> Outcome:
+KEPT = "stuck"  # the name of the stuck expansion call's process once 3R holds it
+
+
+def parallel_expansion(ctx: Context, base, deadline: float, settings: Settings, keep=None) -> Outcome:
     """Return the outcome of expansion with up to ``settings.expansion_jobs`` threshold steps planned at once, each
     in its own process, the next step starting as soon as one ends. A step whose goal is unreachable in the delete
     relaxation is decided here, in milliseconds. Deploy mode: the first valid plan wins, whatever its step. Train
     mode: the steps already running finish, and the valid plan with the fewest evaluated states wins. Stuck at the
-    deadline: at the lowest step that did not end in a "go on" verdict, as one step after another would be."""
+    deadline: at the lowest step that did not end in a "go on" verdict, as one step after another would be. With
+    ``keep`` (3R's `_Branches`), each call may run until keep's deadline, and the stuck step's call, still running
+    at ``deadline``, is not stopped: it moves to ``keep`` as `KEPT` (``keep.kept`` says which step it plans)."""
     steps = threshold_schedule(ctx.scores, base, ctx.task.objects, settings.q_max, settings.gamma)
-    pool = _Branches(ctx, None, settings, deadline)
-    done, solved, nxt = {}, [], 0
+    pool = _Branches(ctx, None, settings, keep.deadline if keep is not None else deadline)
+    done, solved, nxt, began = {}, [], 0, {}
     try:
         while True:
             while len(pool.live) < settings.expansion_jobs and nxt < len(steps) and not solved \
@@ -250,11 +267,12 @@ def parallel_expansion(ctx: Context, base, deadline: float, settings: Settings) 
                     done[nxt] = {**asdict(ctx.attempt(objs, deadline, "expansion", q, capped=capped)), "n": nxt}
                 else:
                     pool.start(f"step:{nxt}", (nxt, q, sorted(objs), capped))
+                    began[nxt] = time.monotonic()
                 nxt += 1
             if not pool.live:
                 break
             conns = {conn: name for name, (_, conn, _) in pool.live.items()}
-            grace = deadline + processes.JOIN_TIMEOUT_S
+            grace = deadline if keep is not None else deadline + processes.JOIN_TIMEOUT_S
             ready = processes.wait(list(conns), timeout=max(grace - time.monotonic(), 0.01))
             if not ready and time.monotonic() >= grace:
                 break
@@ -275,16 +293,22 @@ def parallel_expansion(ctx: Context, base, deadline: float, settings: Settings) 
                         solved.append(payload)
             if solved and settings.mode == "deploy":
                 break
+        n = next((k for k in range(len(steps)) if k not in done or done[k]["status"] not in EXPAND), None)
+        if keep is not None and not solved and n is not None and f"step:{n}" in pool.live:
+            keep.live[KEPT] = pool.live.pop(f"step:{n}")
+            keep.kept = {"n": n, "q": steps[n][0], "objects": frozenset(steps[n][1]), "began": began[n]}
     finally:
         pool.terminate_all()
     trace = [{"n": n, "q": round(done[n]["q"], 6), "n_objects": done[n]["n_objects"], "status": done[n]["status"],
               "time": done[n]["time"]} for n in sorted(done)]
+    if keep is not None and keep.kept is not None:
+        trace.append({"n": n, "q": round(steps[n][0], 6), "n_objects": len(steps[n][1]), "status": planner.TIMEOUT,
+                      "time": round(time.monotonic() - began[n], 3)})
     if solved:
         win = solved[0] if settings.mode == "deploy" else \
             min(solved, key=lambda a: (a["evaluated"] is None, a["evaluated"] or 0, a["n"]))
         return Outcome("solved", "expansion", win["plan"], win["objects"], win["evaluated"], q=win["q"], n=win["n"],
                        trace=trace, cost=win["cost"])
-    n = next((k for k in range(len(steps)) if k not in done or done[k]["status"] not in EXPAND), None)
     if n is None:
         return Outcome("unsolvable" if trace and trace[-1]["status"] == "unsolvable" else "exhausted", "expansion",
                        q=steps[-1][0], n=len(steps) - 1, trace=trace)
@@ -349,6 +373,7 @@ def _flax_repair(ctx: Context, stuck: Outcome, settings: Settings, end: float, s
 
 
 def _repair(ctx: Context, stuck: Outcome, sketch: list, settings: Settings, deadline: float) -> Outcome:
+    # Without a kept stuck call only: with one, Repair's set equal to the stuck set means the kept call is Repair.
     objs = _repair_set(ctx, stuck, sketch, settings)
     a = ctx.attempt(objs, deadline, "repair")
     status = "solved" if a.solved else ("stuck" if a.status in ("timeout", "memout") else a.status)
@@ -372,7 +397,8 @@ def _restart(ctx: Context, stuck: Outcome, sketch: list, settings: Settings, dea
                 patch |= set(more)
                 base = sketch_set(ctx.task, ctx.rules, patch)
                 break
-    return iterative_expansion(ctx, base, deadline, settings.q_max, settings.gamma, branch="restart")
+    skip = None if stuck is None else frozenset(_repair_set(ctx, stuck, sketch, settings)).__eq__  # Repair's
+    return iterative_expansion(ctx, base, deadline, settings.q_max, settings.gamma, branch="restart", skip=skip)
 
 
 def _step(ctx: Context, stuck, step: tuple, settings: Settings, deadline: float) -> dict:
@@ -381,7 +407,9 @@ def _step(ctx: Context, stuck, step: tuple, settings: Settings, deadline: float)
 
 
 def _rollback(ctx: Context, stuck: Outcome, sketch, settings: Settings, deadline: float) -> Outcome:
-    return incremental_expansion(ctx, stuck.previous, deadline, try_start=not stuck.previous_planned)
+    kept, stuck_set = ctx.repair_continues, set(stuck.current)
+    skip = None if kept is None else (lambda objs: objs == stuck_set and kept.is_set())  # Repair goes on with it
+    return incremental_expansion(ctx, stuck.previous, deadline, try_start=not stuck.previous_planned, skip=skip)
 
 
 def _relax_step(ctx: Context, stuck: Outcome, sketch, settings: Settings, deadline: float) -> dict:
@@ -416,7 +444,8 @@ class _Branches:
 
     def __init__(self, ctx, stuck, settings, deadline):
         self.ctx, self.stuck, self.settings, self.deadline = ctx, stuck, settings, deadline
-        self.live = {}  # name -> (process, connection)
+        self.live = {}  # name -> (process, connection, temporary directory)
+        self.kept = None  # the stuck expansion call held as `KEPT` (`parallel_expansion`): n, q, objects, began
 
     def start(self, name: str, sketch=None) -> None:
         reader, writer = processes.FORK.Pipe(duplex=False)
@@ -434,6 +463,20 @@ class _Branches:
         p.join(processes.JOIN_TIMEOUT_S)
         shutil.rmtree(tmp, ignore_errors=True)
 
+    def stop_kept(self, why: str = "Repair's set is not the stuck set") -> None:
+        """Stop the kept stuck call, if it still runs, and report it as the call it was: timed out."""
+        if KEPT not in self.live:
+            return
+        p, conn, tmp = self.live.pop(KEPT)
+        processes.stop([p])
+        conn.close()
+        shutil.rmtree(tmp, ignore_errors=True)
+        k, now = self.kept, time.monotonic()
+        if self.ctx.on_call:
+            self.ctx.on_call(Attempt("expansion", len(k["objects"]), planner.TIMEOUT, round(now - k["began"], 3),
+                                     q=k["q"], message=f"stopped: {why}",
+                                     start=round(k["began"] - self.ctx.t0, 3)))
+
     def terminate_all(self) -> None:
         """Send SIGTERM to every live branch, then join each (SIGKILL only if one does not exit in time)."""
         processes.stop(p for p, _, _ in self.live.values())
@@ -443,16 +486,21 @@ class _Branches:
         self.live.clear()
 
 
-def recover_3r(ctx: Context, stuck: Outcome, settings: Settings, deadline: float, log, early=None) -> tuple:
-    """Return (winning branch result or None, per-branch summaries) of parallel Repair/Restart/Rollback;
-    ``early`` holds the relaxed-plan process when it was started beside expansion (--early-relax)."""
-    branches = early or _Branches(ctx, stuck, settings, deadline)
+def recover_3r(ctx: Context, stuck: Outcome, settings: Settings, deadline: float, log, pool=None) -> tuple:
+    """Return (winning branch result or None, per-branch summaries) of parallel Repair/Restart/Rollback. ``pool``
+    holds the processes started before: the relaxed plan's when it was started beside expansion (--early-relax),
+    and the stuck expansion call when it was kept (`KEPT`). The kept call is Repair's search when Repair's set is
+    the stuck set (the relaxed plan adds nothing to it): a search that has already run T1 goes on instead of
+    starting again, Restart and Rollback leave that set to it. Otherwise it stops once the relaxed plan is read."""
+    branches = pool or _Branches(ctx, stuck, settings, deadline)
     branches.stuck, branches.deadline = stuck, deadline
     results, summaries = {}, {}
-    winner = None
+    winner, kept_is_repair, kept_result = None, False, None
     try:
+        if ctx.rules is None:
+            branches.stop_kept()
         branches.start("rollback")
-        if ctx.rules is not None and early is None:
+        if ctx.rules is not None and "relax" not in branches.live:
             branches.start("relax")
         # The planner's own deadline ends each branch; the grace only guards hangs.
         grace = deadline + processes.JOIN_TIMEOUT_S
@@ -470,16 +518,38 @@ def recover_3r(ctx: Context, stuck: Outcome, settings: Settings, deadline: float
                     ctx.on_call and ctx.on_call(_AttemptRecord(payload))
                     continue
                 branches.finish(name)
+                if name == KEPT:
+                    payload = {**payload, "continued": True}
+                    if not kept_is_repair:  # ended before the relaxed plan decided what it is
+                        kept_result = payload
+                        if payload["status"] != "solved":
+                            continue
+                        name = "expansion"  # expansion's own call, done within T2
+                    else:
+                        name, payload = "repair", _as_repair(payload)
                 if name == "relax":
                     sketch = payload["sketch"]
                     summaries["relax"] = {"status": "solved" if sketch is not None else "no relaxed plan",
                                           "objects": sketch}
                     if sketch is None:
+                        branches.stop_kept()
                         summaries["repair"] = summaries["restart"] = {"status": "no relaxed plan"}
                         log("no relaxed plan: Repair and Restart give up")
                     elif time.monotonic() < deadline:
-                        branches.start("repair", sketch)
+                        kept = branches.kept
+                        if kept is not None and _repair_set(ctx, stuck, sketch, settings) == kept["objects"]:
+                            kept_is_repair = True
+                            ctx.repair_continues.set()
+                            log("Repair's set is the stuck set: the stuck call goes on as Repair's search")
+                            if kept_result is not None:  # it ended unsolved before: Repair's verdict is known
+                                results["repair"] = _as_repair(kept_result)
+                                summaries["repair"] = _summary(results["repair"])
+                        else:
+                            branches.stop_kept()
+                            branches.start("repair", sketch)
                         branches.start("restart", sketch)
+                    else:
+                        branches.stop_kept()
                     continue
                 results[name] = payload
                 summaries[name] = _summary(payload)
@@ -490,10 +560,13 @@ def recover_3r(ctx: Context, stuck: Outcome, settings: Settings, deadline: float
                 break
         for name in branches.live:
             summaries.setdefault(name, {"status": "terminated"})
+        if KEPT in summaries:
+            summaries["repair" if kept_is_repair else "expansion"] = {**summaries.pop(KEPT), "continued": True}
     finally:
+        branches.stop_kept("recovery ended" if kept_is_repair else "recovery ended before the relaxed plan")
         branches.terminate_all()
     if winner is None:
-        solved = [results[b] for b in BRANCHES if results.get(b, {}).get("status") == "solved"]
+        solved = [results[b] for b in (*BRANCHES, "expansion") if results.get(b, {}).get("status") == "solved"]
         if solved:
             winner = min(solved, key=lambda r: (r.get("evaluated") is None, r.get("evaluated") or 0))
     if winner is not None:
@@ -511,8 +584,14 @@ class _AttemptRecord:
         return dict(self._record)
 
 
+def _as_repair(step: dict) -> dict:
+    """Return a kept expansion call's result as Repair's (a timeout is Repair stuck, as `_repair` says)."""
+    status = "stuck" if step["status"] in ("timeout", "memout") else step["status"]
+    return {**step, "branch": "repair", "status": status}
+
+
 def _summary(payload: dict) -> dict:
-    keys = ("status", "evaluated", "n", "q", "message")
+    keys = ("status", "evaluated", "n", "q", "message", "continued")
     out = {k: payload[k] for k in keys if payload.get(k) is not None}
     if payload.get("objects"):
         out["n_objects"] = len(payload["objects"])
@@ -552,6 +631,7 @@ def _report(task: Task, ctx: Context, method: str, settings: Settings, result: R
         "expansion_jobs": settings.expansion_jobs, "refute": ctx.refute, "sketch_margin": settings.margin(),
         "restart_rules": list(settings.restart_rules),
         "early_relax": METHODS[method].recovery == "3r" and relaxes_early(ctx.rules, settings),
+        "keep_stuck": METHODS[method].recovery == "3r" and settings.keeps_stuck(),
         "notes": notes,
     }
     return report

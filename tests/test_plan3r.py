@@ -68,6 +68,7 @@ def test_scores_omitting_a_critical_obstacle_are_recovered_by_a_named_branch(tmp
     assert info["stuck"]["n"] == 0 and "o42" not in info["stuck"]["current"]
     assert "o42" in info["objects"]  # Comp brought it back through its cell
     assert {c["branch"] for c in info["calls"]} >= {"expansion", "relax", info["stage"]}
+    assert "continued" not in info["branches"].get("repair", {})  # the relaxed plan brought o42 to Repair's set
 
 
 @requires_shared
@@ -85,6 +86,36 @@ def test_the_relaxed_plan_starts_at_the_stuck_or_beside_expansion(tmp_path, earl
     stuck_at = info["stuck"]["at"]
     assert stuck_at >= 0.5
     assert (relax["start"] < 0.5) if early else (relax["start"] >= stuck_at)
+
+
+@requires_shared
+def test_a_stuck_call_on_repairs_own_set_goes_on_as_repair(tmp_path):
+    rec = tmp_path / "rec.json"
+    uniform_record(maze(0), 1.0, rec)  # the first set is every object, so Repair's set can only be that set
+    # the driver engine's ~0.15 s per call makes the 0.05 s T1 run out during that first call
+    proc, info = plan3r(rec, "--budget", "40", "--t1", "0.05", "--engine", "driver", tmp_path=tmp_path)
+    assert_valid(info, proc)
+    assert info["keep_stuck"] is True and info["stuck"]["n"] == 0
+    assert info["stage"] == "repair" and info["branches"]["repair"]["continued"] is True
+    assert "goes on as Repair's search" in proc.stderr
+    (first,) = [c for c in info["calls"] if c["branch"] == "expansion"]  # one call, never started again
+    assert first["status"] == "solved" and first["time"] > 0.05 and first["n_objects"] == info["n_all_objects"]
+    assert not [c for c in info["calls"] if c["branch"] == "repair"]
+    assert not [c for c in info["calls"] if c["branch"] in ("restart", "rollback")
+                and c["n_objects"] == info["n_all_objects"] and c["status"] != "skipped"][1:]
+
+
+@requires_shared
+def test_without_keep_stuck_repair_starts_the_stuck_set_again(tmp_path):
+    rec = tmp_path / "rec.json"
+    uniform_record(maze(0), 1.0, rec)
+    proc, info = plan3r(rec, "--budget", "40", "--t1", "0.05", "--engine", "driver", "--no-keep-stuck",
+                        tmp_path=tmp_path)
+    assert_valid(info, proc)
+    assert info["keep_stuck"] is False and info["stuck"]["n"] == 0
+    (first,) = [c for c in info["calls"] if c["branch"] == "expansion"]
+    assert first["status"] == "timeout" and first["time"] < 1.0
+    assert "continued" not in info["branches"].get("repair", {})
 
 
 def test_a_sketch_margin_widens_repairs_patch_by_the_neighbouring_cells():
@@ -152,8 +183,11 @@ def test_adversarial_scores_still_give_a_valid_plan_through_recovery(tmp_path):
     uniform_record(maze(0), 0.99, rec)
     proc, info = plan3r(rec, "--budget", "40", "--t1", "0.05", tmp_path=tmp_path)
     assert_valid(info, proc)
-    # Every set above 0.81 is the full one, so Repair and Restart both re-plan it with the fresh T2.
-    assert info["stage"] in ("restart", "rollback", "repair") and info["stuck"]["current"] and info["calls"][0]["status"] == "timeout"
+    # Every set above 0.81 is the full one: its call, stuck at T1, goes on as Repair's search (Restart leaves it).
+    assert info["stage"] in ("restart", "rollback", "repair") and info["stuck"]["current"]
+    assert info["branches"]["repair"]["continued"] is True
+    (first,) = [c for c in info["calls"] if c["branch"] == "expansion"]
+    assert first["n_objects"] == info["n_all_objects"] and first["time"] > 0.05
 
 
 @requires_shared
