@@ -68,10 +68,19 @@ class Context:
     call_cap: float | None = None  # seconds one expansion step may take before expansion moves on (None: no cap)
     refute: str | None = None  # a refuter run beside each call (planner.REFUTERS), or None
     repair_continues: object = None  # 3R: an Event, set once Repair is the stuck call kept running (or None)
+    _last_restricted: tuple | None = field(default=None, repr=False)  # (objects, sub-task) of the last `restrict`
 
     def __post_init__(self):
         if not self.source:
             self.source = self.task.path if self.task.path and self.task.path != "-" else self.task.to_pddl()
+
+    def restrict(self, objects) -> Task:
+        """Return the sub-task on ``objects``; the last one is kept, so that a call forked after it was made (an
+        expansion step, `pipeline.parallel_expansion`) does not make it again."""
+        key = frozenset(objects)
+        if self._last_restricted is None or self._last_restricted[0] != key:
+            self._last_restricted = key, self.task.restrict(key)
+        return self._last_restricted[1]
 
     def score(self, obj: str) -> float:
         """Return an object's score (0 when the record gave none)."""
@@ -80,7 +89,7 @@ class Context:
     def attempt(self, objects, deadline: float, branch: str, q: float | None = None, capped: bool = False) -> Attempt:
         """Return the outcome of planning the sub-task on ``objects`` until ``deadline`` (time.monotonic); with
         ``capped``, for at most ``call_cap`` seconds, and a call that runs out of those ends 'capped'."""
-        sub = self.task.restrict(objects)
+        sub = self.restrict(objects)
         names = sorted(sub.objects, key=natural_key)
         start = time.monotonic()
         cap_end = start + self.call_cap if capped and self.call_cap else deadline
@@ -159,7 +168,7 @@ def rollback_order(scores: dict, start, objects) -> list:
     return sorted(rest, key=lambda o: (-scores.get(o, 0.0), natural_key(o)))
 
 
-SKIPPED = "skipped"  # a set that another search holds: not planned again, expansion goes on
+SKIPPED = "skipped"  # a set that another branch's search holds: not planned a second time, expansion goes on
 
 
 def iterative_expansion(ctx: Context, base, deadline: float, q_max: float = Q_MAX, gamma: float = GAMMA,
@@ -167,8 +176,8 @@ def iterative_expansion(ctx: Context, base, deadline: float, q_max: float = Q_MA
     """Return the outcome of score-guided expansion from ``base``: each step planned with the time left, except a
     set ``skip`` (a predicate on a frozenset of objects) says another search holds."""
     steps = threshold_schedule(ctx.scores, base, ctx.task.objects, q_max, gamma)
-    if skip is not None and len(steps) > 1:  # the last (full) set is planned even so: nothing comes after it
-        steps = [s for s in steps[:-1] if not skip(s[1])] + steps[-1:]
+    if skip is not None:
+        steps = [s for s in steps if not skip(s[1])]
     trace = []
     previous, previous_planned = frozenset(base), False
     for n, (q, objs) in enumerate(steps):
@@ -184,7 +193,7 @@ def iterative_expansion(ctx: Context, base, deadline: float, q_max: float = Q_MA
                            previous_planned=previous_planned, trace=trace)
         previous, previous_planned = objs, True
     return Outcome("unsolvable" if trace and trace[-1]["status"] == "unsolvable" else "exhausted", branch,
-                   q=steps[-1][0], n=len(steps) - 1, trace=trace)
+                   q=steps[-1][0] if steps else None, n=len(steps) - 1, trace=trace)
 
 
 def incremental_expansion(ctx: Context, start, deadline: float, try_start: bool = True,
@@ -201,7 +210,7 @@ def incremental_expansion(ctx: Context, start, deadline: float, try_start: bool 
             current.add(obj)
         if time.monotonic() >= deadline:
             return Outcome("stuck", branch, current=_names(current), n=n, trace=trace)
-        if skip is not None and n < len(queue) - 1 and skip(current):
+        if skip is not None and skip(current):
             trace.append({"n": n, "added": obj, "n_objects": len(current), "status": SKIPPED, "time": 0.0})
             continue
         a = ctx.attempt(current, deadline, branch, ctx.score(obj) if obj else None, capped=n < len(queue) - 1)

@@ -338,10 +338,21 @@ def find_domain(problem_path, problem_text: str, domain=None) -> str:
     )
 
 
+def _names_text(form) -> str | None:
+    """Return a form's names joined by spaces when it is a non-empty list of names (one match), else None."""
+    if isinstance(form, list) and form:
+        try:
+            text = " ".join(form)
+        except TypeError:  # a nested form
+            return None
+        if _NAMES_RE.match(text):
+            return text
+    return None
+
+
 def _names_only(form) -> bool:
-    """Return whether a form is a non-empty list of names (one match over the whole list)."""
-    return bool(isinstance(form, list) and form and all(isinstance(x, str) for x in form)
-                and _NAMES_RE.match(" ".join(form)))
+    """Return whether a form is a non-empty list of names."""
+    return _names_text(form) is not None
 
 
 def _atom(form, path: str, role: str) -> Atom:
@@ -379,9 +390,11 @@ def _plain_atoms(forms: list, spelling: dict) -> tuple:
     """Return (the atoms of the :init entries that are lists of names, declared spelling; the other entries),
     the common case read with one match an entry (a large problem has tens of thousands)."""
     atoms, others = [], []
+    lower_case = all(k == v for k, v in spelling.items())  # every name declared in lower case
     for form in forms:
-        if _names_only(form) and form[0].lower() not in ("=", "not"):
-            atoms.append(_declared(form, spelling))
+        text = _names_text(form)
+        if text is not None and form[0].lower() != "not":  # ("=" is no name)
+            atoms.append(tuple(form) if lower_case and text.islower() else _declared(form, spelling))
         else:
             others.append(form)
     return atoms, others

@@ -263,7 +263,9 @@ def parallel_expansion(ctx: Context, base, deadline: float, settings: Settings, 
                     and time.monotonic() < deadline:
                 q, objs = steps[nxt]
                 capped = nxt < len(steps) - 1  # the last (largest) set: no cap
-                if reachability.goal_reachable(ctx.task.restrict(objs), deadline) is reachability.UNREACHABLE:
+                # the relaxed fixpoint here: the step's child inherits it, and the next step continues it
+                if planner.prepare(ctx.task.domain.path, ctx.restrict(objs), deadline, ctx.engine) \
+                        is reachability.UNREACHABLE:
                     done[nxt] = {**asdict(ctx.attempt(objs, deadline, "expansion", q, capped=capped)), "n": nxt}
                 else:
                     pool.start(f"step:{nxt}", (nxt, q, sorted(objs), capped))
@@ -287,6 +289,7 @@ def parallel_expansion(ctx: Context, base, deadline: float, settings: Settings, 
                     ctx.on_call and ctx.on_call(_AttemptRecord(payload))
                     continue
                 pool.finish(name)
+                planner.remember(payload.pop("no_plan", {}))
                 if "n" in payload:
                     done[payload["n"]] = payload
                     if payload["status"] == "solved":
@@ -403,7 +406,8 @@ def _restart(ctx: Context, stuck: Outcome, sketch: list, settings: Settings, dea
 
 def _step(ctx: Context, stuck, step: tuple, settings: Settings, deadline: float) -> dict:
     n, q, objects, capped = step
-    return {**asdict(ctx.attempt(objects, deadline, "expansion", q, capped=capped)), "n": n}
+    attempt = ctx.attempt(objects, deadline, "expansion", q, capped=capped)
+    return {**asdict(attempt), "n": n, "no_plan": planner.searched_without_plan()}
 
 
 def _rollback(ctx: Context, stuck: Outcome, sketch, settings: Settings, deadline: float) -> Outcome:
@@ -519,6 +523,7 @@ def recover_3r(ctx: Context, stuck: Outcome, settings: Settings, deadline: float
                     continue
                 branches.finish(name)
                 if name == KEPT:
+                    planner.remember(payload.pop("no_plan", {}))
                     payload = {**payload, "continued": True}
                     if not kept_is_repair:  # ended before the relaxed plan decided what it is
                         kept_result = payload

@@ -19,7 +19,7 @@ import sys
 import tempfile
 from pathlib import Path
 
-from . import warm_engine
+from . import reachability, warm_engine
 from .exitcodes import ToolError
 from .fd_output import (  # noqa: F401 - FD_STATUS ... parse_plan re-exported: the planner's vocabulary for callers
     ALIAS, FD_STATUS, REFUTERS, SOLVED, SPLIT, TIMEOUT, UNSOLVABLE, Configuration, PlanResult, check_alias, fast_downward_driver,
@@ -48,6 +48,19 @@ def plan(domain_path, problem, time_limit: float, memory_limit_mb: int | None = 
         raise ToolError(f"unknown planner engine '{engine}' (one of {', '.join(ENGINES)})")
     result.engine = engine
     return result
+
+
+def prepare(domain_path, task, deadline: float, engine: str | None = None) -> object:
+    """Return the goal's verdict in the delete relaxation of a sub-task (`reachability`'s UNREACHABLE, or another
+    value), found in this process before its call is planned in a forked child: with the ground engine, the relaxed
+    fixpoint and FD's invariants that the call will look up are found here too, kept for the child and for the
+    next, larger sub-task of this process (`warm_engine.explore_here`)."""
+    if (engine or DEFAULT_ENGINE) == "ground":
+        return warm_engine.explore_here(os.path.abspath(str(domain_path)), task, deadline)[1]
+    return reachability.goal_reachable(task, deadline)
+
+
+searched_without_plan, remember = warm_engine.searched_without_plan, warm_engine.remember  # a child's verdicts
 
 
 def _plan_by_driver(domain_path, problem, time_limit: float, memory_limit_mb: int | None,

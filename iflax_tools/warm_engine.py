@@ -251,6 +251,32 @@ def translate(domain_path: str, problem, sas_file: str, deadline: float, options
     return _wait_translation(pid, reader, deadline)
 
 
+def explore_here(domain_path: str, task, deadline: float):
+    """Return (the task's whole relaxed fixpoint or None, its goal verdict), found in this process and kept as the
+    last fixpoint: a next, larger sub-task continues it, and a child forked after this inherits it and what it
+    found of FD's invariants (`grounder.preload`), so that a call planned there grounds as it would here."""
+    with _collector_off():
+        explored = reachability.explore(task, deadline, _FIXPOINT.pop("last", None))
+        if explored is not None and explored.reachable:
+            grounder.preload(domain_path, task, explored)
+    if explored is not None:
+        _FIXPOINT["last"] = explored  # `explore` checks that a later task may continue it
+    return explored, None if explored is None else explored.reachable
+
+
+def searched_without_plan() -> dict:
+    """Return the verdicts this process keeps of SAS tasks it searched to the end without a plan (digest -> FD's
+    code): a forked child sends them back, and `remember` takes them in."""
+    return dict(_NO_PLAN)
+
+
+def remember(verdicts: dict) -> None:
+    """Keep another process's `searched_without_plan` verdicts as this one's own."""
+    _NO_PLAN.update(verdicts)
+    while len(_NO_PLAN) > _NO_PLAN_KEPT:
+        del _NO_PLAN[next(iter(_NO_PLAN))]
+
+
 def plan(domain_path, problem, time_limit: float, memory_limit_mb: int | None = None,
          config: Configuration = Configuration(), ground: bool = False) -> PlanResult:
     """Return the result of a configuration (an alias, or a search of one's own) on a problem (path, PDDL text or
@@ -265,16 +291,9 @@ def plan(domain_path, problem, time_limit: float, memory_limit_mb: int | None = 
         if isinstance(problem, (str, Path)):
             problem = problem_file(str(problem), tmp)
         elif ground and not config.translate:
-            # The whole relaxed fixpoint here, not only up to the goal: our grounder's child inherits it, and what
-            # it found of FD's invariants (`grounder.preload`). It continues the last call's where this sub-task
-            # contains that one (the next step of an expansion schedule, of Rollback).
-            with _collector_off():
-                explored = reachability.explore(problem, deadline, _FIXPOINT.pop("last", None))
-                if explored is not None and explored.reachable:
-                    grounder.preload(domain_path, problem, explored)
-            reachable = None if explored is None else explored.reachable
-            if explored is not None:
-                _FIXPOINT["last"] = explored  # `explore` checks that a later task may continue it
+            # The whole relaxed fixpoint here, not only up to the goal; it continues the last call's where this
+            # sub-task contains that one (the next step of an expansion schedule, of Rollback).
+            explored, reachable = explore_here(domain_path, problem, deadline)
         else:
             reachable = reachability.goal_reachable(problem, deadline)
         if reachable is reachability.UNREACHABLE:
@@ -307,9 +326,7 @@ def plan(domain_path, problem, time_limit: float, memory_limit_mb: int | None = 
         result = _search(tmp, sas_file, deadline, start, verdict, time_limit, memory_limit_mb, config)
         result.grounder = verdict.get("grounder")
         if result.status == UNSOLVABLE:
-            _NO_PLAN[digest] = result.fd_exit_code
-            while len(_NO_PLAN) > _NO_PLAN_KEPT:
-                del _NO_PLAN[next(iter(_NO_PLAN))]
+            remember({digest: result.fd_exit_code})
         return result
 
 

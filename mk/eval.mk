@@ -121,7 +121,10 @@ endif
 # start, end to end. Unsolved is an outcome, not an error.
 eval_input = $(call test_dir,$(call r_set,$(1)))/$(call r_task,$(1)).pddl
 eval_score = score -m $(call model_of,$(call method_scorer,$(call r_label,$(1))),$(call r_seed,$(1)))
-eval_plan3r = plan3r $(call method_args,$(call r_label,$(1))) --budget $(call scaled,$(call set_budget,$(call r_set,$(1)))) --ssp
+# EVAL_SSP= (empty) leaves out the SSP re-plan after each solved task, for a table that compares FR only (its SSP
+# column is then 0); the re-plan is never charged to a run, but it doubles the wall time of a solved task's row.
+EVAL_SSP ?= --ssp
+eval_plan3r = plan3r $(call method_args,$(call r_label,$(1))) --budget $(call scaled,$(call set_budget,$(call r_set,$(1)))) $(EVAL_SSP)
 eval_pipeline = $(if $(filter none,$(call method_scorer,$(call r_label,$(1)))),$(call eval_plan3r,$(1)) $(2) $(call eval_input,$(1)),\
   pddl2graph $(call eval_input,$(1)) | $(call eval_score,$(1)) | $(call eval_plan3r,$(1)) $(2))
 $(EVAL)/reports/%.json: | $(foreach v,$(filter SCORER_%,$(.VARIABLES)),$($(v))) \

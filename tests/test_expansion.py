@@ -92,6 +92,22 @@ def test_incremental_expansion_adds_one_object_at_a_time_in_score_order(task):
     assert out.solved and set(out.objects) == {"r", "p0", "p1", "p2", "o1"}
 
 
+def test_a_set_another_branch_searches_is_not_planned_twice(task):
+    scores = {"r": 1.0, "p0": 0.9, "p1": 0.9, "o1": 0.5}
+    first = frozenset({"r", "p0", "p1", "p2"})  # the first step's set (unsolvable without o1)
+    calls = []
+    out = iterative_expansion(Context(task, scores, on_call=calls.append), task.goal_objects(),
+                              time.monotonic() + 60, skip=first.__eq__)
+    assert out.solved and [c.n_objects for c in calls] == [5]  # straight to the next step
+    calls.clear()
+    order = {"p0": 0.9, "p1": 0.8, "o1": 0.7, "p3": 0.6}
+    held = {"r", "p2", "p0", "p1", "o1"}  # the set Rollback would solve on
+    out = incremental_expansion(Context(task, order, on_call=calls.append), {"r", "p2"}, time.monotonic() + 60,
+                                try_start=False, skip=held.__eq__)
+    assert [s["status"] for s in out.trace][:3] == ["unsolvable", "unsolvable", "skipped"]
+    assert 5 not in [c.n_objects for c in calls]
+
+
 def test_full_set_unsolvable_ends_expansion_as_unsolvable(tmp_path, task):
     blocked = MAZE.read_text().replace("(posEmpty p2)", "").replace("(oAt o1 p1)", "(oAt o1 p2)")
     path = tmp_path / "blocked.pddl"
