@@ -49,6 +49,10 @@ def test_eval_reads_the_release_layout_and_reports_both_clocks_per_seed(tmp_path
     (tmp_path / "results" / "machine-factor.json").write_text('{"factor": 2.5, "planner": "lama-fd"}\n')
     dry = run_make("-n", "eval-paper-machine", *args).stdout
     assert "print 5 * 2.5" in dry and "mazenamo-eval-paper-machine" in dry and "mazenamo-paper-machine.jsonl" in dry
+    # the SSP re-plan is on unless EVAL_SSP is emptied (a table of FR only)
+    shutil.rmtree(tmp_path / "runs")
+    assert " --ssp" in run_make("-n", "eval-reports", *args).stdout
+    assert " --ssp" not in run_make("-n", "eval-reports", *args, "EVAL_SSP=").stdout
 
 
 def test_eval_without_the_benchmark_says_so_in_one_line(tmp_path):
