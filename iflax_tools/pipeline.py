@@ -11,6 +11,7 @@ the fewest evaluated states wins (ties: the branch order below).
 
 from __future__ import annotations
 
+import gc
 import shutil
 import tempfile
 import time
@@ -428,6 +429,7 @@ def _branch_main(name: str, ctx: Context, stuck: Outcome, sketch, settings: Sett
     """Run one branch in a child process; send each planner call, then the result, over ``conn``. Its planner
     calls make their temporary directories inside ``tmp``, which the parent removes once the branch is gone."""
     tempfile.tempdir = tmp
+    gc.freeze()  # the inherited heap (the task, the translator) is the parent's: the collector leaves it alone
     # A SIGKILLed plan3r takes its branches (and so their planners) along; the parent decides: Ctrl-C reaches
     # it and it terminates us.
     processes.child_begins(on_sigterm=processes.exit_on_sigterm, ignore_sigint=True)
