@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import os
 import re
+from collections import defaultdict
 from dataclasses import dataclass, field
 from functools import lru_cache
 from pathlib import Path
@@ -59,6 +60,7 @@ class Task:
     negative_goal: tuple = ()  # of Atom: goal literals (not atom)
     metric: tuple | None = None  # the :metric section as nested lists, e.g. ("minimize", ("total-cost",))
     _lower: dict = field(default=None, compare=False, repr=False)
+    _by_object: dict = field(default=None, compare=False, repr=False)  # first object argument -> its init atoms
 
     def goal_objects(self) -> set:
         """Return the problem objects named in the goal, negative literals too (constants excluded)."""
@@ -79,8 +81,23 @@ class Task:
         kept = {self.canonical(o) for o in keep} | self.goal_objects()
         allowed = kept | set(self.domain.constants)
         objects = {o: t for o, t in self.objects.items() if o in kept}
-        init = frozenset(a for a in self.init if all(x in allowed for x in a[1:]))
+        by_object = self._atoms_by_object()
+        # an atom over kept objects only is filed under one of them (or under None: no object argument)
+        candidates = (a for o in (*kept, None) for a in by_object.get(o, ()))
+        init = frozenset(a for a in candidates if all(x in allowed for x in a[1:]))
         return self.replace(objects, init)
+
+    def _atoms_by_object(self) -> dict:
+        by_object = self._by_object
+        if by_object is None:
+            by_object, objects = defaultdict(list), self.objects
+            for atom in self.init:
+                if len(atom) > 1 and atom[1] in objects:  # the common case, without a generator
+                    by_object[atom[1]].append(atom)
+                else:
+                    by_object[next((x for x in atom[2:] if x in objects), None)].append(atom)
+            object.__setattr__(self, "_by_object", by_object)
+        return by_object
 
     def replace(self, objects=None, init=None) -> "Task":
         """Return a copy with new objects and/or init atoms (the goal stays; numeric values over objects no

@@ -377,7 +377,6 @@ def _flax_repair(ctx: Context, stuck: Outcome, settings: Settings, end: float, s
 
 
 def _repair(ctx: Context, stuck: Outcome, sketch: list, settings: Settings, deadline: float) -> Outcome:
-    # Without a kept stuck call only: with one, Repair's set equal to the stuck set means the kept call is Repair.
     objs = _repair_set(ctx, stuck, sketch, settings)
     a = ctx.attempt(objs, deadline, "repair")
     status = "solved" if a.solved else ("stuck" if a.status in ("timeout", "memout") else a.status)
