@@ -82,8 +82,10 @@ class Task:
         allowed = kept | set(self.domain.constants)
         objects = {o: t for o, t in self.objects.items() if o in kept}
         by_object = self._atoms_by_object()
-        # an atom over kept objects only is filed under one of them (or under None: no object argument)
-        candidates = (a for o in (*kept, None) for a in by_object.get(o, ()))
+        # an atom over kept objects only is filed under one of them (or under None: no object argument); where
+        # those are most of the init, one pass over it is quicker
+        filed = [by_object.get(o, ()) for o in (*kept, None)]
+        candidates = (a for atoms in filed for a in atoms) if 2 * sum(map(len, filed)) < len(self.init) else self.init
         init = frozenset(a for a in candidates if all(x in allowed for x in a[1:]))
         return self.replace(objects, init)
 
