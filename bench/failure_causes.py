@@ -19,7 +19,9 @@ from pathlib import Path
 
 from iflax_tools import api
 from iflax_tools.expansion import plan_objects
-from iflax_tools.pipeline import INFERRED, Settings, rules_for, sketch_set
+from iflax_tools.methods import Settings
+from iflax_tools.pipeline import INFERRED, rules_for
+from iflax_tools.recovery import sketch_set
 from iflax_tools.rules import comp
 from iflax_tools.tools.tables import machine_caption
 

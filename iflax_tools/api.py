@@ -20,7 +20,8 @@ from .exitcodes import MODEL_ERROR, ToolError
 from .graph import task_to_graph
 from .inference import score_records
 from .pddl_task import Task, load_task
-from .pipeline import METHODS, Settings, run
+from .methods import METHODS, Settings
+from .pipeline import run
 
 __all__ = ["load", "graph", "score", "plan", "METHODS", "Task", "ToolError"]
 

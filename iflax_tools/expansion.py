@@ -76,7 +76,7 @@ class Context:
 
     def restrict(self, objects) -> Task:
         """Return the sub-task on ``objects``; the last one is kept, so that a call forked after it was made (an
-        expansion step, `pipeline.parallel_expansion`) does not make it again."""
+        expansion step, `recovery.parallel_expansion`) does not make it again."""
         key = frozenset(objects)
         if self._last_restricted is None or self._last_restricted[0] != key:
             self._last_restricted = key, self.task.restrict(key)

@@ -114,7 +114,7 @@ def test_the_default_relaxation_reads_a_relaxed_plan_off_the_delete_relaxation()
     """DR: no steps, so the relaxed task is the task; its relaxed plan's objects come with no planner call and,
     closed under Comp with the goal's, hold the locked hubs and the key packages that open them."""
     from iflax_tools.expansion import Context
-    from iflax_tools.pipeline import relaxed_plan_objects, sketch_set
+    from iflax_tools.recovery import relaxed_plan_objects, sketch_set
     from iflax_tools.rules import relax
 
     task = load_task(published_problems("difficultlogistics/train")[10])
@@ -133,7 +133,7 @@ def test_the_delete_relaxed_plan_goes_through_the_lock_it_needs():
     fact that only activate-switch adds, so it fetches the key (from another city, by plane), and Restart's base
     holds those objects; with negative preconditions dropped, it drove straight through the lock."""
     from iflax_tools import reachability
-    from iflax_tools.pipeline import sketch_set
+    from iflax_tools.recovery import sketch_set
 
     task = load_task(ROOT / "data" / "logisticsplus" / "valtest" / "difficultlogistics_problem_15.pddl")
     verdict, actions = reachability.relaxed_plan(task)

@@ -10,7 +10,8 @@ from click.testing import CliRunner
 from iflax_tools import api, exitcodes
 from iflax_tools.expansion import Context, plan_objects
 from iflax_tools.pddl_task import load_task
-from iflax_tools.pipeline import METHODS, Settings, _restart, relaxed_plan_objects, sketch_set
+from iflax_tools.methods import METHODS, Settings
+from iflax_tools.recovery import _restart, relaxed_plan_objects, sketch_set
 from iflax_tools.planner import parse_plan
 from iflax_tools.rules import require_rules
 from iflax_tools.tools.plan3r import main

@@ -11,7 +11,7 @@ import pytest
 from iflax_tools import exitcodes, reachability
 from iflax_tools.expansion import Context
 from iflax_tools.pddl_task import load_task
-from iflax_tools.pipeline import relaxed_plan_objects, sketch_set
+from iflax_tools.recovery import relaxed_plan_objects, sketch_set
 from iflax_tools.rules import load_rules, relax
 from iflax_tools.rules_inference import infer_rules
 

@@ -10,7 +10,8 @@ from ..cli import (batch_options, budget_option, cap_seconds, check_jobs, check_
                    engine_option, output_option, parse_records, read_input, tool, version_option, write_json)
 from ..exitcodes import BAD_INPUT, ToolError
 from ..expansion import GAMMA, Q_MAX
-from ..pipeline import METHODS, MODES, Settings, rules_for, run
+from ..methods import METHODS, MODES, Settings
+from ..pipeline import rules_for, run
 from ..rules import load_rules
 from ..pddl_task import read_text
 from ..fd_output import REFUTERS, format_plan
