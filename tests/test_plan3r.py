@@ -22,6 +22,7 @@ from lower_records import plan_based_record, uniform_record
 
 MAZE = TEST_DATA / "lower" / "maze3x3.pddl"
 TINY = TEST_DATA / "tiny" / "problem.pddl"
+BIG = ROOT / "data" / "mazenamo" / "test" / "12x12-medium" / "mazenamo_problem_0.pddl"  # seconds of search whole
 
 
 def maze(i):
@@ -89,28 +90,38 @@ def test_the_relaxed_plan_starts_at_the_stuck_or_beside_expansion(tmp_path, earl
     assert (relax["start"] < 0.5) if early else (relax["start"] >= stuck_at)
 
 
-@requires_shared
-def test_a_stuck_call_on_repairs_own_set_goes_on_as_repair(tmp_path):
+def _everything_first(tmp_path):
+    """Return (record, rules file): every object of a 12×12 maze scored 1 (so the first set is the whole problem,
+    and Repair's set can only be that set), and rules whose relaxed plan is read off the delete relaxation in a
+    fraction of the seconds that set's search takes, so that the kept call is decided while it runs."""
     rec = tmp_path / "rec.json"
-    uniform_record(maze(0), 1.0, rec)  # the first set is every object, so Repair's set can only be that set
-    # the driver engine's ~0.15 s per call makes the 0.05 s T1 run out during that first call
-    proc, info = plan3r(rec, "--budget", "40", "--t1", "0.05", "--engine", "driver", tmp_path=tmp_path)
+    uniform_record(BIG, 1.0, rec)
+    rules = json.loads((ROOT / "domains" / "mazenamo" / "rules.json").read_text())
+    rules["relaxations"]["DR"] = {"description": "the delete relaxation", "steps": [], "plan": "delete-relaxed"}
+    rules["default_relaxation"] = "DR"
+    given = tmp_path / "dr.json"
+    given.write_text(json.dumps(rules))
+    return rec, given
+
+
+def test_a_stuck_call_on_repairs_own_set_goes_on_as_repair(tmp_path):
+    rec, rules = _everything_first(tmp_path)
+    proc, info = plan3r(rec, "--budget", "60", "--t1", "0.05", "--rules", rules, tmp_path=tmp_path)
     assert_valid(info, proc)
     assert info["keep_stuck"] is True and info["stuck"]["n"] == 0
-    assert info["stage"] == "repair" and info["branches"]["repair"]["continued"] is True
-    assert "goes on as Repair's search" in proc.stderr
+    assert info["branches"]["repair"]["continued"] is True and "goes on as Repair's search" in proc.stderr
     (first,) = [c for c in info["calls"] if c["branch"] == "expansion"]  # one call, never started again
-    assert first["status"] == "solved" and first["time"] > 0.05 and first["n_objects"] == info["n_all_objects"]
+    assert first["n_objects"] == info["n_all_objects"] and first["time"] > 0.05
     assert not [c for c in info["calls"] if c["branch"] == "repair"]
     assert not [c for c in info["calls"] if c["branch"] in ("restart", "rollback")
-                and c["n_objects"] == info["n_all_objects"] and c["status"] != "skipped"][1:]
+                and c["n_objects"] == info["n_all_objects"]]  # the set Repair holds is nobody else's
+    if info["stage"] == "repair":  # (Rollback may plan a smaller set first)
+        assert first["status"] == "solved" and info["evaluated"] == first["evaluated"]
 
 
-@requires_shared
 def test_without_keep_stuck_repair_starts_the_stuck_set_again(tmp_path):
-    rec = tmp_path / "rec.json"
-    uniform_record(maze(0), 1.0, rec)
-    proc, info = plan3r(rec, "--budget", "40", "--t1", "0.05", "--engine", "driver", "--no-keep-stuck",
+    rec, rules = _everything_first(tmp_path)
+    proc, info = plan3r(rec, "--budget", "60", "--t1", "0.05", "--rules", rules, "--no-keep-stuck",
                         tmp_path=tmp_path)
     assert_valid(info, proc)
     assert info["keep_stuck"] is False and info["stuck"]["n"] == 0
@@ -182,13 +193,11 @@ def test_t1_share_sets_the_expansion_budget(tmp_path):
 def test_adversarial_scores_still_give_a_valid_plan_through_recovery(tmp_path):
     rec = tmp_path / "rec.json"
     uniform_record(maze(0), 0.99, rec)
-    proc, info = plan3r(rec, "--budget", "40", "--t1", "0.05", tmp_path=tmp_path)
+    # (the kept call, which would go on as Repair's search here, has its own tests above)
+    proc, info = plan3r(rec, "--budget", "40", "--t1", "0.05", "--no-keep-stuck", tmp_path=tmp_path)
     assert_valid(info, proc)
-    # Every set above 0.81 is the full one: its call, stuck at T1, goes on as Repair's search (Restart leaves it).
-    assert info["stage"] in ("restart", "rollback", "repair") and info["stuck"]["current"]
-    assert info["branches"]["repair"]["continued"] is True
-    (first,) = [c for c in info["calls"] if c["branch"] == "expansion"]
-    assert first["n_objects"] == info["n_all_objects"] and first["time"] > 0.05
+    # Every set above 0.81 is the full one, so Repair re-plans it with the fresh T2 (Restart leaves it to Repair).
+    assert info["stage"] in ("restart", "rollback", "repair") and info["stuck"]["current"] and info["calls"][0]["status"] == "timeout"
 
 
 @requires_shared
@@ -392,7 +401,10 @@ def test_a_relaxation_that_loses_the_goal_fails_its_branches_and_rollback_still_
     given.write_text(json.dumps(rules))
     rec = tmp_path / "rec.json"
     uniform_record(MAZE, 0.5, rec)
-    proc, info = plan3r(rec, "--budget", "30", "--t1", "0.01", "--rules", given, tmp_path=tmp_path)
+    # train mode: every branch runs to its end, so the relaxed plan's verdict is in the report even where Rollback
+    # plans first; and no expansion call kept past T1 to finish first
+    proc, info = plan3r(rec, "--budget", "30", "--t1", "0.01", "--rules", given, "--mode", "train",
+                        "--no-keep-stuck", tmp_path=tmp_path)
     assert_valid(info, proc)
     assert info["branches"]["relax"]["status"] == "no relaxed plan"
     assert info["branches"]["repair"]["status"] == info["branches"]["restart"]["status"] == "no relaxed plan"
