@@ -6,6 +6,7 @@ import contextlib
 import os
 import shutil
 import tempfile
+import time
 from importlib import resources
 from importlib.util import find_spec
 from pathlib import Path
@@ -32,7 +33,12 @@ def run_folder():
         yield own
     finally:
         tempfile.tempdir = saved
-        shutil.rmtree(own, ignore_errors=True)
+        # a child stopped on the way out (a 3R branch, an expansion step) may still be writing for a moment
+        for _ in range(20):
+            shutil.rmtree(own, ignore_errors=True)
+            if not os.path.exists(own):
+                break
+            time.sleep(0.05)
 
 
 def atomic_write(path, text: str) -> None:

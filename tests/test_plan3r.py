@@ -254,7 +254,8 @@ def test_a_domain_without_rules_recovers_with_rules_inferred(tmp_path):
     objs = sorted(task.objects)
     rec.write_text(json.dumps({"problem": task.path, "domain": task.domain.path, "objects": objs,
                                "scores": [0.5] * len(objs), "goal_objects": []}) + "\n")
-    proc, info = plan3r(rec, "--budget", "30", "--t1", "0.01", tmp_path=tmp_path)
+    # (no expansion call kept past T1: on so small a task it could finish before the relaxed plan is read)
+    proc, info = plan3r(rec, "--budget", "30", "--t1", "0.01", "--no-keep-stuck", tmp_path=tmp_path)
     assert "no rules file: recovery rules inferred" in proc.stderr and info["rules"] == "inferred"
     assert info["rule"] == "DR" and any("inferred" in n for n in info["notes"])
     assert_valid(info, proc)
