@@ -9,9 +9,10 @@ from __future__ import annotations
 import time
 from dataclasses import asdict, dataclass, field
 
-from . import planner
+from . import planner, reachability
 from .pddl_task import Task, natural_key
 from .validator import validate
+from .warm_engine import REACHABILITY
 
 Q_MAX = 0.81  # first threshold (the reference implementation's)
 GAMMA = 0.9  # threshold decay per expansion step
@@ -60,7 +61,7 @@ class Context:
 
     task: Task
     scores: dict  # object name -> score in [0, 1]; a missing object counts as 0
-    rules: object = None  # rules.Rules or None
+    given_rules: object = None  # rules.Rules, None, or a callable that returns them (see `rules`)
     on_call: object = None  # callable(Attempt) or None
     source: str = ""  # the full problem for VAL: its path, or its PDDL text
     engine: str | None = None  # planner engine (planner.ENGINES); None: planner.DEFAULT_ENGINE
@@ -73,6 +74,14 @@ class Context:
     def __post_init__(self):
         if not self.source:
             self.source = self.task.path if self.task.path and self.task.path != "-" else self.task.to_pddl()
+
+    @property
+    def rules(self):
+        """Return the run's rules (rules.Rules or None). Given as a callable, they are made on first use only: a run
+        that expansion solves never reads or infers them."""
+        if callable(self.given_rules):
+            self.given_rules = self.given_rules()
+        return self.given_rules
 
     def restrict(self, objects) -> Task:
         """Return the sub-task on ``objects``; the last one is kept, so that a call forked after it was made (an
@@ -200,18 +209,22 @@ def incremental_expansion(ctx: Context, start, deadline: float, try_start: bool 
                           branch: str = "rollback", skip=None) -> Outcome:
     """Return the outcome of adding the objects outside ``start`` one at a time in descending score order; a set
     that ``skip`` (a predicate on a set of objects, asked just before its call) says another search holds is
-    passed over."""
+    passed over. Once relaxed reachability refutes a set, the sets up to the first whose delete relaxation reaches
+    the goal are passed over too (`first_reachable`): each of them would be refuted the same way, one call apiece."""
     current = set(start)
     order = rollback_order(ctx.scores, current, ctx.task.objects)
     queue = ([None] if try_start else []) + order
     trace = []
-    for n, obj in enumerate(queue):
+    n = 0
+    while n < len(queue):
+        obj = queue[n]
         if obj is not None:
             current.add(obj)
         if time.monotonic() >= deadline:
             return Outcome("stuck", branch, current=_names(current), n=n, trace=trace)
         if skip is not None and skip(current):
             trace.append({"n": n, "added": obj, "n_objects": len(current), "status": SKIPPED, "time": 0.0})
+            n += 1
             continue
         a = ctx.attempt(current, deadline, branch, ctx.score(obj) if obj else None, capped=n < len(queue) - 1)
         trace.append({"n": n, "added": obj, "n_objects": a.n_objects, "status": a.status, "time": a.time})
@@ -219,8 +232,38 @@ def incremental_expansion(ctx: Context, start, deadline: float, try_start: bool 
             return Outcome("solved", branch, a.plan, a.objects, a.evaluated, n=n, trace=trace, cost=a.cost)
         if a.status in STUCK:
             return Outcome("stuck", branch, current=_names(current), n=n, trace=trace)
+        if a.proof == REACHABILITY and n + 1 < len(queue):
+            began = time.monotonic()
+            ahead = first_reachable(ctx, current, queue[n + 1:], deadline)
+            if ahead > 1:  # queue[n + 1 : n + ahead] all refuted: the next call adds them at once
+                current.update(queue[n + 1:n + ahead])
+                trace.append({"n": n + 1, "passed_over": ahead - 1, "n_objects": len(current),
+                              "status": UNREACHABLE_SPAN, "time": round(time.monotonic() - began, 3)})
+                n += ahead - 1
+        n += 1
     return Outcome("unsolvable" if trace and trace[-1]["status"] == "unsolvable" else "exhausted", branch,
                    n=len(queue), trace=trace)
+
+
+UNREACHABLE_SPAN = "unreachable"  # a Rollback trace entry for the sets passed over by `first_reachable`
+
+
+def first_reachable(ctx: Context, current: set, more: list, deadline: float) -> int:
+    """Return how many of ``more`` (added in order to the refuted set ``current``) the first set whose delete
+    relaxation reaches the goal takes: found by bisection, since adding objects never makes the goal unreachable
+    (the relaxation without negative preconditions only gains facts and actions); 1 where it cannot tell (an
+    unsupported domain, the deadline), and len(more) where even all of them leave the goal unreachable."""
+    def reaches(k):
+        return reachability.goal_reachable(ctx.task.restrict(frozenset(current).union(more[:k])), deadline)
+
+    lo, hi = 0, len(more)  # the set with lo more is refuted; with hi more, reached (or the last one)
+    while hi - lo > 1:
+        mid = (lo + hi) // 2
+        verdict = reaches(mid)
+        if verdict is None:
+            return lo + 1
+        lo, hi = (lo, mid) if verdict else (mid, hi)
+    return hi
 
 
 def plan_objects(task: Task, steps: list) -> set:

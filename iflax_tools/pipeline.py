@@ -46,23 +46,30 @@ class Result:
                    get("cost"))
 
 
-def run(task: Task, scores: dict | None, settings: Settings, log=None) -> dict:
-    """Return the plan report (a dict; see `report_skeleton`) of planning ``task`` under ``settings``."""
+def run(task: Task, scores: dict | None, settings: Settings, log=None, rules=None) -> dict:
+    """Return the plan report (a dict; see `report_skeleton`) of planning ``task`` under ``settings``, with
+    ``rules`` when given, else with `rules_for`'s, made when recovery first needs them."""
     log = log or (lambda msg: None)
     method = settings.method if scores is not None else "lama"
     if scores is None and settings.method != "lama":
         log("no scores in the input: planning the full problem with lama")
-    rules = rules_for(task, settings)
+    notes = []
+
+    def noted(inferred):
+        notes.append(f"domain '{task.domain.name}' has no rules file: recovery rules inferred from the domain "
+                     f"and this problem (infer-rules writes them)")
+        log(notes[-1])
+        return inferred
+
+    rules = rules or file_rules(task, settings) or (lambda: noted(_inferred(task)))
+    if not callable(rules) and rules.path == INFERRED:
+        noted(rules)
+
     start = time.monotonic()
     end = start + settings.budget
     calls = []
     ctx = Context(task, scores or {}, rules, on_call=calls.append, engine=settings.engine, t0=start,
                   call_cap=settings.call_cap, refute=settings.refuter(method))
-    notes = []
-    if METHODS[method].recovery != "none" and rules.path == INFERRED:
-        notes.append(f"domain '{task.domain.name}' has no rules file: recovery rules inferred from the domain "
-                     f"and this problem (infer-rules writes them)")
-        log(notes[-1])
     if method == "lama":
         result = Result.of(ctx.attempt(task.objects, end, "full"), "full")
     else:
@@ -88,13 +95,16 @@ INFERRED = "inferred"  # a report's "rules" when the run inferred them
 
 
 def rules_for(task: Task, settings: Settings):
-    """Return the rules a run plans with: the file ``settings.rules_file`` names, else the domain's rules file,
-    else rules inferred from the domain and this task (`rules_inference`)."""
-    if settings.rules_file:
-        return rules_mod.load_rules(settings.rules_file)
-    found = rules_mod.find_rules(task)
-    if found is not None:
-        return found
+    """Return the rules a run plans with: `file_rules`, else rules inferred from the domain and this task."""
+    return file_rules(task, settings) or _inferred(task)
+
+
+def file_rules(task: Task, settings: Settings):
+    """Return the rules of the file ``settings.rules_file`` names, else of the domain's rules file, else None."""
+    return rules_mod.load_rules(settings.rules_file) if settings.rules_file else rules_mod.find_rules(task)
+
+
+def _inferred(task: Task):
     return rules_mod.rules_from(infer_rules(task.domain.path, task.domain.name, [task]), INFERRED)
 
 
@@ -102,7 +112,7 @@ def relaxes_early(rules, settings: Settings) -> bool:
     """Return whether 3R's relaxed plan is made from t = 0, in a process beside expansion: as the run or the method
     says, unless the relaxation reads it off the delete relaxation, which takes a second at most, so it is made
     only once expansion is stuck and never competes with expansion for a core."""
-    if rules is None or not rules.relaxations or not settings.relax_early():
+    if not settings.relax_early() or rules is None or not rules.relaxations:
         return False
     return not rules.delete_relaxed(settings.rule)
 
@@ -112,7 +122,7 @@ def _run_scored(ctx: Context, method: str, settings: Settings, start: float, end
     pool = None  # 3R's processes that outlive expansion: the early relaxed plan, the stuck call kept
     if recovery == "3r":
         pool = Branches(ctx, None, settings, end)  # the relaxed plan's deadline: the run's end at the latest
-        if relaxes_early(ctx.rules, settings):
+        if settings.relax_early() and relaxes_early(ctx.rules, settings):
             pool.start("relax")
         if settings.keeps_stuck():
             ctx.repair_continues = processes.FORK.Event()  # before any branch forks: Rollback reads it
@@ -133,6 +143,7 @@ def _expand_then_recover(ctx: Context, recovery: str, settings: Settings, start:
     stuck = {k: getattr(outcome, k) for k in ("current", "previous", "q", "n", "trace")}
     stuck["at"] = round(time.monotonic() - start, 3)  # seconds into the run: when recovery took over
     log(f"expansion stuck at step {outcome.n} (q={outcome.q:.4g}, {len(outcome.current)} objects): recovering")
+    ctx.rules  # made here, before recovery forks a branch: a child's would be made again in every child
     if recovery == "flax":
         return _flax_repair(ctx, outcome, settings, end, stuck)
     deadline = time.monotonic() + t2
@@ -170,6 +181,7 @@ def _report(task: Task, ctx: Context, method: str, settings: Settings, result: R
             notes: list) -> dict:
     t1, t2 = settings.budgets() if method != "lama" else (0.0, settings.budget)
     n_all = len(task.objects)
+    rules = None if callable(ctx.given_rules) else ctx.given_rules
     solved = result.solved
     status = "solved" if solved else ("unsolvable" if result.unsolvable else "unsolved")
     objects = result.objects
@@ -190,12 +202,12 @@ def _report(task: Task, ctx: Context, method: str, settings: Settings, result: R
         "engine": settings.engine or planner.DEFAULT_ENGINE,
         "mode": settings.mode, "budget": settings.budget, "t1": round(t1, 3), "t2": round(t2, 3),
         "q_max": settings.q_max, "gamma": settings.gamma,
-        "rule": (ctx.rules.relaxation(settings.rule)[0] if ctx.rules and ctx.rules.relaxations else None),
-        "rules": ctx.rules.path if ctx.rules else None,
+        "rule": rules.relaxation(settings.rule)[0] if rules and rules.relaxations else None,
+        "rules": rules.path if rules else None,  # None also where they were to be inferred and no stage needed them
         "fallback_full": settings.fallback_full, "call_cap": settings.call_cap,
         "expansion_jobs": settings.expansion_jobs, "refute": ctx.refute, "sketch_margin": settings.margin(),
         "restart_rules": list(settings.restart_rules),
-        "early_relax": METHODS[method].recovery == "3r" and relaxes_early(ctx.rules, settings),
+        "early_relax": METHODS[method].recovery == "3r" and relaxes_early(rules, settings),
         "keep_stuck": METHODS[method].recovery == "3r" and settings.keeps_stuck(),
         "notes": notes,
     }

@@ -264,6 +264,21 @@ def test_a_domain_without_rules_recovers_with_rules_inferred(tmp_path):
     assert len(relax_calls) == 1 and relax_calls[0]["message"].startswith("delete-relaxed")
 
 
+@pytest.mark.parametrize("method", ["ploi", "flax"])
+def test_rules_are_not_inferred_where_expansion_solves(method, tmp_path):
+    from iflax_tools.pddl_task import load_task
+
+    task = load_task(TINY)
+    rec = tmp_path / "rec.json"
+    objs = sorted(task.objects)
+    rec.write_text(json.dumps({"problem": task.path, "domain": task.domain.path, "objects": objs,
+                               "scores": [1.0] * len(objs), "goal_objects": []}) + "\n")
+    proc, info = plan3r(rec, "--method", method, "--budget", "30", tmp_path=tmp_path)
+    assert_valid(info, proc)
+    assert info["stage"] == "expansion" and info["rules"] is None and info["rule"] is None
+    assert info["notes"] == [] and "inferred" not in proc.stderr
+
+
 def test_plan3r_plans_with_a_given_rules_file_and_refuses_a_malformed_one(tmp_path):
     rec = tmp_path / "rec.json"
     plan_based_record(MAZE, hit=1.0, miss=0.3, path=rec)

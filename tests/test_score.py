@@ -9,7 +9,7 @@ import pytest
 import torch
 from click.testing import CliRunner
 
-from conftest import TEST_DATA, assert_refused, published_domain, published_problems, requires_shared, run_tool
+from conftest import BIN, TEST_DATA, assert_refused, published_domain, published_problems, requires_shared, run_tool
 from iflax_tools import model_file
 from iflax_tools.exitcodes import BAD_INPUT, MODEL_ERROR
 from iflax_tools.graph import dumps, task_to_graph
@@ -76,6 +76,20 @@ def test_scores_are_added_and_everything_else_passes_through(model, graph_line):
     assert rec["model"] == str(model.resolve()) and rec["scoring_time"] > 0
     assert len(rec["scores"]) == len(original["objects"])
     assert all(0 < s < 1 for s in rec["scores"])
+
+
+def test_scoring_time_starts_when_the_graphs_arrive(model, graph_line, tmp_path):
+    """In a pipe, the time `score` waits for its input (the graph being made upstream) is not scoring time."""
+    import subprocess
+    import sys
+
+    graph = tmp_path / "g.jsonl"
+    graph.write_text(graph_line)
+    slow = f"{sys.executable} -c 'import time, sys; time.sleep(2); sys.stdout.write(open(sys.argv[1]).read())'"
+    proc = subprocess.run(f"{slow} {graph} | {BIN / 'score'} -m {model}", shell=True, capture_output=True, text=True,
+                          timeout=120)
+    assert proc.returncode == 0, proc.stderr
+    assert json.loads(proc.stdout)["scoring_time"] < 1.5  # not the 2 s upstream
 
 
 def test_batching_does_not_mix_graphs(model, graph_line, tmp_path):

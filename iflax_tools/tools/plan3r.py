@@ -142,6 +142,7 @@ def main(records, domain, method, budget, t1, t2, t1_share, early_relax, keep_st
 def plan_one(scored, settings: Settings, started: float, log) -> tuple:
     """Return (report, exit code, problem path) of planning one scored task under ``settings``."""
     names = [name for name in (settings.rule, *settings.restart_rules) if name is not None]
+    rules = None
     if names:
         rules = rules_for(scored.task, settings)
         if rules is None:
@@ -149,7 +150,7 @@ def plan_one(scored, settings: Settings, started: float, log) -> tuple:
                             exitcodes.NO_RULES)
         for name in names:
             rules.relaxation(name)  # an unknown rule is bad input before any planning
-    info = run(scored.task, scored.scores, settings, log)
+    info = run(scored.task, scored.scores, settings, log, rules)
     info["scoring_time"] = scored.scoring_time
     info["host"] = cluster_mod.host()
     # The task's whole wall time with its share of scoring; the opt-in SSP re-plan is not part of it.

@@ -9,7 +9,7 @@ from pathlib import Path
 
 import click
 
-from ..cli import atomic_write, emit, output_option, read_records, tool, torch_model, version_option
+from ..cli import atomic_write, emit, output_option, parse_records, read_input, tool, torch_model, version_option
 from ..exitcodes import BAD_INPUT, MODEL_ERROR, ToolError
 from ..graph import check_graph, dumps, vocabulary
 from ..pddl_task import domains_dir_for, load_domain
@@ -46,19 +46,20 @@ def resolve_domain(name: str) -> str:
 def main(graphs, model_path, init, domain, hidden, steps, seed, device, each_dir, output):
     """Write GRAPHS (JSON lines, '-' for stdin) back with "scores" (one per object) and "model" added.
 
-    Each record also gets "scoring_time": this call's wall time (model load included) divided by the
-    number of records, i.e. its share of one batched forward pass. A model of another domain scores the records
+    Each record also gets "scoring_time": this call's wall time from the input's arrival (reading the graphs and
+    loading the model included) divided by the number of records, i.e. its share of one batched forward pass. A model of another domain scores the records
     only when their domain declares a mapping onto it (domains/<name>/transfer.json, see domains/README.md);
     the records then also get "transfer", the mapping file's path.
     """
-    started = time.monotonic()
     if init:
         if not domain or not output:
             raise ToolError("--init needs --domain NAME and -o MODEL", BAD_INPUT)
         dom = load_domain(resolve_domain(domain))
         torch_model("score --init").init_model(dom.name, vocabulary(dom), hidden, steps, seed).save(output)
         return
-    records = read_records(graphs)
+    text = read_input(graphs)
+    started = time.monotonic()  # from the input's arrival, as plan3r's clock: in a pipe, making the graph is not scoring
+    records = parse_records(text, graphs)
     for n, rec in enumerate(records, 1):
         check_graph(rec, f"{graphs} record {n}")
     from .. import model_file  # numpy: only once inputs are known good
