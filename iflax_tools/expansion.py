@@ -209,13 +209,15 @@ def incremental_expansion(ctx: Context, start, deadline: float, try_start: bool 
                           branch: str = "rollback", skip=None) -> Outcome:
     """Return the outcome of adding the objects outside ``start`` one at a time in descending score order; a set
     that ``skip`` (a predicate on a set of objects, asked just before its call) says another search holds is
-    passed over. Once relaxed reachability refutes a set, the sets up to the first whose delete relaxation reaches
-    the goal are passed over too (`first_reachable`): each of them would be refuted the same way, one call apiece."""
+    passed over. Once relaxed reachability has refuted `LINEAR_REFUTED` sets in a row, the sets up to the first whose
+    delete relaxation reaches the goal are passed over (`first_reachable`): each would be refuted the same way, one
+    call apiece. (A short run of refuted sets costs less one call at a time: each call continues the last one's
+    relaxed fixpoint, where `first_reachable` makes each of its own afresh.)"""
     current = set(start)
     order = rollback_order(ctx.scores, current, ctx.task.objects)
     queue = ([None] if try_start else []) + order
     trace = []
-    n = 0
+    n, refuted = 0, 0
     while n < len(queue):
         obj = queue[n]
         if obj is not None:
@@ -232,7 +234,8 @@ def incremental_expansion(ctx: Context, start, deadline: float, try_start: bool 
             return Outcome("solved", branch, a.plan, a.objects, a.evaluated, n=n, trace=trace, cost=a.cost)
         if a.status in STUCK:
             return Outcome("stuck", branch, current=_names(current), n=n, trace=trace)
-        if a.proof == REACHABILITY and n + 1 < len(queue):
+        refuted = refuted + 1 if a.proof == REACHABILITY else 0
+        if refuted >= LINEAR_REFUTED and n + 1 < len(queue):
             began = time.monotonic()
             ahead = first_reachable(ctx, current, queue[n + 1:], deadline)
             if ahead > 1:  # queue[n + 1 : n + ahead] all refuted: the next call adds them at once
@@ -245,18 +248,29 @@ def incremental_expansion(ctx: Context, start, deadline: float, try_start: bool 
                    n=len(queue), trace=trace)
 
 
+LINEAR_REFUTED = 4  # refuted sets in a row after which Rollback looks ahead for the first reachable one
 UNREACHABLE_SPAN = "unreachable"  # a Rollback trace entry for the sets passed over by `first_reachable`
 
 
 def first_reachable(ctx: Context, current: set, more: list, deadline: float) -> int:
     """Return how many of ``more`` (added in order to the refuted set ``current``) the first set whose delete
-    relaxation reaches the goal takes: found by bisection, since adding objects never makes the goal unreachable
-    (the relaxation without negative preconditions only gains facts and actions); 1 where it cannot tell (an
-    unsupported domain, the deadline), and len(more) where even all of them leave the goal unreachable."""
+    relaxation reaches the goal takes: found by doubling the look-ahead, then bisecting the last step, since adding
+    objects never makes the goal unreachable (the relaxation without negative preconditions only gains facts and
+    actions); 1 where it cannot tell (an unsupported domain, the deadline), and len(more) where even all of them
+    leave the goal unreachable."""
     def reaches(k):
         return reachability.goal_reachable(ctx.task.restrict(frozenset(current).union(more[:k])), deadline)
 
-    lo, hi = 0, len(more)  # the set with lo more is refuted; with hi more, reached (or the last one)
+    lo, hi = 0, 1  # the set with lo more is refuted; hi: the next look-ahead, then the first set reached
+    while True:
+        verdict = reaches(hi)
+        if verdict is None:
+            return lo + 1
+        if verdict:
+            break
+        if hi == len(more):
+            return hi
+        lo, hi = hi, min(2 * hi, len(more))
     while hi - lo > 1:
         mid = (lo + hi) // 2
         verdict = reaches(mid)

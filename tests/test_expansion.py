@@ -4,7 +4,7 @@ import time
 
 import pytest
 
-from iflax_tools.expansion import Context, incremental_expansion, iterative_expansion, plan_objects, rollback_order, threshold_schedule
+from iflax_tools.expansion import LINEAR_REFUTED, Context, incremental_expansion, iterative_expansion, plan_objects, rollback_order, threshold_schedule
 from iflax_tools.pddl_task import DOMAINS_DIR, load_task
 
 from conftest import ROOT, TEST_DATA
@@ -84,15 +84,11 @@ def test_expansion_times_out_into_stuck():
     assert out.status == "stuck" and out.trace and out.trace[-1]["status"] == "timeout"
 
 
-def test_incremental_expansion_adds_objects_in_score_order_passing_over_refuted_sets(task):
+def test_incremental_expansion_adds_one_object_at_a_time_in_score_order(task):
     scores = {"p0": 0.9, "p1": 0.8, "o1": 0.7, "p3": 0.6}
-    calls = []
-    out = incremental_expansion(Context(task, scores, on_call=calls.append), {"r", "p2"}, time.monotonic() + 60,
-                                try_start=False)
-    # {r, p2, p0} is refuted by relaxed reachability; so is {.., p1} (o1 blocks p1), which is passed over unplanned
-    assert [(s.get("added"), s.get("passed_over"), s["status"]) for s in out.trace] == [
-        ("p0", None, "unsolvable"), (None, 1, "unreachable"), ("o1", None, "solved")]
-    assert [c.n_objects for c in calls] == [3, 5]
+    out = incremental_expansion(Context(task, scores), {"r", "p2"}, time.monotonic() + 60, try_start=False)
+    assert [s["added"] for s in out.trace] == ["p0", "p1", "o1"]
+    assert [s["status"] for s in out.trace] == ["unsolvable", "unsolvable", "solved"]
     assert out.solved and set(out.objects) == {"r", "p0", "p1", "p2", "o1"}
 
 
@@ -105,11 +101,14 @@ def test_rollback_plans_first_the_smallest_set_whose_relaxation_reaches_the_goal
     out = incremental_expansion(Context(big, {}, on_call=calls.append), start, time.monotonic() + 60)
     assert out.solved
     order = rollback_order({}, start, big.objects)
-    first = [c for c in calls if c.status != "unsolvable"][0]
-    size = first.n_objects - len(start)  # the first planned set: start and that many objects of Rollback's order
+    refuted = [c for c in calls if c.proof == "reachability"]
+    assert len(refuted) == LINEAR_REFUTED  # one at a time, then a look-ahead past the rest
+    assert out.trace[LINEAR_REFUTED]["status"] == "unreachable"
+    first = calls[LINEAR_REFUTED]
+    size = first.n_objects - len(start)  # the first set planned next: start and that many objects of Rollback's order
     assert goal_reachable(big.restrict(frozenset(start).union(order[:size]))) is True
     assert goal_reachable(big.restrict(frozenset(start).union(order[:size - 1]))) is False
-    assert len(calls) < size / 4  # one object at a time would have called the planner on each of those sets
+    assert out.trace[LINEAR_REFUTED]["passed_over"] == size - LINEAR_REFUTED  # start was the first refuted set
 
 
 def test_a_set_another_branch_searches_is_not_planned_twice(task):
@@ -124,7 +123,7 @@ def test_a_set_another_branch_searches_is_not_planned_twice(task):
     held = {"r", "p2", "p0", "p1", "o1"}  # the set Rollback would solve on
     out = incremental_expansion(Context(task, order, on_call=calls.append), {"r", "p2"}, time.monotonic() + 60,
                                 try_start=False, skip=held.__eq__)
-    assert [s["status"] for s in out.trace][:3] == ["unsolvable", "unreachable", "skipped"]
+    assert [s["status"] for s in out.trace][:3] == ["unsolvable", "unsolvable", "skipped"]
     assert 5 not in [c.n_objects for c in calls]
 
 
