@@ -27,6 +27,11 @@ LEVERS_ALL := shipped base pub pub-k8 pub-k16
 # The published test splits (make eval, TESTS=published): NAME:BUDGET, the paper's budgets.
 PUB_TEST_SETS := test_15x15:10 test_18x18:40 test_20x20:60
 PUB_RULES_SET := test_20x20
+# The headline table (make eval): every problem of the dev splits (50 / 50 / 25), Flax3R and iFlax with the three
+# scorer seeds, the other methods with seed 0. TEST_COUNT is also the size of each generated set TEST_SETS.
+TEST_COUNT := 50
+EVAL_SEEDS_flax3r := 0 1 2
+EVAL_SEEDS_iflax := 0 1 2
 # The shipped scorers (make train / make offline with these): the published split, K = 8; see docs/training.md.
 SHIP_ARGS := TRAIN_SET=train INIT_ARGS="--steps 8"
 # The scorer trained with a binding planner (docs/experiments.md, "SokoMindPlus and LogisticsPlus
