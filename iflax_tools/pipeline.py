@@ -46,9 +46,10 @@ class Result:
                    get("cost"))
 
 
-def run(task: Task, scores: dict | None, settings: Settings, log=None, rules=None) -> dict:
+def run(task: Task, scores: dict | None, settings: Settings, log=None, rules=None, spent: float = 0.0) -> dict:
     """Return the plan report (a dict; see `report_skeleton`) of planning ``task`` under ``settings``, with
-    ``rules`` when given, else with `rules_for`'s, made when recovery first needs them."""
+    ``rules`` when given, else with `rules_for`'s, made when recovery first needs them; ``spent``: seconds of the
+    budget already gone (scoring, parsing), so that no stage plans past it."""
     log = log or (lambda msg: None)
     method = settings.method if scores is not None else "lama"
     if scores is None and settings.method != "lama":
@@ -66,7 +67,7 @@ def run(task: Task, scores: dict | None, settings: Settings, log=None, rules=Non
         noted(rules)
 
     start = time.monotonic()
-    end = start + settings.budget
+    end = start + max(settings.budget - spent, 0.0)
     calls = []
     ctx = Context(task, scores or {}, rules, on_call=calls.append, engine=settings.engine, t0=start,
                   call_cap=settings.call_cap, refute=settings.refuter(method))
@@ -137,7 +138,7 @@ def _expand_then_recover(ctx: Context, recovery: str, settings: Settings, start:
                          pool) -> Result:
     t1, t2 = settings.budgets()
     keep = pool if pool is not None and settings.keeps_stuck() else None
-    outcome = expand(ctx, ctx.task.goal_objects(), start + t1, settings, keep)
+    outcome = expand(ctx, ctx.task.goal_objects(), min(start + t1, end), settings, keep)
     if outcome.solved or outcome.status != "stuck" or recovery == "none":
         return Result.of(outcome, "expansion")
     stuck = {k: getattr(outcome, k) for k in ("current", "previous", "q", "n", "trace")}
@@ -146,7 +147,7 @@ def _expand_then_recover(ctx: Context, recovery: str, settings: Settings, start:
     ctx.rules  # made here, before recovery forks a branch: a child's would be made again in every child
     if recovery == "flax":
         return _flax_repair(ctx, outcome, settings, end, stuck)
-    deadline = time.monotonic() + t2
+    deadline = min(time.monotonic() + t2, end)
     winner, branches = recover_3r(ctx, outcome, settings, deadline, log, pool)
     if winner is None:
         return Result(branches=branches, stuck=stuck)

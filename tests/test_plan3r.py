@@ -264,6 +264,17 @@ def test_a_domain_without_rules_recovers_with_rules_inferred(tmp_path):
     assert len(relax_calls) == 1 and relax_calls[0]["message"].startswith("delete-relaxed")
 
 
+@pytest.mark.parametrize("method", ["ploi", "iflax"])
+def test_the_budget_bounds_the_wall_time_with_scoring(method, tmp_path):
+    """A record whose scoring took 28 of a 30 s budget leaves the planner 2 s: no stage plans past the budget."""
+    rec = tmp_path / "rec.json"
+    record = uniform_record(BIG, 1.0, rec)  # every object at once: seconds of search on the whole maze
+    rec.write_text(json.dumps({**record, "scoring_time": 28.0}) + "\n")
+    proc, info = plan3r(rec, "--method", method, "--budget", "30", tmp_path=tmp_path)
+    assert info["planning_time"] < 2.5 and info["wall_time"] < 30.5
+    assert all(c["start"] + c["time"] < 2.5 for c in info["calls"])
+
+
 @pytest.mark.parametrize("method", ["ploi", "flax"])
 def test_rules_are_not_inferred_where_expansion_solves(method, tmp_path):
     from iflax_tools.pddl_task import load_task

@@ -34,7 +34,8 @@ Methods: {METHOD_HELP}. Budgets: T1 = share x B (iflax 1/6, flax 1/6, ploi 1), T
 @domain_option
 @click.argument("records", type=click.Path(allow_dash=True), default="-")
 @click.option("--method", type=click.Choice(list(METHODS)), default="iflax", show_default=True)
-@budget_option()
+@budget_option("Total wall-clock budget B (seconds), from the input's arrival, the record's scoring_time included: "
+               "no stage plans past it.")
 @click.option("--t1", type=float, default=None, help="Expansion budget (default: the method's share of B).")
 @click.option("--t2", type=float, default=None, help="Recovery budget per branch (default: B - T1).")
 @click.option("--t1-share", type=float, default=None,
@@ -150,7 +151,8 @@ def plan_one(scored, settings: Settings, started: float, log) -> tuple:
                             exitcodes.NO_RULES)
         for name in names:
             rules.relaxation(name)  # an unknown rule is bad input before any planning
-    info = run(scored.task, scored.scores, settings, log, rules)
+    spent = time.monotonic() - started + (scored.scoring_time or 0.0)  # the budget bounds the wall time with scoring
+    info = run(scored.task, scored.scores, settings, log, rules, spent)
     info["scoring_time"] = scored.scoring_time
     info["host"] = cluster_mod.host()
     # The task's whole wall time with its share of scoring; the opt-in SSP re-plan is not part of it.
