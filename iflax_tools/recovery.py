@@ -241,10 +241,7 @@ class Branches:
         """Stop the kept stuck call, if it still runs, and report it as the call it was: timed out."""
         if KEPT not in self.live:
             return
-        p, conn, tmp = self.live.pop(KEPT)
-        processes.stop([p])
-        conn.close()
-        shutil.rmtree(tmp, ignore_errors=True)
+        self._stop([KEPT])
         k, now = self.kept, time.monotonic()
         if self.ctx.on_call:
             self.ctx.on_call(Attempt("expansion", len(k["objects"]), planner.TIMEOUT, round(now - k["began"], 3),
@@ -253,11 +250,14 @@ class Branches:
 
     def terminate_all(self) -> None:
         """Send SIGTERM to every live branch, then join each (SIGKILL only if one does not exit in time)."""
-        processes.stop(p for p, _, _ in self.live.values())
-        for p, conn, tmp in self.live.values():
+        self._stop(list(self.live))
+
+    def _stop(self, names: list) -> None:
+        entries = [self.live.pop(name) for name in names]
+        processes.stop([p for p, _, _ in entries])
+        for _, conn, tmp in entries:
             conn.close()
             shutil.rmtree(tmp, ignore_errors=True)
-        self.live.clear()
 
 
 def recover_3r(ctx: Context, stuck: Outcome, settings: Settings, deadline: float, log, pool=None) -> tuple:

@@ -76,7 +76,8 @@ def render_tables(rows: list) -> str:
     stats = _seed_stats(groups)
     seeds = {m: max(len(by_seed) for (s, mm), by_seed in groups.items() if mm == m) for m in methods}
     names = [METHOD_NAMES.get(m, m) + (f" ({seeds[m]} seeds)" if seeds[m] > 1 else "") for m in methods]
-    out = ["### Failure rate (FR), weighted planning time (WPT, the planner's clock) and end-to-end time (E2E)", "",
+    out = ["### Failure rate (FR), weighted planning time (WPT: plan3r's wall time with the task's share of scoring, "
+           "a failure counting the budget) and end-to-end time (E2E)", "",
            "E2E is the mean wall time of one problem through `pddl2graph | score | plan3r` (LAMA: `plan3r` on the "
            "problem), process starts and model loading included. With several scorer seeds: mean ± SD over seeds.", "",
            "| Set | Budget (s) | n | " + " | ".join(f"{n} FR | {n} WPT (s) | {n} E2E (s)" for n in names) + " |",
