@@ -205,6 +205,22 @@ def test_epoch_metrics_and_curves(tmp_path):
     assert "■ R&D<x>" in labels  # escaped in the file, the same text once parsed
 
 
+def test_an_epoch_that_solved_nothing_has_metrics(tmp_path):
+    """Every training task unsolved: no labels, the model carries over (mk/loop.mk), and the epoch still has its
+    metrics, so the loop goes on."""
+    for kind in ("epoch-01", "offline"):
+        (tmp_path / kind / "reports").mkdir(parents=True)
+    (tmp_path / "epoch-01" / "reports" / "t0.json").write_text(json.dumps(report(status="unsolved", stage="none")))
+    (tmp_path / "epoch-01" / "labels.jsonl").write_text("")
+    (tmp_path / "offline" / "labels.jsonl").write_text(json.dumps(
+        {"problem": "/x/t0.pddl", "objects": ["a"], "mask": [1]}) + "\n")
+    out = tmp_path / "m.json"
+    res = CliRunner().invoke(epoch_cmd, [str(tmp_path / "epoch-01"), "--offline", str(tmp_path / "offline"),
+                                         "-o", str(out)])
+    assert res.exit_code == 0, res.output
+    assert json.loads(out.read_text())["failure_rate"] == 1.0
+
+
 def test_empty_inputs_are_errors(tmp_path):
     res = CliRunner().invoke(collect_cmd, [str(tmp_path)])
     assert res.exit_code == 40 and "no reports" in res.stderr

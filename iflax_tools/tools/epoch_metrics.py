@@ -55,6 +55,8 @@ def branch_outcomes(reports: list) -> dict:
 
 
 def _masks(labels_file: Path) -> dict:
+    if not labels_file.read_text().strip():  # an epoch that solved nothing labels nothing
+        return {}
     return {Path(r["problem"]).stem: {o for o, m in zip(r["objects"], r["mask"]) if m}
             for r in read_records(str(labels_file))}
 
