@@ -123,7 +123,7 @@ def _run_scored(ctx: Context, method: str, settings: Settings, start: float, end
     pool = None  # 3R's processes that outlive expansion: the early relaxed plan, the stuck call kept
     if recovery == "3r":
         pool = Branches(ctx, None, settings, end)  # the relaxed plan's deadline: the run's end at the latest
-        if settings.relax_early() and relaxes_early(ctx.rules, settings):
+        if settings.relax_early() and relaxes_early(ctx.rules, settings):  # asked first: ctx.rules may infer
             pool.start("relax")
         if settings.keeps_stuck():
             ctx.repair_continues = processes.FORK.Event()  # before any branch forks: Rollback reads it

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import click
 
-from ..cli import emit, read_records, tool, version_option
+from ..cli import emit, parse_records, tool, version_option
 from ..exitcodes import BAD_INPUT, ToolError
 from ..metrics import summarize
 
@@ -55,10 +55,9 @@ def branch_outcomes(reports: list) -> dict:
 
 
 def _masks(labels_file: Path) -> dict:
-    if not labels_file.read_text().strip():  # an epoch that solved nothing labels nothing
-        return {}
+    text = labels_file.read_text()  # empty where the epoch solved nothing: no labels
     return {Path(r["problem"]).stem: {o for o, m in zip(r["objects"], r["mask"]) if m}
-            for r in read_records(str(labels_file))}
+            for r in parse_records(text, labels_file)}
 
 
 def against_offline(epoch_dir: Path, reports: list, offline_dir: Path) -> dict:

@@ -47,9 +47,10 @@ def main(graphs, model_path, init, domain, hidden, steps, seed, device, each_dir
     """Write GRAPHS (JSON lines, '-' for stdin) back with "scores" (one per object) and "model" added.
 
     Each record also gets "scoring_time": this call's wall time from the input's arrival (reading the graphs and
-    loading the model included) divided by the number of records, i.e. its share of one batched forward pass. A model of another domain scores the records
-    only when their domain declares a mapping onto it (domains/<name>/transfer.json, see domains/README.md);
-    the records then also get "transfer", the mapping file's path.
+    loading the model included) divided by the number of records, i.e. its share of one batched forward pass. A
+    model of another domain scores the records only when their domain declares a mapping onto it
+    (domains/<name>/transfer.json, see domains/README.md); the records then also get "transfer", the mapping
+    file's path.
     """
     if init:
         if not domain or not output:
