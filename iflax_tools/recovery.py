@@ -54,28 +54,16 @@ def parallel_expansion(ctx: Context, base, deadline: float, settings: Settings, 
                 nxt += 1
             if not pool.live:
                 break
-            conns = {conn: name for name, (_, conn, _) in pool.live.items()}
             grace = deadline if keep is not None else deadline + processes.JOIN_TIMEOUT_S
-            ready = processes.wait(list(conns), timeout=max(grace - time.monotonic(), 0.01))
-            if not ready and time.monotonic() >= grace:
-                break
-            for conn in ready:
-                name = conns[conn]
-                try:
-                    kind, payload = conn.recv()
-                except (EOFError, OSError):
-                    pool.finish(name)
+            for _, payload in pool.results(grace):
+                if payload is None:
                     continue
-                if kind == "call":
-                    ctx.on_call and ctx.on_call(_AttemptRecord(payload))
-                    continue
-                pool.finish(name)
                 planner.remember(payload.pop("no_plan", {}))
                 if "n" in payload:
                     done[payload["n"]] = payload
                     if payload["status"] == "solved":
                         solved.append(payload)
-            if solved and settings.mode == "deploy":
+            if solved and settings.mode == "deploy" or time.monotonic() >= grace:
                 break
         n = next((k for k in range(len(steps)) if k not in done or done[k]["status"] not in EXPAND), None)
         if keep is not None and not solved and n is not None and f"step:{n}" in pool.live:
@@ -231,6 +219,27 @@ class Branches:
         writer.close()
         self.live[name] = (p, reader, tmp)
 
+    def results(self, until: float):
+        """Yield (name, result) for each branch whose result is in by ``until``, or (name, None) for one that
+        ended without one, each finished; progress messages ("call") go to ``ctx.on_call``. A branch stopped
+        while an earlier result was handled (`stop_kept`) is passed over: its pipe is closed."""
+        conns = {conn: name for name, (_, conn, _) in self.live.items()}
+        for conn in processes.wait(list(conns), timeout=max(until - time.monotonic(), 0.01)):
+            name = conns[conn]
+            if self.live.get(name, (None, None))[1] is not conn:
+                continue
+            try:
+                kind, payload = conn.recv()
+            except (EOFError, OSError):
+                self.finish(name)
+                yield name, None
+                continue
+            if kind == "call":
+                self.ctx.on_call and self.ctx.on_call(_AttemptRecord(payload))
+                continue
+            self.finish(name)
+            yield name, payload
+
     def finish(self, name: str) -> None:
         p, conn, tmp = self.live.pop(name)
         conn.close()
@@ -279,19 +288,10 @@ def recover_3r(ctx: Context, stuck: Outcome, settings: Settings, deadline: float
         # The planner's own deadline ends each branch; the grace only guards hangs.
         grace = deadline + processes.JOIN_TIMEOUT_S
         while branches.live and time.monotonic() < grace:
-            conns = {conn: name for name, (_, conn, _) in branches.live.items()}
-            for conn in processes.wait(list(conns), timeout=max(grace - time.monotonic(), 0.01)):
-                name = conns[conn]
-                try:
-                    kind, payload = conn.recv()
-                except (EOFError, OSError):
-                    branches.finish(name)
+            for name, payload in branches.results(grace):
+                if payload is None:
                     summaries.setdefault(name, {"status": "ended without a result"})
                     continue
-                if kind == "call":
-                    ctx.on_call and ctx.on_call(_AttemptRecord(payload))
-                    continue
-                branches.finish(name)
                 if name == KEPT:
                     planner.remember(payload.pop("no_plan", {}))
                     payload = {**payload, "continued": True}
