@@ -1,11 +1,12 @@
 """Every process the toolchain starts or stops: forked children, planner process groups, stop signals.
 
 The planner's engines, 3R's branches, streams' per-problem children and the generators' worker pools all start
-and stop their processes through this module, so that the three rules hold everywhere:
+and stop their processes through this module, so that these rules hold everywhere:
 - a child gets the parent-death signal: a SIGKILLed tool leaves nothing behind;
 - SIGINT and SIGTERM are held while forking (a handler's exception inside Python's after-fork hooks is
   swallowed, and the stop lost) and let in again by the child once its own handlers are set;
-- a program run for its output (FD's search, the driver, VAL) gets a process group of its own, killed whole.
+- a program run for its output (FD's search, the driver, VAL) gets a process group of its own, killed whole,
+  and, since that group is a session of its own, its caller's niceness given to the session (`carry_niceness`).
 """
 
 from __future__ import annotations
@@ -23,7 +24,9 @@ import tempfile
 import threading
 import time
 from multiprocessing.connection import wait  # noqa: F401 - the children's pipes and sentinels, waited on here
+from pathlib import Path
 
+BACKGROUND_NICENESS = 10  # a search that yields the cores to another (`lower_priority`): CFS weight 110 against 1024
 JOIN_TIMEOUT_S = 5.0  # how long a stopped child may take to exit before it is SIGKILLed
 STOP_SIGNALS = (signal.SIGINT, signal.SIGTERM)
 FORK = multiprocessing.get_context("fork")  # children inherit the parsed domain, model and imports
@@ -102,6 +105,36 @@ def stop(processes) -> None:
             p.join()
 
 
+def descendants(pid: int) -> list:
+    """Return the pids of a process's children, their children and so on (Linux's /proc; [] elsewhere)."""
+    out, todo = [], [pid]
+    while todo:
+        p = todo.pop()
+        for children in Path(f"/proc/{p}/task").glob("*/children"):
+            try:
+                kids = [int(k) for k in children.read_text().split()]
+            except OSError:  # gone meanwhile
+                continue
+            out += kids
+            todo += kids
+    return out
+
+
+def lower_priority(pid: int, by: int = BACKGROUND_NICENESS) -> None:
+    """Raise the niceness of a process and of every process under it by ``by`` (19 at most), and of the scheduling
+    group of each that leads a session; returns None. A planner it starts later gets its niceness (`carry_niceness`);
+    a process that is gone meanwhile is passed over."""
+    for p in [pid, *descendants(pid)]:
+        try:
+            nice = min(19, os.getpriority(os.PRIO_PROCESS, p) + by)
+            os.setpriority(os.PRIO_PROCESS, p, nice)
+            if os.getsid(p) == p:  # a planner in a session of its own: its group's niceness is what counts
+                with open(f"/proc/{p}/autogroup", "w") as group:
+                    group.write(str(nice))
+        except (ProcessLookupError, PermissionError, FileNotFoundError):
+            pass
+
+
 def stop_pool(pool, grace: float = JOIN_TIMEOUT_S) -> None:
     """Terminate a fork `Pool` and join it; a worker still alive ``grace`` seconds into Pool.terminate's own joins
     is SIGKILLed (its planners die with it: the parent-death signal). Pool.terminate holds the task queue's lock
@@ -155,12 +188,26 @@ def _kill_group(proc: subprocess.Popen, wait: bool = True) -> None:
         proc.wait()
 
 
+def carry_niceness(pid="self") -> None:
+    """Give a session's scheduling group (Linux's autogroup) the niceness of this process; returns None. Across
+    sessions the kernel weighs groups, not processes, so without it the planner that a niced process starts in a
+    session of its own would not be niced at all."""
+    nice = os.getpriority(os.PRIO_PROCESS, 0)
+    if nice > 0:
+        try:
+            with open(f"/proc/{pid}/autogroup", "w") as group:
+                group.write(str(nice))
+        except OSError:  # no autogroups here, or the process is gone
+            pass
+
+
 def _child_setup(setup):
-    """Return the pre-exec function of a planner child: the parent-death signal, the stop signals let in, then
-    ``setup`` (resource limits) when given."""
+    """Return the pre-exec function of a planner child: the parent-death signal, the stop signals let in, the
+    caller's niceness carried into its session, then ``setup`` (resource limits) when given."""
     def preexec():
         set_parent_death_signal()
         release_signals()
+        carry_niceness()
         if setup is not None:
             setup()
     return preexec
@@ -186,6 +233,8 @@ def run_killable(cmd: list, timeout: float, cwd: str | None = None, stdin=None, 
                 cmd, cwd=cwd, stdin=stdin if stdin is not None else subprocess.DEVNULL, stdout=subprocess.PIPE,
                 stderr=subprocess.STDOUT, text=True, start_new_session=True, preexec_fn=preexec,
             )
+        if preexec is None:
+            carry_niceness(proc.pid)
         out, _ = proc.communicate(timeout=max(timeout, 0.01))
         _kill_group(proc, wait=False)  # a driver that died (or was killed) may leave its search process behind
         return proc.returncode, out, time.monotonic() - start

@@ -4,7 +4,8 @@ of its own, and the parallel recovery that runs the branches (`recover_3r`).
 Each branch process turns SIGTERM into SystemExit, so `processes.run_killable` takes its Fast Downward process group
 down with it. The relaxed plan that Repair and Restart share is computed once, in its own process started together
 with Rollback; its time is charged to Repair's and Restart's T2 (they start when it ends, with the same deadline).
-The expansion call stuck at T1 may be kept (`KEPT`): when Repair's set is the stuck set, it is Repair's search.
+The expansion call stuck at T1 may be kept (`KEPT`): when Repair's set is the stuck set, it is Repair's search,
+and Restart and Rollback run at a lower CPU priority beside it.
 """
 
 from __future__ import annotations
@@ -240,6 +241,12 @@ class Branches:
             self.finish(name)
             yield name, payload
 
+    def lower_priority(self, names) -> None:
+        """Lower the CPU priority of the named live branches and of their planners (`processes.lower_priority`)."""
+        for name in names:
+            if name in self.live:
+                processes.lower_priority(self.live[name][0].pid)
+
     def finish(self, name: str) -> None:
         p, conn, tmp = self.live.pop(name)
         conn.close()
@@ -323,6 +330,11 @@ def recover_3r(ctx: Context, stuck: Outcome, settings: Settings, deadline: float
                             branches.stop_kept()
                             branches.start("repair", sketch)
                         branches.start("restart", sketch)
+                        if kept_is_repair:
+                            # the kept search has T1 of progress that a new search lacks: it gets a core of its
+                            # own, Restart and Rollback the time it leaves (on Miconic it is the winner)
+                            branches.lower_priority(("restart", "rollback"))
+                            log("Restart and Rollback yield the cores to it")
                     else:
                         branches.stop_kept()
                     continue

@@ -1,8 +1,14 @@
 """3R's branch pool: results read from real forked children, one of them stopped while another's is handled."""
 
 import os
+import signal
+import subprocess
+import sys
 import tempfile
 import time
+from pathlib import Path
+
+import pytest
 
 from iflax_tools import processes
 from iflax_tools.recovery import Branches
@@ -47,3 +53,49 @@ def test_every_result_in_by_the_deadline_is_read_and_its_branch_finished():
     seen = dict(pool.results(time.monotonic() + 10))
     assert seen == {"first": {"from": "first"}, "second": {"from": "second"}}
     assert pool.live == {}
+
+
+def test_lower_priority_reaches_a_branch_and_the_planner_in_a_session_under_it():
+    child = subprocess.Popen([sys.executable, "-c", "import subprocess, sys; "
+                              "subprocess.run([sys.executable, '-c', 'import time; time.sleep(30)'], start_new_session=True)"])
+    try:
+        end = time.monotonic() + 10
+        while not processes.descendants(child.pid) and time.monotonic() < end:
+            time.sleep(0.05)
+        (grandchild,) = processes.descendants(child.pid)
+        before = os.getpriority(os.PRIO_PROCESS, grandchild)
+        processes.lower_priority(child.pid)
+        after = min(19, before + processes.BACKGROUND_NICENESS)
+        for pid in (child.pid, grandchild):
+            assert os.getpriority(os.PRIO_PROCESS, pid) == after
+        if Path("/proc/self/autogroup").exists():  # the planner leads a session: its group is niced too
+            assert Path(f"/proc/{grandchild}/autogroup").read_text().split()[-1] == str(after)
+    finally:
+        for pid in processes.descendants(child.pid):
+            os.kill(pid, signal.SIGKILL)
+        child.kill()
+        child.wait()
+
+
+def _autogroup_of_a_planner_started_at_niceness(nice: int, setup) -> str:
+    reader, writer = processes.FORK.Pipe(duplex=False)
+
+    def child():
+        os.nice(nice)
+        _, out, _ = processes.run_killable(["sh", "-c", "sleep 0.3; cat /proc/self/autogroup"], 10,
+                                           setup=setup)  # (spawned directly, its group is niced as it starts)
+        writer.send(out)
+        os._exit(0)
+
+    pid = processes.fork(child)
+    out = reader.recv() if reader.poll(20) else ""
+    os.waitpid(pid, 0)
+    return out
+
+
+def test_a_niced_callers_planner_is_niced_in_its_own_session():
+    if not Path("/proc/self/autogroup").exists():
+        pytest.skip("this kernel has no autogroups")
+    for setup in (None, lambda: None):  # spawned directly, and forked with Python code before exec
+        assert _autogroup_of_a_planner_started_at_niceness(7, setup).split()[-1] == "7"
+    assert _autogroup_of_a_planner_started_at_niceness(0, None).split()[-1] == "0"

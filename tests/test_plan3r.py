@@ -110,6 +110,7 @@ def test_a_stuck_call_on_repairs_own_set_goes_on_as_repair(tmp_path):
     assert_valid(info, proc)
     assert info["keep_stuck"] is True and info["stuck"]["n"] == 0
     assert info["branches"]["repair"]["continued"] is True and "goes on as Repair's search" in proc.stderr
+    assert "Restart and Rollback yield the cores to it" in proc.stderr
     (first,) = [c for c in info["calls"] if c["branch"] == "expansion"]  # one call, never started again
     assert first["n_objects"] == info["n_all_objects"] and first["time"] > 0.05
     assert not [c for c in info["calls"] if c["branch"] == "repair"]
