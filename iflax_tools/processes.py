@@ -129,9 +129,8 @@ def lower_priority(pid: int, by: int = BACKGROUND_NICENESS) -> None:
             nice = min(19, os.getpriority(os.PRIO_PROCESS, p) + by)
             os.setpriority(os.PRIO_PROCESS, p, nice)
             if os.getsid(p) == p:  # a planner in a session of its own: its group's niceness is what counts
-                with open(f"/proc/{p}/autogroup", "w") as group:
-                    group.write(str(nice))
-        except (ProcessLookupError, PermissionError, FileNotFoundError):
+                _nice_session(p, nice)
+        except (ProcessLookupError, PermissionError):
             pass
 
 
@@ -194,11 +193,15 @@ def carry_niceness(pid="self") -> None:
     session of its own would not be niced at all."""
     nice = os.getpriority(os.PRIO_PROCESS, 0)
     if nice > 0:
-        try:
-            with open(f"/proc/{pid}/autogroup", "w") as group:
-                group.write(str(nice))
-        except OSError:  # no autogroups here, or the process is gone
-            pass
+        _nice_session(pid, nice)
+
+
+def _nice_session(pid, nice: int) -> None:
+    try:
+        with open(f"/proc/{pid}/autogroup", "w") as group:
+            group.write(str(nice))
+    except OSError:  # no autogroups here, or the process is gone
+        pass
 
 
 def _child_setup(setup):
