@@ -56,8 +56,8 @@ def test_every_result_in_by_the_deadline_is_read_and_its_branch_finished():
 
 
 def test_lower_priority_reaches_a_branch_and_the_planner_in_a_session_under_it():
-    child = subprocess.Popen([sys.executable, "-c", "import subprocess, sys; "
-                              "subprocess.run([sys.executable, '-c', 'import time; time.sleep(30)'], start_new_session=True)"])
+    child = subprocess.Popen([sys.executable, "-c", "import subprocess, sys; subprocess.run([sys.executable, '-c', "
+                              "'import time; time.sleep(30)'], start_new_session=True)"])
     try:
         end = time.monotonic() + 10
         while not processes.descendants(child.pid) and time.monotonic() < end:
