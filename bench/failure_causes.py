@@ -3,7 +3,8 @@
 
 For every unsolved report of the given folders (plan3r reports of one method): when expansion got stuck and when the
 relaxed plan was ready, what each 3R branch did (calls, largest set, time, outcome), and whether a known plan's objects
-(a full-problem plan, e.g. `plan --budget 300 --out-dir KNOWN`) lie inside Repair's set, Restart's base, or the
+(a full-problem plan, e.g. `plan --budget 300 --out-dir KNOWN`, or the first solved report of the same problem
+among several folders: other methods' runs) lie inside Repair's set, Restart's base, or the
 largest set that Restart or Rollback planned (rebuilt from the report's stuck state, the relaxed plan and the
 scores). The cause, in this order: no relaxed plan in time; a branch's set held the known plan and its search ran
 out; no set held it (which objects were missing, by their type or first unary fact); no known plan. Prints one JSON
@@ -34,18 +35,18 @@ def kind_of(task, obj: str) -> str:
     return unary[0] if unary else "object"
 
 
-def known_objects(task, known_dir: Path) -> set | None:
-    """Return the objects of the problem's known plan (its `plan` report in ``known_dir``), or None."""
-    path = known_dir / f"{Path(task.path).stem}.json"
-    if not path.is_file():
-        return None
-    report = json.loads(path.read_text())
-    return plan_objects(task, report["plan"]) | task.goal_objects() if report.get("status") == "solved" else None
+def known_objects(task, known_dirs: list) -> set | None:
+    """Return the objects of the problem's known plan (its first solved report among ``known_dirs``), or None."""
+    for folder in known_dirs:
+        path = folder / f"{Path(task.path).stem}.json"
+        report = json.loads(path.read_text()) if path.is_file() else {}
+        if report.get("status") == "solved":
+            return plan_objects(task, report["plan"]) | task.goal_objects()
+    return None
 
 
-def scores_of(folder: Path) -> dict:
-    """Return problem path -> object -> score from the scored records beside a lever's reports (<folder>.scores.jsonl)."""
-    path = folder.parent / f"{folder.name}.scores.jsonl"
+def scores_of(path: Path) -> dict:
+    """Return problem path -> object -> score from a file of scored records (`score`'s output)."""
     out = {}
     if path.is_file():
         for line in path.read_text().splitlines():
@@ -54,7 +55,7 @@ def scores_of(folder: Path) -> dict:
     return out
 
 
-def diagnose(report: dict, known_dir: Path, scores: dict) -> dict:
+def diagnose(report: dict, known_dirs: list, scores: dict) -> dict:
     """Return the diagnosis of one failed run (see the module's docstring)."""
     task = api.load(report["problem"], report["domain"])
     rules = rules_for(task, Settings(rules_file=None if report.get("rules") in (None, INFERRED) else report["rules"]))
@@ -69,13 +70,14 @@ def diagnose(report: dict, known_dir: Path, scores: dict) -> dict:
             out["branches"][name] = {"calls": len(mine), "largest": max((c["n_objects"] for c in mine), default=0),
                                      "time": round(sum(c["time"] for c in mine), 3),
                                      "status": (branches.get(name) or {}).get("status")}
-    known = known_objects(task, known_dir)
+    known = known_objects(task, known_dirs)
     sketch = (branches.get("relax") or {}).get("objects")
     sets = {}
     if stuck and sketch is not None:
         margin = report.get("sketch_margin") or 0
         sets["repair"] = comp(task, set(stuck["current"]) | sketch_set(task, rules, sketch, margin), rules)
         sets["restart base"] = sketch_set(task, rules, sketch)
+        sets["stuck"] = set(stuck["current"])  # inside Repair's set: told apart, never a cause of its own
     order = sorted(task.objects, key=lambda o: -scores.get(task.path, {}).get(o, 0.0))
     for name in ("restart", "rollback"):
         largest = out["branches"].get(name, {}).get("largest", 0)
@@ -109,12 +111,15 @@ def diagnose(report: dict, known_dir: Path, scores: dict) -> dict:
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("folders", nargs="+", type=Path, help="folders of plan3r reports (one method's)")
-    ap.add_argument("--known", type=Path, required=True, help="folder of full-problem `plan` reports (<stem>.json)")
+    ap.add_argument("--known", type=Path, nargs="+", required=True,
+                    help="folders of reports that may hold a plan of the problem (<stem>.json; the first solved one)")
+    ap.add_argument("--scores", type=Path, help="the scored records the runs planned with (default: <folder>.scores.jsonl"
+                    " beside each folder, as a lever's run leaves them)")
     ap.add_argument("--machine", help="the machine factor `make calibrate` wrote, stated above the table of causes")
     args = ap.parse_args()
     rows = []
     for folder in args.folders:
-        scores = scores_of(folder)
+        scores = scores_of(args.scores or folder.parent / f"{folder.name}.scores.jsonl")
         for path in sorted(folder.glob("*.json")):
             report = json.loads(path.read_text())
             if report.get("status") != "solved":
