@@ -30,10 +30,11 @@ ALIAS = "lama-first"
 # Refuters: complete searches that cost microseconds per state, run beside the configuration on the same SAS task
 # (a sub-task's state space is often small enough to exhaust before lama-first's heuristics have looked at it):
 # name -> (search, when it starts: once the main search has run this many times the call's grounding time, and at
-# least this many seconds). A late one leaves the second core alone on the calls whose search is short, which are
-# most; one that waits half a second never starts on the calls of a budget under a second.
-REFUTERS = {"blind": ("astar(blind())", 0.0, 0.0), "blind-late": ("astar(blind())", 1.0, 0.0),
-            "blind-0.5s": ("astar(blind())", 0.0, 0.5)}
+# least this many seconds, and the niceness it runs at above the call's). A late one leaves the second core alone on
+# the calls whose search is short, which are most; one that waits half a second never starts on the calls of a
+# budget under a second; a niced one takes only the CPU that the searches beside it leave (3R runs three).
+REFUTERS = {"blind": ("astar(blind())", 0.0, 0.0, 0), "blind-late": ("astar(blind())", 1.0, 0.0, 0),
+            "blind-0.5s": ("astar(blind())", 0.0, 0.5, 0), "blind-0.5s-niced": ("astar(blind())", 0.0, 0.5, 10)}
 REFUTER_MEMORY_MB = 2048  # the refuter's own memory limit: running out of it ends the refuter, not the call
 
 

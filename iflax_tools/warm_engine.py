@@ -344,13 +344,19 @@ def _search(tmp, sas_file, deadline, start, verdict, time_limit, memory_limit_mb
     proof = None
     if config.refute:
         refuter_plan = os.path.join(tmp, "refuter_plan")
-        search, late, floor = REFUTERS[config.refute]
+        search, late, floor, niceness = REFUTERS[config.refute]
         refuter = [search_binary(), "--search", search, "--internal-plan-file", refuter_plan]
         memory = min(memory_limit_mb or REFUTER_MEMORY_MB, REFUTER_MEMORY_MB)
+
+        def refuter_setup():
+            limits(memory)
+            if niceness:
+                os.nice(niceness)
+                processes.carry_niceness()  # its session's group: what the kernel weighs against the search's
         # the refuter counts only when it proves the task unsolvable (11) or finds a plan (0)
         index, code, out, _ = processes.run_first(
             [cmd, refuter], deadline - time.monotonic(), [sas_file, sas_file], lambda i, c: i == 0 or c in (0, 11),
-            cwd=tmp, setups=[limits, lambda: limits(memory)],
+            cwd=tmp, setups=[limits, refuter_setup],
             delays=[0.0, max(late * (verdict.get("translate_time") or 0.0), floor)])
         if index == 1:
             plan_file, proof = refuter_plan, f"{config.refute} search"

@@ -183,6 +183,11 @@ R3_SCORER_blind-05 := bind
 R3_ARGS_flax3r-blind-05 := --refute blind-0.5s
 R3_SCORER_flax3r-blind-05 := offline
 $(foreach l,warm ground ground-x2 ground-blind ground-blind-x2,$(eval R3_ARGS_$(l)-1core := $(R3_ARGS_$(l)))$(eval R3_CPUS_$(l)-1core := 0))
+# The refuter beside every call of iflax, with the shipped scorers (results/<domain>-levers-refuter*): the blind
+# search from half a second on (iflax's default until 0.12.1), the same niced by 10, and none (the default since).
+R3_ARGS_refuter := --refute blind-0.5s
+R3_ARGS_refuter-niced := --refute blind-0.5s-niced
+R3_ARGS_no-refuter := --refute none
 
 # --- training levers, each measured with `make levers-3r R3_LEVERS=<lever>`: TL_EPOCHS bilevel
 # rounds from the shipped offline scorer of the same seed (the Flax3R scorer, so a lever's gain over

@@ -3,6 +3,10 @@ unsolvability or a plan, and a refuter that fails otherwise leaves the call to t
 binaries, real VAL; the main search is made slow on purpose (h^3 on a maze) so that the refuter decides first."""
 
 import json
+import os
+import threading
+import time
+from pathlib import Path
 
 import pytest
 
@@ -23,22 +27,33 @@ def _sub_tasks():
         rec = json.loads(line)
         task = load_task(rec["problem"])
         for _, objs in threshold_schedule(dict(zip(rec["objects"], rec["scores"])), task.goal_objects(),
-                                          task.objects)[:6]:
+                                          task.objects)[:8]:
             yield task, task.restrict(objs)
 
 
 @pytest.fixture(scope="module")
-def unsolvable_and_solvable():
-    """Return a relaxed-reachable sub-task that has no plan, and one that has."""
+def sub_tasks_found():
+    """Return {kind: (task, sub-task)} of relaxed-reachable sub-tasks: 'solved', one with a plan; 'unsolvable', one
+    without that the slow search alone does not decide within a second (so the refuter decides it, not a race);
+    'dead', one without whose first state h^3 finds a dead end at once (so the slow search decides it alone)."""
     found = {}
     for task, sub in _sub_tasks():
         if reachability.goal_reachable(sub) is not True:
             continue
-        result = planner.plan(task.domain.path, sub, 20)
-        found.setdefault(result.status, (task, sub))
-        if {"solved", "unsolvable"} <= set(found):
-            return found["unsolvable"], found["solved"]
-    pytest.fail(f"no reachable unsolvable and solvable sub-tasks among the first steps: {sorted(found)}")
+        status = planner.plan(task.domain.path, sub, 20).status
+        if status == "unsolvable":
+            slow = planner.plan(task.domain.path, sub, 1, config=planner.Configuration(search=SLOW))
+            status = "unsolvable" if slow.status == "timeout" else "dead"
+        found.setdefault(status, (task, sub))
+        if {"solved", "unsolvable", "dead"} <= set(found):
+            return found
+    pytest.fail(f"not every kind of sub-task among the first steps: {sorted(found)}")
+
+
+@pytest.fixture(scope="module")
+def unsolvable_and_solvable(sub_tasks_found):
+    """Return the sub-task that the refuter proves to have no plan, and one that has."""
+    return sub_tasks_found["unsolvable"], sub_tasks_found["solved"]
 
 
 def test_the_refuter_proves_a_reachable_sub_task_unsolvable(unsolvable_and_solvable):
@@ -68,12 +83,52 @@ def test_a_late_refuter_proves_the_sub_task_unsolvable_too(unsolvable_and_solvab
     assert result.status == "unsolvable" and result.proof == "blind-late search"
 
 
-def test_a_refuter_waits_its_floor_and_leaves_a_shorter_call_to_the_main_search(unsolvable_and_solvable, monkeypatch):
-    """The immediate refuter decides this call (above); one whose floor is longer than the call never starts."""
-    (task, sub), _ = unsolvable_and_solvable
-    monkeypatch.setitem(warm_engine.REFUTERS, "blind-0.5s", ("astar(blind())", 0.0, 300.0))
+def test_a_refuter_waits_its_floor_and_leaves_a_shorter_call_to_the_main_search(sub_tasks_found, monkeypatch):
+    """A refuter whose floor is longer than the call never starts: the main search decides alone."""
+    task, sub = sub_tasks_found["dead"]
+    monkeypatch.setitem(warm_engine.REFUTERS, "blind-0.5s", ("astar(blind())", 0.0, 300.0, 0))
     result = planner.plan(task.domain.path, sub, 60, config=planner.Configuration(search=SLOW, refute="blind-0.5s"))
     assert result.status == "unsolvable" and result.proof is None and result.wall_time < 60
+
+
+def test_a_niced_refuter_proves_the_sub_task_unsolvable_too(unsolvable_and_solvable):
+    (task, sub), _ = unsolvable_and_solvable
+    config = planner.Configuration(search=SLOW, refute="blind-0.5s-niced")
+    result = planner.plan(task.domain.path, sub, 60, config=config)
+    assert result.status == "unsolvable" and result.proof == "blind-0.5s-niced search"
+
+
+def test_a_niced_refuter_runs_niced_in_its_own_scheduling_group(unsolvable_and_solvable, monkeypatch):
+    """Both searches made slow (h^3) so that both are seen running: the refuter's process, and the autogroup of the
+    session it leads, are niced by 10; the main search's are not."""
+    _, (task, sub) = unsolvable_and_solvable
+    monkeypatch.setitem(warm_engine.REFUTERS, "blind-0.5s-niced", (SLOW, 0.0, 0.0, 10))
+    seen, done = {}, threading.Event()
+
+    def watch():
+        while not done.is_set():
+            for pid in processes.descendants(os.getpid()):
+                try:
+                    if "hm(m=3)" in Path(f"/proc/{pid}/cmdline").read_text():
+                        group = Path(f"/proc/{pid}/autogroup")
+                        seen[pid] = (os.getpriority(os.PRIO_PROCESS, pid),
+                                     group.read_text().split()[-1] if group.exists() else None)
+                except (OSError, ProcessLookupError):
+                    pass
+            time.sleep(0.05)
+
+    watcher = threading.Thread(target=watch)
+    watcher.start()
+    try:
+        result = planner.plan(task.domain.path, sub, 3, config=planner.Configuration(search=SLOW, refute="blind-0.5s-niced"))
+    finally:
+        done.set()
+        watcher.join()
+    assert result.status == "timeout"
+    nice = sorted(n for n, _ in seen.values())
+    assert nice == [0, 10], seen
+    groups = sorted(g for _, g in seen.values() if g is not None)
+    assert groups in ([], ["0", "10"]), seen
 
 
 def test_a_late_command_starts_after_its_delay_and_not_at_all_after_a_decisive_end(tmp_path):
