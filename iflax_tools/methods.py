@@ -28,12 +28,12 @@ METHODS = {
     "ploi": Method("ploi", "score-guided expansion until the budget runs out, no recovery", True, "none", 1.0),
     "flax": Method("flax", "expansion for B/6, then one relaxation repair (+ complementary rules), "
                            "then expansion from the repaired set for the rest of the budget", True, "flax", 1 / 6),
-    # T1 = B/6 with the relaxed plan from t = 0, Repair's patch widened by one neighbour step, and the blind
-    # refuter once a call has searched half a second: chosen on validation (docs/experiments.md, "Recovery
-    # levers", "Room beside the relaxed path: Repair's patch widened" and "Refuters").
+    # T1 = B/6 with the relaxed plan from t = 0, Repair's patch widened by one neighbour step, and no refuter
+    # beside the calls: chosen on validation (docs/experiments.md, "Recovery levers", "Room beside the relaxed
+    # path: Repair's patch widened" and "The refuter's cost in 3R").
     "iflax": Method("iflax", "expansion for T1 = B/6 while the relaxed plan is made beside it, then parallel "
                              "Repair/Restart/Rollback for T2", True, "3r", 1 / 6, early_relax=True, sketch_margin=1,
-                    refute="blind-0.5s", keep_stuck=True),
+                    keep_stuck=True),
 }
 MODES = ("deploy", "train")
 

@@ -125,8 +125,8 @@ R3_RESULT ?= $(RESULTS)/$(DOMAIN)-levers-3r
 R3_LEVERS ?= base early t1-6 t1-4 t1-3 jobs2
 # Every lever spells out T1 and the relaxed plan's start, so that it means the same whatever iflax's defaults are
 # (before these levers: T1 = B/2, the relaxed plan after the stuck; now `default` = T1 = B/6 and the relaxed plan
-# from t = 0). The refuter is not spelled out: every lever row measured before commit 6e297ce (iflax's default
-# refuter none, since then blind-0.5s) reproduces with --refute none added to its R3_ARGS.
+# from t = 0). The refuter is not spelled out: iflax's default was none before commit 6e297ce and is none again
+# since 0.12.1; a lever row measured between reproduces with --refute blind-0.5s added to its R3_ARGS.
 OLD := --t1-share 0.5 --no-early-relax
 R3_ARGS_base := $(OLD)
 R3_ARGS_early := --early-relax --t1-share 0.5
@@ -177,7 +177,7 @@ R3_ARGS_ground-blind := --engine ground --refute blind# a blind search beside ea
 R3_ARGS_ground-blind-x2 := --engine ground --refute blind --expansion-jobs 2
 R3_ARGS_ground-blind-late := --engine ground --refute blind-late# the refuter once the search has run as long as the grounding
 # the refuter once the search has run half a second (never on a call shorter than that), with each scorer; iflax's
-# default since commit 6e297ce, so at HEAD the same as bind and flax3r-default
+# default from commit 6e297ce to 0.12.0
 R3_ARGS_blind-05 := --refute blind-0.5s
 R3_SCORER_blind-05 := bind
 R3_ARGS_flax3r-blind-05 := --refute blind-0.5s

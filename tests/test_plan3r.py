@@ -149,12 +149,13 @@ def test_a_sketch_margin_plans_valid_plans_and_the_report_says_so(tmp_path, marg
                         *(["--sketch-margin", margin] if margin else []), tmp_path=tmp_path)
     assert_valid(info, proc)
     assert info["sketch_margin"] == (int(margin) if margin else 1)  # iflax's default: one step
-    assert info["refute"] == "blind-0.5s"  # iflax's default refuter
+    assert info["refute"] is None  # iflax's default: no refuter
     assert info["stage"] in ("repair", "restart", "rollback") and info["branches"]["relax"]["status"] == "solved"
 
 
 def test_the_refuter_is_the_methods_unless_the_run_names_one():
-    assert Settings(method="iflax").refuter() == "blind-0.5s"
+    assert Settings(method="iflax").refuter() is None
+    assert Settings(method="iflax", refute="blind-0.5s").refuter() == "blind-0.5s"  # plan3r --refute blind-0.5s
     assert Settings(method="flax").refuter() is None and Settings(method="ploi").refuter() is None
     assert Settings(method="iflax", refute="none").refuter() is None  # plan3r --refute none
     assert Settings(method="iflax").refuter("lama") is None  # no scores: the full problem, lama's way

@@ -57,8 +57,8 @@ Methods: {METHOD_HELP}. Budgets: T1 = share x B (iflax 1/6, flax 1/6, ploi 1), T
               help="Beside each sub-task's search, a blind search that ends the call when it proves the sub-task "
                    "unsolvable or finds a plan first (a second process per call; ground and warm engines); "
                    "blind-late starts it once the search has run as long as the call's grounding took, "
-                   "blind-0.5s once it has run half a second (default: the method's; iflax blind-0.5s, the "
-                   "others none).")
+                   "blind-0.5s once it has run half a second, blind-0.5s-niced the same niced by 10 "
+                   "(default: none).")
 @click.option("--q-max", type=float, default=Q_MAX, show_default=True, help="First score threshold.")
 @click.option("--gamma", type=float, default=GAMMA, show_default=True, help="Threshold decay per step.")
 @click.option("--rule", default=None, help="Relaxation rule for Repair/Restart (default: the domain's default).")
