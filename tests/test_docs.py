@@ -30,7 +30,7 @@ def test_every_number_of_the_results_summary_is_in_the_files_it_names():
     paper = (ROOT / "data" / "paper" / "results.jsonl").read_text()
     checked = 0
     for block in re.split(r"\n(?=\*\*)", section):
-        files = re.findall(r"`(results/[\w.-]+\.md)`", block)
+        files = re.findall(r"`(results/[\w./-]+\.md)`", block)
         text = "".join((ROOT / f).read_text() for f in files)
         numbers = re.findall(r"(?<![\w.])\d+\.\d+(?![\w.])", block)
         missing = [n for n in numbers if n not in text and n not in paper]
