@@ -238,7 +238,8 @@ def run_killable(cmd: list, timeout: float, cwd: str | None = None, stdin=None, 
             )
         if preexec is None:
             carry_niceness(proc.pid)
-        out, _ = proc.communicate(timeout=max(timeout, 0.01))
+        # the timeout counts from the call: on a loaded machine a forked child can take a second to exec
+        out, _ = proc.communicate(timeout=max(timeout - (time.monotonic() - start), 0.01))
         _kill_group(proc, wait=False)  # a driver that died (or was killed) may leave its search process behind
         return proc.returncode, out, time.monotonic() - start
     except subprocess.TimeoutExpired:

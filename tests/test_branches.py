@@ -99,3 +99,10 @@ def test_a_niced_callers_planner_is_niced_in_its_own_session():
     for setup in (None, lambda: None):  # spawned directly, and forked with Python code before exec
         assert _autogroup_of_a_planner_started_at_niceness(7, setup).split()[-1] == "7"
     assert _autogroup_of_a_planner_started_at_niceness(0, None).split()[-1] == "0"
+
+
+def test_a_planners_timeout_counts_the_time_it_took_to_start():
+    """A forked child that is slow to exec (here its pre-exec code sleeps a second, as on a loaded machine) does not
+    push the deadline back: the call still ends at its timeout."""
+    _, _, elapsed = processes.run_killable(["sleep", "30"], 2.0, setup=lambda: time.sleep(1.0))
+    assert 1.9 <= elapsed < 2.6, elapsed
