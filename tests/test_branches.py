@@ -102,7 +102,7 @@ def test_a_niced_callers_planner_is_niced_in_its_own_session():
 
 
 def test_a_planners_timeout_counts_the_time_it_took_to_start():
-    """A forked child that is slow to exec (here its pre-exec code sleeps a second, as on a loaded machine) does not
-    push the deadline back: the call still ends at its timeout."""
-    _, _, elapsed = processes.run_killable(["sleep", "30"], 2.0, setup=lambda: time.sleep(1.0))
-    assert 1.9 <= elapsed < 2.6, elapsed
+    """A forked child that is slow to exec (here its pre-exec code sleeps two seconds, as on a loaded machine) does
+    not push the deadline back: the call still ends at its timeout, not two seconds after it."""
+    _, _, elapsed = processes.run_killable(["sleep", "30"], 2.0, setup=lambda: time.sleep(2.0))
+    assert 1.9 <= elapsed < 3.5, elapsed
