@@ -69,6 +69,7 @@ class Context:
     call_cap: float | None = None  # seconds one expansion step may take before expansion moves on (None: no cap)
     refute: str | None = None  # a refuter run beside each call (planner.REFUTERS), or None
     repair_continues: object = None  # 3R: an Event, set once Repair is the stuck call kept running (or None)
+    stuck_held: object = None  # 3R: an Event, set while the kept stuck call waits for Rollback to reach its set
     _last_restricted: tuple | None = field(default=None, repr=False)  # (objects, sub-task) of the last `restrict`
 
     def __post_init__(self):
@@ -178,6 +179,7 @@ def rollback_order(scores: dict, start, objects) -> list:
 
 
 SKIPPED = "skipped"  # a set that another branch's search holds: not planned a second time, expansion goes on
+HANDED = "handed"  # Rollback reached a set whose search is held for it (the stuck call): that search is its own
 
 
 def iterative_expansion(ctx: Context, base, deadline: float, q_max: float = Q_MAX, gamma: float = GAMMA,
@@ -206,10 +208,11 @@ def iterative_expansion(ctx: Context, base, deadline: float, q_max: float = Q_MA
 
 
 def incremental_expansion(ctx: Context, start, deadline: float, try_start: bool = True,
-                          branch: str = "rollback", skip=None) -> Outcome:
+                          branch: str = "rollback", skip=None, handover=None) -> Outcome:
     """Return the outcome of adding the objects outside ``start`` one at a time in descending score order; a set
     that ``skip`` (a predicate on a set of objects, asked just before its call) says another search holds is
-    passed over. Once relaxed reachability has refuted `LINEAR_REFUTED` sets in a row, the sets up to the first whose
+    passed over, and at one whose search ``handover`` (the same kind of predicate) says is held for this branch,
+    the outcome is `HANDED`: that search goes on as this set's call, to the deadline as the call would. Once relaxed reachability has refuted `LINEAR_REFUTED` sets in a row, the sets up to the first whose
     delete relaxation reaches the goal are passed over (`first_reachable`): each would be refuted the same way, one
     call apiece. (A short run of refuted sets costs less one call at a time: each call continues the last one's
     relaxed fixpoint, where `first_reachable` makes each of its own afresh.)"""
@@ -228,6 +231,9 @@ def incremental_expansion(ctx: Context, start, deadline: float, try_start: bool 
             trace.append({"n": n, "added": obj, "n_objects": len(current), "status": SKIPPED, "time": 0.0})
             n += 1
             continue
+        if handover is not None and handover(current):
+            trace.append({"n": n, "added": obj, "n_objects": len(current), "status": HANDED, "time": 0.0})
+            return Outcome(HANDED, branch, current=_names(current), n=n, trace=trace)
         a = ctx.attempt(current, deadline, branch, ctx.score(obj) if obj else None, capped=n < len(queue) - 1)
         trace.append({"n": n, "added": obj, "n_objects": a.n_objects, "status": a.status, "time": a.time})
         if a.solved:

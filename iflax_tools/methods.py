@@ -21,6 +21,7 @@ class Method:
     sketch_margin: int = 0  # neighbour steps that widen the relaxed plan's objects in Repair's patch
     refute: str | None = None  # a refuter beside every sub-task call (fd_output.REFUTERS), or None
     keep_stuck: bool = False  # 3r: the stuck expansion call goes on as Repair's search when Repair's set is its set
+    pause_stuck: bool = False  # 3r, kept: otherwise it is paused, and goes on as Rollback's once Rollback reaches it
 
 
 METHODS = {
@@ -66,6 +67,8 @@ class Settings:
     rules_file: str | None = None  # the rules file to plan with; None: the domain's (`rules_for`)
     keep_stuck: bool | None = None  # 3R: keep the stuck expansion call as Repair's search when Repair's set is
     # the stuck set (`recover_3r`); None: the method's
+    pause_stuck: bool | None = None  # 3R, the stuck call kept: when Repair's set is not its set, pause it (not stop
+    # it) and let it go on as Rollback's search once Rollback reaches its set; None: the method's
 
     def relax_early(self) -> bool:
         """Return whether 3R's relaxed plan starts at t = 0 (this run's choice, else the method's)."""
@@ -80,6 +83,12 @@ class Settings:
     def keeps_stuck(self) -> bool:
         """Return whether 3R keeps the stuck expansion call (this run's choice, else the method's)."""
         return METHODS[self.method].keep_stuck if self.keep_stuck is None else self.keep_stuck
+
+    def pauses_stuck(self) -> bool:
+        """Return whether 3R pauses a kept stuck call that is not Repair's, for Rollback (this run's choice, else
+        the method's); only where the call is kept at all."""
+        chosen = METHODS[self.method].pause_stuck if self.pause_stuck is None else self.pause_stuck
+        return chosen and self.keeps_stuck()
 
     def margin(self) -> int:
         """Return the neighbour steps that widen Repair's patch (this run's choice, else the method's)."""

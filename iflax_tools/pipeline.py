@@ -127,6 +127,8 @@ def _run_scored(ctx: Context, method: str, settings: Settings, start: float, end
             pool.start("relax")
         if settings.keeps_stuck():
             ctx.repair_continues = processes.FORK.Event()  # before any branch forks: Rollback reads it
+            if settings.pauses_stuck():
+                ctx.stuck_held = processes.FORK.Event()
     try:
         return _expand_then_recover(ctx, recovery, settings, start, end, log, pool)
     finally:
@@ -210,6 +212,7 @@ def _report(task: Task, ctx: Context, method: str, settings: Settings, result: R
         "restart_rules": list(settings.restart_rules),
         "early_relax": METHODS[method].recovery == "3r" and relaxes_early(rules, settings),
         "keep_stuck": METHODS[method].recovery == "3r" and settings.keeps_stuck(),
+        "pause_stuck": METHODS[method].recovery == "3r" and settings.pauses_stuck(),
         "notes": notes,
     }
     return report

@@ -120,6 +120,22 @@ def descendants(pid: int) -> list:
     return out
 
 
+def signal_tree(pid: int, sig: int) -> None:
+    """Send ``sig`` to a process, then to every process under it, again until no new one appears (a process
+    stopped meanwhile starts no more); returns None. A process that is gone meanwhile is passed over."""
+    sent, todo = set(), [pid]
+    for _ in range(3):
+        for p in todo:
+            try:
+                os.kill(p, sig)
+            except ProcessLookupError:
+                pass
+        sent.update(todo)
+        todo = [p for p in descendants(pid) if p not in sent]
+        if not todo:
+            return
+
+
 def lower_priority(pid: int, by: int = BACKGROUND_NICENESS) -> None:
     """Raise the niceness of a process and of every process under it by ``by`` (19 at most), and of the scheduling
     group of each that leads a session; returns None. A planner it starts later gets its niceness (`carry_niceness`);

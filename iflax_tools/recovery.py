@@ -12,12 +12,13 @@ from __future__ import annotations
 
 import gc
 import shutil
+import signal
 import tempfile
 import time
 from dataclasses import asdict
 
 from . import planner, processes, reachability, rules as rules_mod
-from .expansion import EXPAND, Attempt, Context, Outcome, incremental_expansion, iterative_expansion, plan_objects, \
+from .expansion import EXPAND, HANDED, Attempt, Context, Outcome, incremental_expansion, iterative_expansion, plan_objects, \
     threshold_schedule
 from .methods import Settings
 from .pddl_task import Task, natural_key
@@ -168,9 +169,14 @@ def _step(ctx: Context, stuck, step: tuple, settings: Settings, deadline: float)
 
 
 def _rollback(ctx: Context, stuck: Outcome, sketch, settings: Settings, deadline: float) -> Outcome:
-    kept, stuck_set = ctx.repair_continues, set(stuck.current)
+    kept, held, stuck_set = ctx.repair_continues, ctx.stuck_held, set(stuck.current)
     skip = None if kept is None else (lambda objs: objs == stuck_set and kept.is_set())  # Repair goes on with it
-    return incremental_expansion(ctx, stuck.previous, deadline, try_start=not stuck.previous_planned, skip=skip)
+    if sketch is not None:  # {"after": the stuck set}: the stuck call, Rollback's, ended there with no plan
+        return incremental_expansion(ctx, sketch["after"], deadline, try_start=False)
+    # uncapped, this set's call would be the stuck call again from zero: the kept one has T1 of it done
+    handover = None if held is None or ctx.call_cap else (lambda objs: objs == stuck_set and held.is_set())
+    return incremental_expansion(ctx, stuck.previous, deadline, try_start=not stuck.previous_planned, skip=skip,
+                                 handover=handover)
 
 
 def _relax_step(ctx: Context, stuck: Outcome, sketch, settings: Settings, deadline: float) -> dict:
@@ -209,6 +215,7 @@ class Branches:
         self.ctx, self.stuck, self.settings, self.deadline = ctx, stuck, settings, deadline
         self.live = {}  # name -> (process, connection, temporary directory)
         self.kept = None  # the stuck expansion call held as `KEPT` (`parallel_expansion`): n, q, objects, began
+        self.paused = {}  # name -> when it was paused (time.monotonic), for the live branches stopped by SIGSTOP
 
     def start(self, name: str, sketch=None) -> None:
         reader, writer = processes.FORK.Pipe(duplex=False)
@@ -247,6 +254,21 @@ class Branches:
             if name in self.live:
                 processes.lower_priority(self.live[name][0].pid)
 
+    def pause(self, name: str) -> None:
+        """Stop a live branch and its planner with SIGSTOP (no CPU, its search kept), until `resume`."""
+        if name in self.live and name not in self.paused:
+            processes.signal_tree(self.live[name][0].pid, signal.SIGSTOP)
+            self.paused[name] = time.monotonic()
+
+    def resume(self, name: str) -> float:
+        """Let a paused branch go on (SIGCONT); return the seconds it was paused (0 for one that was not)."""
+        began = self.paused.pop(name, None)
+        if began is None:
+            return 0.0
+        if name in self.live:
+            processes.signal_tree(self.live[name][0].pid, signal.SIGCONT)
+        return time.monotonic() - began
+
     def finish(self, name: str) -> None:
         p, conn, tmp = self.live.pop(name)
         conn.close()
@@ -269,6 +291,8 @@ class Branches:
         self._stop(list(self.live))
 
     def _stop(self, names: list) -> None:
+        for name in names:  # a stopped process lets SIGTERM wait, and its planner would be left stopped
+            self.resume(name)
         entries = [self.live.pop(name) for name in names]
         processes.stop([p for p, _, _ in entries])
         for _, conn, tmp in entries:
@@ -281,14 +305,29 @@ def recover_3r(ctx: Context, stuck: Outcome, settings: Settings, deadline: float
     holds the processes started before: the relaxed plan's when it was started beside expansion (--early-relax),
     and the stuck expansion call when it was kept (`KEPT`). The kept call is Repair's search when Repair's set is
     the stuck set (the relaxed plan adds nothing to it): a search that has already run T1 goes on instead of
-    starting again, Restart and Rollback leave that set to it. Otherwise it stops once the relaxed plan is read."""
+    starting again, Restart and Rollback leave that set to it. Otherwise it stops once the relaxed plan is read,
+    or, with ``settings.pauses_stuck()``, it is paused there and goes on as Rollback's search if Rollback's
+    one-by-one sets reach the stuck set (`HANDED`)."""
     branches = pool or Branches(ctx, stuck, settings, deadline)
     branches.stuck, branches.deadline = stuck, deadline
     results, summaries = {}, {}
-    winner, kept_is_repair, kept_result = None, False, None
+    winner, kept_is_repair, kept_is_rollback, kept_result = None, False, False, None
+    held = ctx.stuck_held if KEPT in branches.live else None  # set while the kept call may be Rollback's
+
+    def set_aside(why: str) -> None:  # the kept call is not Repair's: paused for Rollback, or stopped
+        if kept_is_rollback or KEPT not in branches.live:
+            return
+        if held is not None:
+            branches.pause(KEPT)
+            log(f"{why}: the stuck call is paused until Rollback reaches its set")
+        else:
+            branches.stop_kept(why)
+
     try:
+        if held is not None:
+            held.set()
         if ctx.rules is None:
-            branches.stop_kept()
+            set_aside("no rules")
         branches.start("rollback")
         if ctx.rules is not None and "relax" not in branches.live:
             branches.start("relax")
@@ -300,21 +339,40 @@ def recover_3r(ctx: Context, stuck: Outcome, settings: Settings, deadline: float
                     summaries.setdefault(name, {"status": "ended without a result"})
                     continue
                 if name == KEPT:
+                    held is not None and held.clear()
                     planner.remember(payload.pop("no_plan", {}))
                     payload = {**payload, "continued": True}
-                    if not kept_is_repair:  # ended before the relaxed plan decided what it is
+                    if kept_is_repair or kept_is_rollback:
+                        name = "repair" if kept_is_repair else "rollback"
+                        payload = _as_branch(payload, name)
+                        if name == "rollback" and payload["status"] in EXPAND and time.monotonic() < deadline:
+                            # as its own call on that set would have: one object at a time past it
+                            branches.start("rollback", {"after": sorted(branches.kept["objects"])})
+                            summaries.pop("rollback", None)  # the new search's, once it ends or is terminated
+                            log(f"the stuck set: {payload['status']}; Rollback goes on past it")
+                            continue
+                    else:  # ended before the relaxed plan decided what it is
                         kept_result = payload
                         if payload["status"] != "solved":
                             continue
                         name = "expansion"  # expansion's own call, done within T2
-                    else:
-                        name, payload = "repair", _as_repair(payload)
+                elif name == "rollback" and payload.get("status") == HANDED:
+                    if KEPT in branches.live:
+                        kept_is_rollback = True
+                        paused = branches.resume(KEPT)
+                        summaries["rollback"] = {"status": HANDED, "n": payload["n"],
+                                                 "n_objects": len(payload["current"]), "paused": round(paused, 3)}
+                        log("Rollback reached the stuck set: the stuck call goes on as Rollback's search"
+                            + (f" (paused for {paused:.2f} s)" if paused else ""))
+                        continue
+                    if kept_result is not None:  # it ended meanwhile: its verdict is Rollback's on that set
+                        payload = _as_branch(kept_result, "rollback")
                 if name == "relax":
                     sketch = payload["sketch"]
                     summaries["relax"] = {"status": "solved" if sketch is not None else "no relaxed plan",
                                           "objects": sketch}
                     if sketch is None:
-                        branches.stop_kept()
+                        set_aside("no relaxed plan")
                         summaries["repair"] = summaries["restart"] = {"status": "no relaxed plan"}
                         log("no relaxed plan: Repair and Restart give up")
                     elif time.monotonic() < deadline:
@@ -323,11 +381,13 @@ def recover_3r(ctx: Context, stuck: Outcome, settings: Settings, deadline: float
                             kept_is_repair = True
                             ctx.repair_continues.set()
                             log("Repair's set is the stuck set: the stuck call goes on as Repair's search")
+                            if KEPT in branches.paused or kept_is_rollback:
+                                branches.resume(KEPT)
                             if kept_result is not None:  # it ended unsolved before: Repair's verdict is known
-                                results["repair"] = _as_repair(kept_result)
+                                results["repair"] = _as_branch(kept_result, "repair")
                                 summaries["repair"] = summary(results["repair"])
                         else:
-                            branches.stop_kept()
+                            set_aside("Repair's set is not the stuck set")
                             branches.start("repair", sketch)
                         branches.start("restart", sketch)
                         if kept_is_repair:
@@ -348,9 +408,13 @@ def recover_3r(ctx: Context, stuck: Outcome, settings: Settings, deadline: float
         for name in branches.live:
             summaries.setdefault(name, {"status": "terminated"})
         if KEPT in summaries:
-            summaries["repair" if kept_is_repair else "expansion"] = {**summaries.pop(KEPT), "continued": True}
+            into = "repair" if kept_is_repair else "rollback" if kept_is_rollback else "expansion"
+            summaries[into] = {**(summaries.get(into, {}) if kept_is_rollback else {}), **summaries.pop(KEPT),
+                               "continued": True}
     finally:
-        branches.stop_kept("recovery ended" if kept_is_repair else "recovery ended before the relaxed plan")
+        branches.stop_kept("recovery ended" if kept_is_repair or kept_is_rollback else
+                           "recovery ended, Rollback short of its set" if held is not None else
+                           "recovery ended before the relaxed plan")
         branches.terminate_all()
     if winner is None:
         solved = [results[b] for b in (*BRANCHES, "expansion") if results.get(b, {}).get("status") == "solved"]
@@ -371,15 +435,16 @@ class _AttemptRecord:
         return dict(self._record)
 
 
-def _as_repair(step: dict) -> dict:
-    """Return a kept expansion call's result as Repair's (a timeout is Repair stuck, as `_repair` says)."""
+def _as_branch(step: dict, branch: str) -> dict:
+    """Return a kept expansion call's result as a branch's: Repair's or Rollback's (a timeout is the branch
+    stuck, as `_repair` and `incremental_expansion` say)."""
     status = "stuck" if step["status"] in ("timeout", "memout") else step["status"]
-    return {**step, "branch": "repair", "status": status}
+    return {**step, "branch": branch, "status": status}
 
 
 def summary(payload: dict) -> dict:
     """Return what a report says of a branch's result: its status, evaluated states, step, message, set size."""
-    keys = ("status", "evaluated", "n", "q", "message", "continued")
+    keys = ("status", "evaluated", "n", "q", "message", "continued", "paused")
     out = {k: payload[k] for k in keys if payload.get(k) is not None}
     if payload.get("objects"):
         out["n_objects"] = len(payload["objects"])

@@ -188,6 +188,8 @@ $(foreach l,warm ground ground-x2 ground-blind ground-blind-x2,$(eval R3_ARGS_$(
 R3_ARGS_refuter := --refute blind-0.5s
 R3_ARGS_refuter-niced := --refute blind-0.5s-niced
 R3_ARGS_no-refuter := --refute none
+# The stuck call, when it is not Repair's, paused for Rollback instead of stopped (--pause-stuck), beside the default.
+R3_ARGS_pause-stuck := --pause-stuck
 
 # --- training levers, each measured with `make levers-3r R3_LEVERS=<lever>`: TL_EPOCHS bilevel
 # rounds from the shipped offline scorer of the same seed (the Flax3R scorer, so a lever's gain over

@@ -106,3 +106,60 @@ def test_a_planners_timeout_counts_the_time_it_took_to_start():
     not push the deadline back: the call still ends at its timeout, not two seconds after it."""
     _, _, elapsed = processes.run_killable(["sleep", "30"], 2.0, setup=lambda: time.sleep(2.0))
     assert 1.9 <= elapsed < 3.5, elapsed
+
+
+def _branch_running_a_busy_planner():
+    processes.child_begins(on_sigterm=processes.exit_on_sigterm)
+    processes.run_killable([sys.executable, "-c", "while True: pass"], 60)  # a planner in a session of its own
+
+
+def _running_the_planner(pid) -> bool:
+    """Return whether the branch's child has exec'd its program (a pause mid-spawn holds both in the spawn)."""
+    try:
+        return any(b"while True" in Path(f"/proc/{kid}/cmdline").read_bytes() for kid in processes.descendants(pid))
+    except OSError:
+        return False
+
+
+def _states_and_cpu(pids):
+    """Return ({pid: state letter}, user + system ticks over all) from /proc/<pid>/stat."""
+    states, ticks = {}, 0
+    for pid in pids:
+        fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
+        states[pid] = fields[0]
+        ticks += int(fields[11]) + int(fields[12])
+    return states, ticks
+
+
+def test_a_paused_branch_and_its_planner_stop_using_the_cpu_until_resumed_and_can_be_stopped_paused():
+    pool = Branches(ctx=None, stuck=None, settings=None, deadline=time.monotonic() + 60)
+    p = processes.start_child(_branch_running_a_busy_planner, (), "iflax-busy", daemon=True)
+    reader, writer = processes.FORK.Pipe(duplex=False)
+    writer.close()
+    pool.live["busy"] = (p, reader, tempfile.mkdtemp(prefix="iflax-test-"))
+    try:
+        end = time.monotonic() + 10
+        while not _running_the_planner(p.pid) and time.monotonic() < end:
+            time.sleep(0.05)
+        (planner,) = processes.descendants(p.pid)
+        pool.pause("busy")
+        end = time.monotonic() + 5  # the signal lands once a process leaves an uninterruptible sleep ("D")
+        while set(_states_and_cpu([p.pid, planner])[0].values()) != {"T"} and time.monotonic() < end:
+            time.sleep(0.05)
+        states, ticks = _states_and_cpu([p.pid, planner])
+        assert set(states.values()) == {"T"}, states
+        time.sleep(0.5)
+        assert _states_and_cpu([p.pid, planner])[1] == ticks  # not a tick of CPU while paused
+        assert pool.resume("busy") >= 0.5 and pool.resume("busy") == 0.0  # (resumed once)
+        time.sleep(0.2)
+        assert _states_and_cpu([planner])[0][planner] == "R"
+        pool.pause("busy")
+        pool.terminate_all()  # paused: let go on first, so that SIGTERM ends it, not the SIGKILL after the wait
+        assert p.exitcode == 128 + signal.SIGTERM
+        time.sleep(0.2)
+        assert not Path(f"/proc/{planner}").exists() or _states_and_cpu([planner])[0][planner] == "Z"
+    finally:
+        for pid in processes.descendants(p.pid):
+            os.kill(pid, signal.SIGKILL)
+        if p.is_alive():
+            p.kill()

@@ -173,6 +173,18 @@ def test_pooled_row_leaves_out_a_seed_that_missed_a_set(tmp_path):
     assert "| 10x10_easy | 5 | 2 | 0.000 ± 0.000 | 1.00 ± 0.00 |" in text
 
 
+def test_a_method_short_of_a_sets_tasks_says_how_many_it_has(tmp_path):
+    """While a run goes on, a method may hold 1 of a set's 2 tasks: its cells say so, and the set's n is the most
+    tasks any method holds."""
+    rows = tmp_path / "rows.jsonl"
+    lines = [{"set": "15x15", "method": m, "seed": 0, "task": f"t{i}", **report(t=1.0)}
+             for m, tasks in (("lama", 1), ("iflax", 2)) for i in range(tasks)]
+    rows.write_text("".join(json.dumps(r) + "\n" for r in lines))
+    text = CliRunner().invoke(tables_cmd, [str(rows)]).stdout
+    assert "| 15x15 | 5 | 2 | 0.000 (1 of 2) | 1.00 | – | 0.000 | 1.00 | – |" in text
+    assert "| *All tasks pooled* | | 2 | 0.000 (1 of 2) | 1.00 | – | 0.000 | 1.00 | – |" in text
+
+
 def test_epoch_metrics_and_curves(tmp_path):
     for kind in ("bilevel", "offline"):
         for e in (1, 2):

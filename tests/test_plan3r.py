@@ -7,13 +7,13 @@ import time
 import pytest
 from click.testing import CliRunner
 
-from iflax_tools import api, exitcodes
+from iflax_tools import api, exitcodes, reachability
 from iflax_tools.expansion import Context, plan_objects
 from iflax_tools.pddl_task import load_task
 from iflax_tools.methods import METHODS, Settings
 from iflax_tools.recovery import _restart, relaxed_plan_objects, sketch_set
-from iflax_tools.planner import parse_plan
-from iflax_tools.rules import require_rules
+from iflax_tools.planner import parse_plan, plan
+from iflax_tools.rules import require_rules, widen
 from iflax_tools.tools.plan3r import main
 from iflax_tools.validator import validate
 
@@ -69,7 +69,8 @@ def test_scores_omitting_a_critical_obstacle_are_recovered_by_a_named_branch(tmp
     assert info["branches"][info["stage"]]["winner"] is True
     assert info["stuck"]["n"] == 0 and "o42" not in info["stuck"]["current"]
     assert "o42" in info["objects"]  # Comp brought it back through its cell
-    assert {c["branch"] for c in info["calls"]} >= {"expansion", "relax", info["stage"]}
+    # (no expansion call at all on a machine so loaded that T1 ran out before the first set's call began)
+    assert {c["branch"] for c in info["calls"]} >= {"relax", info["stage"]}
     assert "continued" not in info["branches"].get("repair", {})  # the relaxed plan brought o42 to Repair's set
 
 
@@ -129,6 +130,32 @@ def test_without_keep_stuck_repair_starts_the_stuck_set_again(tmp_path):
     (first,) = [c for c in info["calls"] if c["branch"] == "expansion"]
     assert first["status"] == "timeout" and first["time"] < 1.0
     assert "continued" not in info["branches"].get("repair", {})
+
+
+def test_a_paused_stuck_call_goes_on_as_rollbacks_search_once_rollback_reaches_its_set(tmp_path):
+    """The first set lacks the one cell of the maze the goal cannot be reached without (refuted in milliseconds);
+    the second adds it, and its grounding alone takes seconds: stuck at T1. The cells beside the plan's path score
+    0, so Repair's widened patch adds them and Repair's set is not the stuck set: the stuck call is set aside, and
+    Rollback's first one-by-one set, the first set and that cell, is the stuck set."""
+    rec, rules = _everything_first(tmp_path)
+    task = load_task(BIG)
+    result = plan(task.domain.path, task.path, 60)
+    used = plan_objects(task, result.plan)
+    cut = [o for o in sorted(used - task.goal_objects()) if not reachability.goal_reachable(
+        task.restrict(frozenset(task.objects) - {o}), time.monotonic() + 30)]
+    assert cut, "no cell of the plan's path is a cut"
+    beside = widen(task, used, require_rules(task), 2) - used
+    record = json.loads(rec.read_text())
+    record["scores"] = [0.75 if o == cut[0] else 0.0 if o in beside else 1.0 for o in record["objects"]]
+    rec.write_text(json.dumps(record) + "\n")
+    stuck_size = len(task.objects) - len(beside)
+    proc, info = plan3r(rec, "--budget", "60", "--t1", "0.5", "--rules", rules, "--pause-stuck",
+                        tmp_path=tmp_path)
+    assert_valid(info, proc)
+    assert info["pause_stuck"] is True and info["stuck"]["n"] == 1 and len(info["stuck"]["current"]) == stuck_size
+    assert "goes on as Rollback's search" in proc.stderr, proc.stderr
+    assert info["branches"]["rollback"]["continued"] is True
+    assert [c["branch"] for c in info["calls"] if c["n_objects"] == stuck_size] == ["expansion"]  # never again
 
 
 def test_a_sketch_margin_widens_repairs_patch_by_the_neighbouring_cells():

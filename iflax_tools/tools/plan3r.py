@@ -47,6 +47,10 @@ Methods: {METHOD_HELP}. Budgets: T1 = share x B (iflax 1/6, flax 1/6, ploi 1), T
               help="iflax: when expansion is stuck, its running call is not stopped at T1 but goes on as Repair's "
                    "search if Repair's set is the stuck set (the relaxed plan adds nothing to it), so that search "
                    "is not started again; Restart and Rollback then leave that set to it (default: on).")
+@click.option("--pause-stuck/--no-pause-stuck", default=None,
+              help="iflax, the stuck call kept: when Repair's set is not the stuck set, pause that call instead of "
+                   "stopping it, and let it go on as Rollback's search once Rollback's one-by-one sets reach the "
+                   "stuck set, T1 of its search done (default: off).")
 @click.option("--call-cap", default=None, metavar="SECONDS|N%",
               help="Effort cap of one expansion step (every set but the last): seconds, or a share of B such as "
                    "'10%'. A step that runs out of it is left as 'capped' and expansion goes on with the next set.")
@@ -86,7 +90,7 @@ Methods: {METHOD_HELP}. Budgets: T1 = share x B (iflax 1/6, flax 1/6, ploi 1), T
 @output_option
 @version_option
 @tool
-def main(records, domain, method, budget, t1, t2, t1_share, early_relax, keep_stuck, call_cap, expansion_jobs, refute, q_max, gamma,
+def main(records, domain, method, budget, t1, t2, t1_share, early_relax, keep_stuck, pause_stuck, call_cap, expansion_jobs, refute, q_max, gamma,
          rule, rules_file, sketch_margin, restart_rules, mode, fallback_full, ssp, report, clock_start, out_dir,
          plan_dir, jobs, cluster, quiet, engine, output):
     check_schedule(budget, q_max, gamma, t1, t2)
@@ -101,7 +105,8 @@ def main(records, domain, method, budget, t1, t2, t1_share, early_relax, keep_st
     started = time.monotonic()  # after the input arrived: in a pipe, waiting for `score` is scoring time
     settings = Settings(method=method, budget=budget, t1=t1, t2=t2, q_max=q_max, gamma=gamma, rule=rule, mode=mode,
                         fallback_full=fallback_full, ssp=ssp, engine=engine, t1_share=t1_share,
-                        early_relax=early_relax, keep_stuck=keep_stuck, call_cap=cap_seconds(call_cap, budget),
+                        early_relax=early_relax, keep_stuck=keep_stuck, pause_stuck=pause_stuck,
+                        call_cap=cap_seconds(call_cap, budget),
                         expansion_jobs=expansion_jobs, refute=refute,
                         sketch_margin=sketch_margin,
                         restart_rules=tuple(r for r in restart_rules.split(",") if r), rules_file=rules_file)

@@ -55,6 +55,12 @@ def _cell(summaries, key, digits=3):
     return f"{statistics.fmean(values):.{digits}f} ± {statistics.stdev(values):.{digits}f}"
 
 
+def _short(summaries, n: int) -> str:
+    """Return " (k of n)" where a seed's summary holds only k of the n tasks (a run still going on), else ""."""
+    k = min((st["tasks"] for st in summaries), default=n)
+    return f" ({k} of {n})" if k < n else ""
+
+
 def _grouped(rows):
     """Return the sets and methods in table order, and the rows of each (set, method, seed)."""
     sets, methods, groups = [], [], {}
@@ -84,12 +90,13 @@ def render_tables(rows: list) -> str:
            "|---|---|---|" + "---|---|---|" * len(methods)]
     for s in sets:
         first = next(stats[(s, m)][0] for m in methods if (s, m) in stats)
+        n_set = max(st["tasks"] for m in methods for st in stats.get((s, m), []))
         cells = []
         for m in methods:
             st = stats.get((s, m), [])
-            cells += [_cell(st, "failure_rate"), _cell(st, "wpt", 2), _cell(st, "end_to_end", 2)]
+            cells += [_cell(st, "failure_rate") + _short(st, n_set), _cell(st, "wpt", 2), _cell(st, "end_to_end", 2)]
         budget = "–" if first["budget"] is None else f"{first['budget']:g}"
-        out.append(f"| {s} | {budget} | {first['tasks']} | " + " | ".join(cells) + " |")
+        out.append(f"| {s} | {budget} | {n_set} | " + " | ".join(cells) + " |")
     pooled = {m: _pooled(groups, sets, m) for m in methods}
     avg = []
     for m in methods:
@@ -103,7 +110,7 @@ def render_tables(rows: list) -> str:
     for m in methods:
         summaries, left_out = pooled[m]
         note = f" (seeds with every set: {len(summaries)} of {len(summaries) + left_out})" if left_out else ""
-        cells.append(f"{_cell(summaries, 'failure_rate')}{note} | {_cell(summaries, 'wpt', 2)} | "
+        cells.append(f"{_cell(summaries, 'failure_rate')}{_short(summaries, n_all)}{note} | {_cell(summaries, 'wpt', 2)} | "
                      f"{_cell(summaries, 'end_to_end', 2)}")
     out.append(f"| *All tasks pooled* | | {n_all} | " + " | ".join(cells) + " |")
     out += ["", "### Object-selection ratio (OSR, solved tasks) and SSP", "",
