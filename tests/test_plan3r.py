@@ -13,7 +13,7 @@ from iflax_tools.pddl_task import load_task
 from iflax_tools.methods import METHODS, Settings
 from iflax_tools.recovery import _restart, relaxed_plan_objects, sketch_set
 from iflax_tools.planner import parse_plan, plan
-from iflax_tools.rules import require_rules, widen
+from iflax_tools.rules import load_rules, require_rules
 from iflax_tools.tools.plan3r import main
 from iflax_tools.validator import validate
 
@@ -134,25 +134,28 @@ def test_without_keep_stuck_repair_starts_the_stuck_set_again(tmp_path):
 
 def test_a_paused_stuck_call_goes_on_as_rollbacks_search_once_rollback_reaches_its_set(tmp_path):
     """The first set lacks the one cell of the maze the goal cannot be reached without (refuted in milliseconds);
-    the second adds it, and its grounding alone takes seconds: stuck at T1. The cells beside the plan's path score
-    0, so Repair's widened patch adds them and Repair's set is not the stuck set: the stuck call is set aside, and
-    Rollback's first one-by-one set, the first set and that cell, is the stuck set."""
+    the second adds it, and grounding nearly the whole maze takes seconds: stuck at T1. One cell of Repair's patch
+    (the relaxed path widened by a step) that the plan does not use scores 0, so Repair's set is not the stuck set:
+    the stuck call is set aside, and Rollback's first one-by-one set, the first set and that cell, is the stuck set."""
     rec, rules = _everything_first(tmp_path)
     task = load_task(BIG)
-    result = plan(task.domain.path, task.path, 60)
-    used = plan_objects(task, result.plan)
+    used = plan_objects(task, plan(task.domain.path, task.path, 60).plan)
     cut = [o for o in sorted(used - task.goal_objects()) if not reachability.goal_reachable(
         task.restrict(frozenset(task.objects) - {o}), time.monotonic() + 30)]
     assert cut, "no cell of the plan's path is a cut"
-    beside = widen(task, used, require_rules(task), 2) - used
+    ctx = Context(task, {}, load_rules(str(rules)))
+    patch = sketch_set(task, ctx.rules, relaxed_plan_objects(ctx, None, time.monotonic() + 30), margin=1)
+    aside = sorted(patch - used - task.goal_objects() - set(cut))
+    assert aside, "Repair's patch holds only the plan's objects"
     record = json.loads(rec.read_text())
-    record["scores"] = [0.75 if o == cut[0] else 0.0 if o in beside else 1.0 for o in record["objects"]]
+    record["scores"] = [0.75 if o == cut[0] else 0.0 if o == aside[0] else 1.0 for o in record["objects"]]
     rec.write_text(json.dumps(record) + "\n")
-    stuck_size = len(task.objects) - len(beside)
+    stuck_size = len(task.objects) - 1
     proc, info = plan3r(rec, "--budget", "60", "--t1", "0.5", "--rules", rules, "--pause-stuck",
                         tmp_path=tmp_path)
     assert_valid(info, proc)
-    assert info["pause_stuck"] is True and info["stuck"]["n"] == 1 and len(info["stuck"]["current"]) == stuck_size
+    assert info["pause_stuck"] is True and info["stuck"] is not None, info["stage"]
+    assert info["stuck"]["n"] == 1 and len(info["stuck"]["current"]) == stuck_size
     assert "goes on as Rollback's search" in proc.stderr, proc.stderr
     assert info["branches"]["rollback"]["continued"] is True
     assert [c["branch"] for c in info["calls"] if c["n_objects"] == stuck_size] == ["expansion"]  # never again
