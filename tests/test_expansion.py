@@ -80,7 +80,10 @@ def test_expansion_with_no_time_is_stuck_with_its_sets(task):
 
 def test_expansion_times_out_into_stuck():
     big = load_task(ROOT / "data" / "mazenamo" / "test" / "12x12-medium" / "mazenamo_problem_0.pddl")
-    out = iterative_expansion(Context(big, {}), big.goal_objects(), time.monotonic() + 0.05)  # no engine is that quick
+    # every object at once: the first call grounds the whole maze (no engine does that in 0.05 s), where a first
+    # set of the goal's two objects could be refuted only after the deadline on a busy machine, with no call timed out
+    scores = {o: 1.0 for o in big.objects}
+    out = iterative_expansion(Context(big, scores), big.goal_objects(), time.monotonic() + 0.05)
     assert out.status == "stuck" and out.trace and out.trace[-1]["status"] == "timeout"
 
 
