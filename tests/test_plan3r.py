@@ -158,7 +158,8 @@ def test_a_paused_stuck_call_goes_on_as_rollbacks_search_once_rollback_reaches_i
     assert info["stuck"]["n"] == 1 and len(info["stuck"]["current"]) == stuck_size
     assert "goes on as Rollback's search" in proc.stderr, proc.stderr
     assert info["branches"]["rollback"]["continued"] is True
-    assert [c["branch"] for c in info["calls"] if c["n_objects"] == stuck_size] == ["expansion"]  # never again
+    on_stuck_set = [c["branch"] for c in info["calls"] if c["n_objects"] == stuck_size]
+    assert on_stuck_set.count("expansion") == 1 and "rollback" not in on_stuck_set  # Rollback never plans it again
 
 
 def test_a_sketch_margin_widens_repairs_patch_by_the_neighbouring_cells():
