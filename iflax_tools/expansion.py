@@ -212,8 +212,9 @@ def incremental_expansion(ctx: Context, start, deadline: float, try_start: bool 
     """Return the outcome of adding the objects outside ``start`` one at a time in descending score order; a set
     that ``skip`` (a predicate on a set of objects, asked just before its call) says another search holds is
     passed over, and at one whose search ``handover`` (the same kind of predicate) says is held for this branch,
-    the outcome is `HANDED`: that search goes on as this set's call, to the deadline as the call would. Once relaxed reachability has refuted `LINEAR_REFUTED` sets in a row, the sets up to the first whose
-    delete relaxation reaches the goal are passed over (`first_reachable`): each would be refuted the same way, one
+    the outcome is `HANDED`: that search goes on as this set's call, to the deadline as the call would. Once
+    relaxed reachability has refuted `LINEAR_REFUTED` sets in a row, the sets up to the first whose delete
+    relaxation reaches the goal are passed over (`first_reachable`): each would be refuted the same way, one
     call apiece. (A short run of refuted sets costs less one call at a time: each call continues the last one's
     relaxed fixpoint, where `first_reachable` makes each of its own afresh.)"""
     current = set(start)

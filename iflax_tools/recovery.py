@@ -18,8 +18,8 @@ import time
 from dataclasses import asdict
 
 from . import planner, processes, reachability, rules as rules_mod
-from .expansion import EXPAND, HANDED, Attempt, Context, Outcome, incremental_expansion, iterative_expansion, plan_objects, \
-    threshold_schedule
+from .expansion import EXPAND, HANDED, Attempt, Context, Outcome, incremental_expansion, iterative_expansion, \
+    plan_objects, threshold_schedule
 from .methods import Settings
 from .pddl_task import Task, natural_key
 
@@ -381,8 +381,7 @@ def recover_3r(ctx: Context, stuck: Outcome, settings: Settings, deadline: float
                             kept_is_repair = True
                             ctx.repair_continues.set()
                             log("Repair's set is the stuck set: the stuck call goes on as Repair's search")
-                            if KEPT in branches.paused or kept_is_rollback:
-                                branches.resume(KEPT)
+                            branches.resume(KEPT)  # (a no-op unless it was paused)
                             if kept_result is not None:  # it ended unsolved before: Repair's verdict is known
                                 results["repair"] = _as_branch(kept_result, "repair")
                                 summaries["repair"] = summary(results["repair"])
@@ -409,8 +408,7 @@ def recover_3r(ctx: Context, stuck: Outcome, settings: Settings, deadline: float
             summaries.setdefault(name, {"status": "terminated"})
         if KEPT in summaries:
             into = "repair" if kept_is_repair else "rollback" if kept_is_rollback else "expansion"
-            summaries[into] = {**(summaries.get(into, {}) if kept_is_rollback else {}), **summaries.pop(KEPT),
-                               "continued": True}
+            summaries[into] = {**summaries.get(into, {}), **summaries.pop(KEPT), "continued": True}
     finally:
         branches.stop_kept("recovery ended" if kept_is_repair or kept_is_rollback else
                            "recovery ended, Rollback short of its set" if held is not None else

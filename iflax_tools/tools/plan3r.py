@@ -90,9 +90,9 @@ Methods: {METHOD_HELP}. Budgets: T1 = share x B (iflax 1/6, flax 1/6, ploi 1), T
 @output_option
 @version_option
 @tool
-def main(records, domain, method, budget, t1, t2, t1_share, early_relax, keep_stuck, pause_stuck, call_cap, expansion_jobs, refute, q_max, gamma,
-         rule, rules_file, sketch_margin, restart_rules, mode, fallback_full, ssp, report, clock_start, out_dir,
-         plan_dir, jobs, cluster, quiet, engine, output):
+def main(records, domain, method, budget, t1, t2, t1_share, early_relax, keep_stuck, pause_stuck, call_cap,
+         expansion_jobs, refute, q_max, gamma, rule, rules_file, sketch_margin, restart_rules, mode, fallback_full,
+         ssp, report, clock_start, out_dir, plan_dir, jobs, cluster, quiet, engine, output):
     check_schedule(budget, q_max, gamma, t1, t2)
     if t1_share is not None and not 0 < t1_share <= 1:
         raise ToolError(f"--t1-share must be in (0, 1], got {t1_share:g}", BAD_INPUT)

@@ -110,8 +110,8 @@ def render_tables(rows: list) -> str:
     for m in methods:
         summaries, left_out = pooled[m]
         note = f" (seeds with every set: {len(summaries)} of {len(summaries) + left_out})" if left_out else ""
-        cells.append(f"{_cell(summaries, 'failure_rate')}{_short(summaries, n_all)}{note} | {_cell(summaries, 'wpt', 2)} | "
-                     f"{_cell(summaries, 'end_to_end', 2)}")
+        cells.append(f"{_cell(summaries, 'failure_rate')}{_short(summaries, n_all)}{note} | "
+                     f"{_cell(summaries, 'wpt', 2)} | {_cell(summaries, 'end_to_end', 2)}")
     out.append(f"| *All tasks pooled* | | {n_all} | " + " | ".join(cells) + " |")
     out += ["", "### Object-selection ratio (OSR, solved tasks) and SSP", "",
             "| Set | " + " | ".join(f"{n} OSR | {n} SSP" for n in names) + " |",
