@@ -80,7 +80,8 @@ def test_the_relaxed_plan_starts_at_the_stuck_or_beside_expansion(tmp_path, earl
     rec = tmp_path / "rec.json"
     plan_based_record(maze(0), hit=1.0, miss=0.0, path=rec, omit=("o42",))
     # T1 of half a second: on a loaded machine a forked branch may take tens of milliseconds to make its call
-    proc, info = plan3r(rec, "--budget", "40", "--t1", "0.5", "--engine", "driver",
+    # (the stuck call not kept: on a loaded machine it could finish before a relaxed plan started at the stuck)
+    proc, info = plan3r(rec, "--budget", "40", "--t1", "0.5", "--engine", "driver", "--no-keep-stuck",
                         "--early-relax" if early else "--no-early-relax", tmp_path=tmp_path)
     assert_valid(info, proc)
     assert info["early_relax"] is early and info["stage"] in ("repair", "restart", "rollback")
