@@ -4,4 +4,4 @@ The tools are `iflax_tools.tools.<tool>` (on the PATH as `plan3r`, `score`, ...)
 `iflax_tools.api` (load a problem, score it, plan it, get the report as a dict).
 """
 
-__version__ = "0.12.3"
+__version__ = "0.12.4"

@@ -135,6 +135,7 @@ R3_ARGS_t1-4 := --no-early-relax --t1-share 0.25
 R3_ARGS_t1-3 := --no-early-relax --t1-share 0.3333
 R3_ARGS_early-t1-4 := --early-relax --t1-share 0.25
 R3_ARGS_early-t1-6 := --early-relax --t1-share 0.1667
+R3_ARGS_early-t1-3 := --early-relax --t1-share 0.3333
 R3_ARGS_t1-6-cap-10 := --no-early-relax --t1-share 0.1667 --call-cap 10%
 R3_ARGS_cap-10 := $(OLD) --call-cap 10%
 R3_ARGS_cap-20 := $(OLD) --call-cap 20%

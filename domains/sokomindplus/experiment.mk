@@ -45,6 +45,10 @@ METHOD_iflax-bind := bind --method iflax
 R3_SETS := val15
 R3_FILES_val15 = $(sort $(wildcard $(DATA)/val15/*.pddl))
 R3_BUDGET_val15 := 10
+# A harder set (make levers-3r R3_SETS=hard15): 40 generated 15x15 draws (gen-soko --no-check --seed 500) that
+# full-problem LAMA neither solved nor refuted in 3 s, as LAMA fails the published dev problems; solvability unknown.
+R3_FILES_hard15 = $(sort $(wildcard $(DATA)/hard15/*.pddl))
+R3_BUDGET_hard15 := 10
 R3_ARGS_dr := --rule DR
 R3_ARGS_flax3r-dr := --rule DR
 R3_SCORER_flax3r-dr := offline
