@@ -5,7 +5,7 @@ import math
 
 from click.testing import CliRunner
 
-from conftest import published_domain, published_problems, requires_shared, run_tool
+from conftest import ROOT, published_domain, published_problems, requires_shared, run_tool
 from iflax_tools.generators import common, sokomindplus as soko
 from iflax_tools.exitcodes import BAD_INPUT
 from iflax_tools.pddl_task import load_domain, load_task, parse_task
@@ -87,3 +87,14 @@ def test_no_check_to_stdout_in_a_subprocess():
     res = run_tool("gen-soko", "--size", "8", "--no-check", "--seed", "2")
     assert res.returncode == 0, res.stderr
     assert res.stdout == soko.make_problem(common.attempt_seed(2, 0), {"size": 8})
+
+
+def test_hard_validation_set_is_the_generators_draws():
+    folder = ROOT / "data" / "sokomindplus" / "hard15"
+    manifest = json.loads((folder / "manifest.json").read_text())
+    files = sorted(p.name for p in folder.glob("*.pddl"))
+    assert sorted(e["file"] for e in manifest["instances"]) == files and len(files) == 40
+    for entry in manifest["instances"]:  # draw i of `gen-soko --size 15 --no-check --seed 500`
+        assert entry["full_problem"] == "timeout"
+        text = (folder / entry["file"]).read_text()
+        assert text == soko.make_problem(common.attempt_seed(500, entry["draw"]), {"size": 15})
